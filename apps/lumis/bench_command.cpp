@@ -1,0 +1,145 @@
+// `lumis bench SCENE`: how close the renderer comes to the ray rate of bare Embree traversal.
+// It renders the scene (timed), records every ray the same render traces, replays those rays
+// through rtcIntersect1 / rtcOccluded1 alone (no shading, same threads, same tile order), and
+// prints both rates and their ratio; then it renders with one thread for the scaling figure.
+// All figures come from one run, so they are comparable on a noisy machine.
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <memory>
+
+#include "commands.h"
+#include "render_setup.h"
+
+namespace lumis::cli {
+
+namespace {
+
+struct BenchArgs {
+    RenderSetup setup;
+    bool json = false;
+    int repeats = 3;
+};
+
+// Best of `repeats` timed renders (the least disturbed by other load on the machine).
+RenderStats timed_render(const Scene& scene, const DirectIntegrator& integrator,
+                         const Sampler& sampler, RenderOptions options, int repeats) {
+    RenderStats best;
+    for (int r = 0; r < repeats; ++r) {
+        Film film(scene.camera().width(), scene.camera().height());
+        const RenderStats s = render(scene, integrator, sampler, film, options);
+        if (r == 0 || s.seconds < best.seconds) best = s;
+    }
+    return best;
+}
+
+// Replays the logged rays through bare Embree queries; returns the best time of `repeats`.
+double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>& log,
+                  int threads, int repeats) {
+    const RTCScene handle = scene.embree().handle();
+    tbb::task_arena arena(threads);
+    double best = 1e300;
+    for (int r = 0; r < repeats; ++r) {
+        const auto start = std::chrono::steady_clock::now();
+        arena.execute([&] {
+            tbb::parallel_for(size_t(0), log.size(), [&](size_t t) {
+                RTCIntersectContext ctx;
+                rtcInitIntersectContext(&ctx);
+                unsigned sink = 0;
+                for (const TracedRay& tr : log[t]) {
+                    if (tr.shadow) {
+                        RTCRay ray = to_embree_ray(tr.ray);
+                        rtcOccluded1(handle, &ctx, &ray);
+                        sink += ray.tfar < 0;
+                    } else {
+                        RTCRayHit rh = to_embree_rayhit(tr.ray);
+                        rtcIntersect1(handle, &ctx, &rh);
+                        sink += rh.hit.geomID;
+                    }
+                }
+                // Keep the queries from being optimised away.
+                if (sink == 0xdeadbeefu) fmt::print(stderr, " ");
+            });
+        });
+        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                            start)
+                                  .count());
+    }
+    return best;
+}
+
+int run_bench(const BenchArgs& a) {
+    RenderSetup s = a.setup;
+    s.quiet = true;
+    const auto scene = load_scene(s);
+    const DirectIntegrator integrator(direct_options(s));
+    const auto sampler = make_sampler(s);
+    RenderOptions options = render_options(s);
+    const int threads = s.threads > 0 ? s.threads : tbb::this_task_arena::max_concurrency();
+    options.threads = threads;
+
+    const RenderStats full = timed_render(*scene, integrator, *sampler, options, a.repeats);
+
+    std::vector<std::vector<TracedRay>> log;
+    RenderOptions logging = options;
+    logging.ray_log = &log;
+    Film scratch(scene->camera().width(), scene->camera().height());
+    render(*scene, integrator, *sampler, scratch, logging);
+    const double raw_seconds = replay_raw(*scene, log, threads, a.repeats);
+
+    RenderOptions single = options;
+    single.threads = 1;
+    const RenderStats one = timed_render(*scene, integrator, *sampler, single, a.repeats);
+
+    const double rays = double(full.rays);
+    const double render_rate = rays / full.seconds, raw_rate = rays / raw_seconds;
+    const double ratio = render_rate / raw_rate, scaling = one.seconds / full.seconds;
+    if (a.json) {
+        nlohmann::json j = {{"scene", s.scene},          {"spp", s.spp},
+                            {"threads", threads},        {"rays", full.rays},
+                            {"render_seconds", full.seconds}, {"raw_seconds", raw_seconds},
+                            {"render_rays_per_second", render_rate},
+                            {"raw_rays_per_second", raw_rate},
+                            {"render_to_raw_ratio", ratio},
+                            {"one_thread_seconds", one.seconds},
+                            {"thread_scaling", scaling}};
+        fmt::print("{}\n", j.dump(2));
+        return 0;
+    }
+    fmt::print("scene {}  {}x{}  {} spp  {}\n", s.scene, scene->camera().width(),
+               scene->camera().height(), s.spp, integrator.describe());
+    fmt::print("rays traced            {:>12}\n", full.rays);
+    fmt::print("renderer ({} threads)   {:>9.2f} Mrays/s  ({:.3f} s)\n", threads,
+               render_rate * 1e-6, full.seconds);
+    fmt::print("raw Embree ({} threads) {:>9.2f} Mrays/s  ({:.3f} s)\n", threads,
+               raw_rate * 1e-6, raw_seconds);
+    fmt::print("renderer / raw          {:>9.3f}   (target >= 0.6)\n", ratio);
+    fmt::print("renderer, 1 thread      {:>9.2f} Mrays/s  ({:.3f} s)\n",
+               rays / one.seconds * 1e-6, one.seconds);
+    fmt::print("{} threads / 1 thread    {:>9.3f}x  (target >= 1.8 on 2 threads)\n", threads,
+               scaling);
+    return 0;
+}
+
+} // namespace
+
+Run add_bench_command(CLI::App& app) {
+    auto args = std::make_shared<BenchArgs>();
+    args->setup.spp = 8;
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "renderer ray rate against raw Embree traversal of the same rays");
+    cmd->add_option("scene", args->setup.scene, "a .pbrt file or builtin:NAME")
+        ->capture_default_str();
+    cmd->add_flag("--json", args->json, "print the figures as JSON");
+    cmd->add_option("--repeats", args->repeats, "timed runs of each kind; the best counts")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    add_render_options(*cmd, args->setup);
+    return [cmd, args]() -> int { return *cmd ? run_bench(*args) : -1; };
+}
+
+} // namespace lumis::cli

@@ -1,0 +1,102 @@
+// `lumis demo`: Veach's MIS comparison (thesis fig. 9.2). The built-in scene rendered with BSDF
+// sampling, light sampling, MIS balance and MIS power at equal samples per pixel, each written
+// as EXR and PNG, and a labeled montage: the four strategies side by side, and below them what
+// each MIS technique carries (its weighted contribution).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "commands.h"
+#include "lumis/image/image_io.h"
+#include "lumis/image/montage.h"
+#include "lumis/image/png_io.h"
+#include "lumis/render/interrupt.h"
+#include "render_setup.h"
+
+namespace lumis::cli {
+
+namespace {
+
+struct DemoArgs {
+    RenderSetup setup;
+    std::string output_dir = "out";
+    float exposure = 0;
+};
+
+struct Variant {
+    std::string file, label, strategy, heuristic;
+};
+
+struct Rendered {
+    Variant variant;
+    Image image;
+    std::vector<NamedLayer> techniques;
+};
+
+int run_demo(DemoArgs a) {
+    std::filesystem::create_directories(a.output_dir);
+    const std::vector<Variant> variants = {
+        {"bsdf", "BSDF sampling", "bsdf", "power"},
+        {"light", "light sampling", "light", "power"},
+        {"mis-balance", "MIS, balance heuristic", "mis", "balance"},
+        {"mis-power", "MIS, power heuristic", "mis", "power"},
+    };
+    install_interrupt_handler();
+    std::vector<Rendered> done;
+    for (const Variant& v : variants) {
+        RenderSetup s = a.setup;
+        s.strategy = v.strategy;
+        s.heuristic = v.heuristic;
+        const auto scene = load_scene(s);
+        const DirectIntegrator integrator(direct_options(s));
+        Film film(scene->camera().width(), scene->camera().height(), technique_channel_names());
+        if (!s.quiet) fmt::print(stderr, "{}: {}\n", v.label, integrator.describe());
+        const RenderStats stats = render(*scene, integrator, *make_sampler(s), film,
+                                         render_options(s));
+        std::vector<NamedLayer> layers = {{"variance", film.variance_of_mean()}};
+        for (auto& l : film.technique_layers()) layers.push_back(std::move(l));
+        const std::string base = a.output_dir + "/" + v.file;
+        write_image(base + ".exr", film.mean(), layers);
+        write_image(base + ".png", film.mean(), {}, a.exposure);
+        if (!s.quiet)
+            fmt::print(stderr, "  wrote {}.exr and .png ({:.2f} s, {:.2f} M rays/s)\n", base,
+                       stats.seconds, double(stats.rays) / std::max(stats.seconds, 1e-9) * 1e-6);
+        if (stats.interrupted) return kExitInterrupted;
+        done.push_back({v, film.mean(), film.technique_layers()});
+    }
+
+    // Row 1: the strategies. Row 2: for each MIS variant, its two techniques' contributions.
+    std::vector<MontageCell> top, bottom;
+    for (const Rendered& r : done)
+        top.push_back({&r.image, fmt::format("{} ({} spp)", r.variant.label, a.setup.spp),
+                       a.exposure});
+    for (const Rendered& r : done) {
+        if (r.variant.strategy != "mis") continue;
+        bottom.push_back({&r.techniques[1].image,
+                          fmt::format("{}: light-sampling part", r.variant.heuristic), a.exposure});
+        bottom.push_back({&r.techniques[2].image,
+                          fmt::format("{}: BSDF-sampling part", r.variant.heuristic), a.exposure});
+    }
+    const std::string montage = a.output_dir + "/montage.png";
+    write_png8(montage, make_montage({top, bottom}));
+    if (!a.setup.quiet) fmt::print(stderr, "wrote {}\n", montage);
+    return 0;
+}
+
+} // namespace
+
+Run add_demo_command(CLI::App& app) {
+    auto args = std::make_shared<DemoArgs>();
+    args->setup.spp = 16;
+    CLI::App* cmd = app.add_subcommand(
+        "demo", "Veach's MIS comparison: every strategy on builtin:veach-mis, and a montage");
+    cmd->add_option("--scene", args->setup.scene, "scene to render")->capture_default_str();
+    cmd->add_option("--output-dir", args->output_dir, "where the images go")->capture_default_str();
+    cmd->add_option("--exposure", args->exposure, "exposure in stops for the PNGs")
+        ->capture_default_str();
+    add_render_options(*cmd, args->setup);
+    return [cmd, args]() -> int { return *cmd ? run_demo(*args) : -1; };
+}
+
+} // namespace lumis::cli

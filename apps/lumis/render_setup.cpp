@@ -1,0 +1,117 @@
+#include "render_setup.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "lumis/math/error.h"
+#include "lumis/render/progress.h"
+#include "lumis/samplers/independent.h"
+
+namespace lumis::cli {
+
+void add_render_options(CLI::App& cmd, RenderSetup& s) {
+    cmd.add_option("--spp", s.spp, "camera samples per pixel")->capture_default_str();
+    cmd.add_option("--seed", s.seed, "random seed; the image depends only on it")
+        ->capture_default_str();
+    cmd.add_option("--threads", s.threads, "worker threads (0: all cores)")->capture_default_str();
+    cmd.add_option("--resolution", s.resolution, "image size WxH (default: the scene's)");
+    cmd.add_option("--integrator", s.integrator, "integrator: direct")->capture_default_str();
+    cmd.add_option("--strategy", s.strategy,
+                   "direct-lighting estimator: uniform|cosine|bsdf|light|mis")
+        ->capture_default_str();
+    cmd.add_option("--heuristic", s.heuristic, "MIS heuristic: balance|power|max|cutoff")
+        ->capture_default_str();
+    cmd.add_option("--light-samples", s.light_samples, "light samples per camera sample")
+        ->capture_default_str();
+    cmd.add_option("--bsdf-samples", s.bsdf_samples,
+                   "BSDF (or uniform/cosine) direction samples per camera sample")
+        ->capture_default_str();
+    cmd.add_option("--light-sampling", s.light_sampling,
+                   "how area lights are sampled: area|solid-angle")
+        ->capture_default_str();
+    cmd.add_flag("-q,--quiet", s.quiet, "no progress bar or summary");
+}
+
+namespace {
+void parse_resolution(const std::string& text, int& w, int& h) {
+    char x = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+        w <= 0 || h <= 0 || w > 65536 || h > 65536)
+        throw Error(fmt::format("--resolution: expected WxH with positive sizes (e.g. 640x360), "
+                                "got '{}'",
+                                text));
+}
+} // namespace
+
+std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
+    SceneOptions options;
+    options.light_sampling = area_sampling_from_name(s.light_sampling);
+    std::unique_ptr<Scene> scene;
+    const std::string prefix = "builtin:";
+    if (s.scene.rfind(prefix, 0) == 0) {
+        scene = make_builtin_scene(s.scene.substr(prefix.size()), options);
+    } else if (!std::filesystem::exists(s.scene)) {
+        throw Error(fmt::format("cannot open scene '{}': no such file", s.scene));
+    } else {
+        throw Error(fmt::format("cannot read scene '{}': scene files are not supported yet; use "
+                                "builtin:NAME (builtin:veach-mis, builtin:sphere-over-plane)",
+                                s.scene));
+    }
+    if (!s.resolution.empty()) {
+        int w = 0, h = 0;
+        parse_resolution(s.resolution, w, h);
+        scene->set_camera(scene->camera().with_resolution(w, h));
+    }
+    return scene;
+}
+
+DirectOptions direct_options(const RenderSetup& s) {
+    if (s.integrator != "direct")
+        throw Error(fmt::format("unknown integrator '{}' (expected direct)", s.integrator));
+    if (s.light_samples < 0 || s.light_samples > 4096)
+        throw Error(fmt::format("--light-samples must be in 0..4096, got {}", s.light_samples));
+    if (s.bsdf_samples < 0 || s.bsdf_samples > 4096)
+        throw Error(fmt::format("--bsdf-samples must be in 0..4096, got {}", s.bsdf_samples));
+    DirectOptions o;
+    o.strategy = strategy_from_name(s.strategy);
+    o.heuristic = mis::heuristic_from_name(s.heuristic);
+    o.light_samples = s.light_samples;
+    o.bsdf_samples = s.bsdf_samples;
+    return o;
+}
+
+std::unique_ptr<Sampler> make_sampler(const RenderSetup& s) {
+    return std::make_unique<IndependentSampler>(s.seed);
+}
+
+RenderOptions render_options(const RenderSetup& s) {
+    if (s.spp <= 0) throw Error(fmt::format("--spp must be >= 1, got {}", s.spp));
+    if (s.threads < 0) throw Error(fmt::format("--threads must be >= 0, got {}", s.threads));
+    RenderOptions o;
+    o.spp = s.spp;
+    o.threads = s.threads;
+    o.progress = !s.quiet && stderr_is_terminal();
+    return o;
+}
+
+void check_output_path(const std::string& path) {
+    const std::filesystem::path p(path);
+    std::string ext = p.extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".exr" && ext != ".pfm" && ext != ".png")
+        throw Error(fmt::format("unsupported output format '{}' for '{}' (expected .exr, .pfm or "
+                                ".png)",
+                                ext, path));
+    const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
+    if (!std::filesystem::is_directory(dir))
+        throw Error(fmt::format("cannot write '{}': directory '{}' does not exist", path,
+                                dir.string()));
+    if (access(dir.c_str(), W_OK) != 0)
+        throw Error(fmt::format("cannot write '{}': directory '{}' is not writable", path,
+                                dir.string()));
+}
+
+} // namespace lumis::cli

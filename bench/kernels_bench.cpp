@@ -1,0 +1,51 @@
+// Kernel throughput: samples per second of the warps, BSDF sampling and light sampling.
+// Whole-render speed against raw Embree is `lumis bench` (apps/lumis/bench_command.cpp).
+#include <benchmark/benchmark.h>
+
+#include "lumis/bsdfs/lambert.h"
+#include "lumis/bsdfs/phong.h"
+#include "lumis/lights/sphere_light.h"
+#include "lumis/sampling/rng.h"
+#include "lumis/sampling/warp.h"
+
+namespace {
+
+using namespace lumis;
+
+void BM_CosineHemisphere(benchmark::State& state) {
+    Pcg32 rng;
+    for (auto _ : state) {
+        const Vec2 u(rng.next_float(), rng.next_float());
+        benchmark::DoNotOptimize(sample_cosine_hemisphere(u));
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CosineHemisphere);
+
+void BM_PhongSample(benchmark::State& state) {
+    const Phong phong(Spectrum(0.5f), float(state.range(0)));
+    const Vec3 wo = normalize(Vec3(0.3f, 0.1f, 0.9f));
+    Pcg32 rng;
+    for (auto _ : state) {
+        const Vec2 u(rng.next_float(), rng.next_float());
+        benchmark::DoNotOptimize(phong.sample(wo, 0.5f, u));
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PhongSample)->Arg(10)->Arg(1000);
+
+void BM_SphereLightSample(benchmark::State& state) {
+    const AreaSampling mode = state.range(0) ? AreaSampling::solid_angle : AreaSampling::area;
+    const SphereLight light({{0, 0, 3}, 0.5f}, Spectrum(1.0f), mode);
+    const Receiver ref{{0, 0, 0}, {0, 0, 1}};
+    Pcg32 rng;
+    for (auto _ : state) {
+        const Vec2 u(rng.next_float(), rng.next_float());
+        benchmark::DoNotOptimize(light.sample_li(ref, u));
+    }
+    state.SetItemsProcessed(state.iterations());
+    state.SetLabel(area_sampling_name(mode));
+}
+BENCHMARK(BM_SphereLightSample)->Arg(0)->Arg(1);
+
+} // namespace

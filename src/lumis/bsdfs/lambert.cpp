@@ -1,0 +1,32 @@
+#include "lumis/bsdfs/lambert.h"
+
+#include <fmt/format.h>
+
+#include "lumis/math/frame.h"
+#include "lumis/sampling/warp.h"
+
+namespace lumis {
+
+Spectrum Lambert::eval(Vec3 wo, Vec3 wi) const {
+    if (cos_theta(wo) <= 0 || cos_theta(wi) <= 0) return {};
+    return albedo_ * kInvPi;
+}
+
+std::optional<BsdfSample> Lambert::sample(Vec3 wo, float, Vec2 u) const {
+    if (cos_theta(wo) <= 0) return std::nullopt;
+    const Vec3 wi = sample_cosine_hemisphere(u);
+    const float p = cosine_hemisphere_pdf(cos_theta(wi));
+    if (p <= 0) return std::nullopt;
+    return BsdfSample{wi, albedo_ * kInvPi, p, false};
+}
+
+float Lambert::pdf(Vec3 wo, Vec3 wi) const {
+    if (cos_theta(wo) <= 0) return 0;
+    return cosine_hemisphere_pdf(cos_theta(wi));
+}
+
+std::string Lambert::describe() const {
+    return fmt::format("lambert(albedo {} {} {})", albedo_.r, albedo_.g, albedo_.b);
+}
+
+} // namespace lumis

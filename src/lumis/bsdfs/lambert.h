@@ -1,0 +1,22 @@
+// Lambertian (ideal diffuse) reflection: f = ρ/π, sampled cosine-weighted.
+// With pdf = cos θ/π the estimator weight f·cos/pdf is exactly ρ: zero variance from the BSDF.
+#pragma once
+
+#include "lumis/bsdfs/bsdf.h"
+
+namespace lumis {
+
+class Lambert final : public Bsdf {
+  public:
+    explicit Lambert(Spectrum albedo) : albedo_(albedo) {}
+    Spectrum eval(Vec3 wo, Vec3 wi) const override;
+    std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
+    float pdf(Vec3 wo, Vec3 wi) const override;
+    float albedo_estimate() const override { return albedo_.max_component(); }
+    std::string describe() const override;
+
+  private:
+    Spectrum albedo_;
+};
+
+} // namespace lumis

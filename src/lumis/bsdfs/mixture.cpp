@@ -1,0 +1,46 @@
+#include "lumis/bsdfs/mixture.h"
+
+#include "lumis/math/error.h"
+
+namespace lumis {
+
+MixtureBsdf::MixtureBsdf(std::shared_ptr<const Bsdf> a, std::shared_ptr<const Bsdf> b)
+    : a_(std::move(a)), b_(std::move(b)) {
+    if (!a_ || !b_) throw Error("mixture BSDF needs two lobes");
+    const float wa = a_->albedo_estimate(), wb = b_->albedo_estimate();
+    q_ = (wa + wb > 0) ? wa / (wa + wb) : 0.5f;
+}
+
+Spectrum MixtureBsdf::eval(Vec3 wo, Vec3 wi) const { return a_->eval(wo, wi) + b_->eval(wo, wi); }
+
+std::optional<BsdfSample> MixtureBsdf::sample(Vec3 wo, float u_lobe, Vec2 u) const {
+    const bool pick_a = u_lobe < q_;
+    const Bsdf& lobe = pick_a ? *a_ : *b_;
+    // Rescale u_lobe to [0,1) so a nested mixture can reuse it for its own choice.
+    const float u_rest = pick_a ? u_lobe / q_ : (u_lobe - q_) / (1.0f - q_);
+    auto s = lobe.sample(wo, std::min(u_rest, 0x1.fffffep-1f), u);
+    if (!s) return std::nullopt;
+    if (s->delta) {
+        // A delta lobe's direction has probability zero under the other lobe.
+        s->pdf *= pick_a ? q_ : 1.0f - q_;
+        return s;
+    }
+    s->f = eval(wo, s->wi);
+    s->pdf = pdf(wo, s->wi);
+    if (s->pdf <= 0) return std::nullopt;
+    return s;
+}
+
+float MixtureBsdf::pdf(Vec3 wo, Vec3 wi) const {
+    return q_ * a_->pdf(wo, wi) + (1.0f - q_) * b_->pdf(wo, wi);
+}
+
+float MixtureBsdf::albedo_estimate() const {
+    return a_->albedo_estimate() + b_->albedo_estimate();
+}
+
+std::string MixtureBsdf::describe() const {
+    return a_->describe() + " + " + b_->describe();
+}
+
+} // namespace lumis

@@ -1,0 +1,51 @@
+#include "lumis/bsdfs/phong.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lumis/math/error.h"
+#include "lumis/math/frame.h"
+#include "lumis/sampling/warp.h"
+
+namespace lumis {
+
+Phong::Phong(Spectrum specular, float exponent) : specular_(specular), n_(exponent) {
+    if (!(exponent >= 0) || !std::isfinite(exponent))
+        throw Error(fmt::format("Phong exponent must be finite and >= 0, got {}", exponent));
+}
+
+float Phong::cos_alpha(Vec3 wo, Vec3 wi) const {
+    const Vec3 mirror(-wo.x, -wo.y, wo.z); // reflection of wo about the normal +z
+    return std::max(0.0f, dot(mirror, wi));
+}
+
+Spectrum Phong::eval(Vec3 wo, Vec3 wi) const {
+    if (cos_theta(wo) <= 0 || cos_theta(wi) <= 0) return {};
+    const float c = cos_alpha(wo, wi);
+    if (c <= 0) return {};
+    return specular_ * ((n_ + 2.0f) * kInv2Pi * std::pow(c, n_));
+}
+
+std::optional<BsdfSample> Phong::sample(Vec3 wo, float, Vec2 u) const {
+    if (cos_theta(wo) <= 0) return std::nullopt;
+    // Draw around +z with p ∝ cosⁿ, then rotate +z onto the mirror direction.
+    const Frame lobe(Vec3(-wo.x, -wo.y, wo.z));
+    const Vec3 wi = lobe.to_world(sample_power_cosine(u, n_));
+    if (cos_theta(wi) <= 0) return std::nullopt; // the lobe reaches below the horizon: lost
+    const float p = pdf(wo, wi);
+    if (p <= 0) return std::nullopt;
+    return BsdfSample{wi, eval(wo, wi), p, false};
+}
+
+float Phong::pdf(Vec3 wo, Vec3 wi) const {
+    if (cos_theta(wo) <= 0 || cos_theta(wi) <= 0) return 0;
+    return power_cosine_pdf(cos_alpha(wo, wi), n_);
+}
+
+std::string Phong::describe() const {
+    return fmt::format("phong(specular {} {} {}, exponent {})", specular_.r, specular_.g,
+                       specular_.b, n_);
+}
+
+} // namespace lumis

@@ -1,0 +1,179 @@
+#include "lumis/geometry/embree_scene.h"
+
+#include <memory>
+#include <string>
+
+#include "lumis/math/error.h"
+
+namespace lumis {
+
+namespace {
+
+void on_embree_error(void*, RTCError code, const char* message) {
+    // Errors inside Embree callbacks cannot throw through C frames; setup-time errors are
+    // checked again by rtcGetDeviceError below.
+    (void)code;
+    (void)message;
+}
+
+void check(RTCDevice device, const char* what) {
+    const RTCError e = rtcGetDeviceError(device);
+    if (e != RTC_ERROR_NONE) throw Error(std::string("Embree error in ") + what + ": code " +
+                                         std::to_string(int(e)));
+}
+
+void sphere_bounds(const RTCBoundsFunctionArguments* args) {
+    const auto* s = static_cast<const Sphere*>(args->geometryUserPtr);
+    const float r = s->radius;
+    *args->bounds_o = RTCBounds{s->center.x - r, s->center.y - r, s->center.z - r, 0,
+                                s->center.x + r, s->center.y + r, s->center.z + r, 0};
+}
+
+Ray ray_from_n(RTCRayN* rays, unsigned n, unsigned i) {
+    Ray r;
+    r.o = {RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i), RTCRayN_org_z(rays, n, i)};
+    r.d = {RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i), RTCRayN_dir_z(rays, n, i)};
+    r.t_min = RTCRayN_tnear(rays, n, i);
+    r.t_max = RTCRayN_tfar(rays, n, i);
+    return r;
+}
+
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+    const auto* s = static_cast<const Sphere*>(args->geometryUserPtr);
+    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const Ray r = ray_from_n(rays, args->N, i);
+        const auto t = s->intersect(r);
+        if (!t) continue;
+        const Vec3 n = r.at(*t) - s->center;
+        RTCRayN_tfar(rays, args->N, i) = *t;
+        RTCHitN_Ng_x(hits, args->N, i) = n.x;
+        RTCHitN_Ng_y(hits, args->N, i) = n.y;
+        RTCHitN_Ng_z(hits, args->N, i) = n.z;
+        RTCHitN_u(hits, args->N, i) = 0;
+        RTCHitN_v(hits, args->N, i) = 0;
+        RTCHitN_primID(hits, args->N, i) = args->primID;
+        RTCHitN_geomID(hits, args->N, i) = args->geomID;
+        RTCHitN_instID(hits, args->N, i, 0) = args->context->instID[0];
+    }
+}
+
+void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
+    const auto* s = static_cast<const Sphere*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const Ray r = ray_from_n(args->ray, args->N, i);
+        // Embree's convention: an occluded ray has tfar set to −∞.
+        if (s->intersect(r)) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+    }
+}
+
+} // namespace
+
+EmbreeScene::EmbreeScene() {
+    device_ = rtcNewDevice(nullptr);
+    if (!device_) throw Error("cannot create the Embree device");
+    rtcSetDeviceErrorFunction(device_, on_embree_error, nullptr);
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    check(device_, "scene creation");
+}
+
+EmbreeScene::~EmbreeScene() {
+    if (scene_) rtcReleaseScene(scene_);
+    if (device_) rtcReleaseDevice(device_);
+}
+
+unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
+    if (mesh.indices.size() % 3 != 0) throw Error("triangle mesh index count is not a multiple of 3");
+    for (uint32_t i : mesh.indices)
+        if (i >= mesh.positions.size()) throw Error("triangle mesh index out of range");
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        v[3 * i + 0] = mesh.positions[i].x;
+        v[3 * i + 1] = mesh.positions[i].y;
+        v[3 * i + 2] = mesh.positions[i].z;
+    }
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangle_count()));
+    std::copy(mesh.indices.begin(), mesh.indices.end(), idx);
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    check(device_, "adding a triangle mesh");
+    return id;
+}
+
+unsigned EmbreeScene::add_sphere(const Sphere& sphere) {
+    spheres_.push_back(std::make_unique<Sphere>(sphere));
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, 1);
+    rtcSetGeometryUserData(g, spheres_.back().get());
+    rtcSetGeometryBoundsFunction(g, sphere_bounds, nullptr);
+    rtcSetGeometryIntersectFunction(g, sphere_intersect);
+    rtcSetGeometryOccludedFunction(g, sphere_occluded);
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    check(device_, "adding a sphere");
+    return id;
+}
+
+void EmbreeScene::commit() {
+    rtcCommitScene(scene_);
+    check(device_, "scene commit");
+}
+
+RTCRayHit to_embree_rayhit(const Ray& ray) {
+    RTCRayHit rh;
+    rh.ray = to_embree_ray(ray);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return rh;
+}
+
+RTCRay to_embree_ray(const Ray& ray) {
+    RTCRay r;
+    r.org_x = ray.o.x;
+    r.org_y = ray.o.y;
+    r.org_z = ray.o.z;
+    r.tnear = ray.t_min;
+    r.dir_x = ray.d.x;
+    r.dir_y = ray.d.y;
+    r.dir_z = ray.d.z;
+    r.time = 0;
+    r.tfar = ray.t_max;
+    r.mask = 0xffffffffu;
+    r.id = 0;
+    r.flags = 0;
+    return r;
+}
+
+std::optional<GeometryHit> EmbreeScene::intersect(const Ray& ray) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh = to_embree_rayhit(ray);
+    rtcIntersect1(scene_, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    GeometryHit h;
+    h.t = rh.ray.tfar;
+    h.geometry_id = rh.hit.geomID;
+    h.primitive_id = rh.hit.primID;
+    h.ng = normalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+    return h;
+}
+
+bool EmbreeScene::occluded(const Ray& ray) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRay r = to_embree_ray(ray);
+    rtcOccluded1(scene_, &ctx, &r);
+    return r.tfar < 0;
+}
+
+} // namespace lumis

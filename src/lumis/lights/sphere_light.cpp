@@ -1,0 +1,91 @@
+#include "lumis/lights/sphere_light.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lumis/math/error.h"
+#include "lumis/math/frame.h"
+#include "lumis/math/ray.h"
+#include "lumis/sampling/warp.h"
+
+namespace lumis {
+
+SphereLight::SphereLight(Sphere sphere, Spectrum radiance, AreaSampling sampling)
+    : sphere_(sphere), radiance_(radiance), sampling_(sampling) {
+    if (!(sphere.radius > 0)) throw Error(fmt::format("sphere light radius must be > 0, got {}", sphere.radius));
+}
+
+bool SphereLight::inside(Vec3 p) const {
+    return length_squared(p - sphere_.center) <= sphere_.radius * sphere_.radius;
+}
+
+float SphereLight::cos_theta_max(Vec3 p) const {
+    const float sin2 = sqr(sphere_.radius) / length_squared(p - sphere_.center);
+    return safe_sqrt(1.0f - sin2);
+}
+
+std::optional<LightSample> SphereLight::sample_li(const Receiver& ref, Vec2 u) const {
+    if (sampling_ == AreaSampling::solid_angle && !inside(ref.p))
+        return sample_by_solid_angle(ref, u);
+    return sample_by_area(ref, u);
+}
+
+std::optional<LightSample> SphereLight::sample_by_area(const Receiver& ref, Vec2 u) const {
+    const Vec3 n = sample_uniform_sphere(u);
+    const Vec3 y = sphere_.center + n * sphere_.radius;
+    const Vec3 to_light = y - ref.p;
+    const float d2 = length_squared(to_light);
+    if (d2 <= 0) return std::nullopt;
+    const float d = std::sqrt(d2);
+    const Vec3 wi = to_light / d;
+    const float cos_y = -dot(n, wi); // > 0 when y faces the receiver
+    if (cos_y <= 0) return std::nullopt;
+    const float pdf = d2 / (cos_y * sphere_.area());
+    return LightSample{wi, radiance_, pdf, d, false};
+}
+
+std::optional<LightSample> SphereLight::sample_by_solid_angle(const Receiver& ref, Vec2 u) const {
+    const Vec3 to_center = sphere_.center - ref.p;
+    const float dc = length(to_center);
+    const float cos_max = cos_theta_max(ref.p);
+    if (cos_max >= 1.0f) return sample_by_area(ref, u); // cone too thin for float: no better
+    const Frame cone(to_center / dc);
+    const Vec3 wi = normalize(cone.to_world(sample_uniform_cone(u, cos_max)));
+    // Distance to the near intersection; a direction at the cone's rim may graze past the
+    // sphere in float, so fall back to the tangent distance there.
+    const Ray ray{ref.p, wi, 0.0f, std::numeric_limits<float>::infinity()};
+    const auto t = sphere_.intersect(ray);
+    const float dist = t ? *t : dc * cos_max;
+    return LightSample{wi, radiance_, uniform_cone_pdf(cos_max), dist, false};
+}
+
+float SphereLight::pdf_li(const Receiver& ref, Vec3 wi) const {
+    const Ray ray{ref.p, wi, 0.0f, std::numeric_limits<float>::infinity()};
+    const auto t = sphere_.intersect(ray);
+    if (!t) return 0;
+    if (sampling_ == AreaSampling::solid_angle && !inside(ref.p))
+        return uniform_cone_pdf(cos_theta_max(ref.p));
+    // By area: the pdf of the first point the ray meets, if it faces the receiver.
+    const Vec3 y = ray.at(*t);
+    const float cos_y = -dot(sphere_.normal_at(y), wi);
+    if (cos_y <= 0) return 0;
+    return (*t) * (*t) / (cos_y * sphere_.area());
+}
+
+Spectrum SphereLight::le(Vec3, Vec3 n, Vec3 w) const {
+    return dot(n, w) > 0 ? radiance_ : Spectrum{};
+}
+
+float SphereLight::power() const {
+    // Each surface point emits L over the hemisphere: π L per area.
+    return kPi * sphere_.area() * radiance_.average();
+}
+
+std::string SphereLight::describe() const {
+    return fmt::format("sphere light (center {} {} {}, radius {}, L {} {} {}, by {})",
+                       sphere_.center.x, sphere_.center.y, sphere_.center.z, sphere_.radius,
+                       radiance_.r, radiance_.g, radiance_.b, area_sampling_name(sampling_));
+}
+
+} // namespace lumis

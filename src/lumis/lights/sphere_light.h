@@ -1,0 +1,44 @@
+// A spherical area light of uniform radiance L, emitting outward from its surface.
+//
+// By area: a uniform point y on the sphere (pdf 1/A per area), converted to solid angle at the
+// receiver x by the Jacobian  p_ω = p_A · |x − y|² / |cos θ_y|  (PBRT 4th ed., eq. 4.9). Points
+// on the far side face away from x (cos θ_y ≤ 0) and give nothing: half the draws are wasted.
+//
+// By solid angle: a uniform direction in the cone the sphere subtends from x,
+// sin θmax = r / |x − c|, pdf 1 / (2π(1 − cos θmax)) (Shirley et al. 1996, "Monte Carlo
+// techniques for direct lighting calculations"). Every draw hits the visible cap. A receiver
+// inside the sphere falls back to area sampling.
+#pragma once
+
+#include "lumis/geometry/sphere.h"
+#include "lumis/lights/light.h"
+
+namespace lumis {
+
+class SphereLight final : public Light {
+  public:
+    SphereLight(Sphere sphere, Spectrum radiance, AreaSampling sampling);
+
+    std::optional<LightSample> sample_li(const Receiver& ref, Vec2 u) const override;
+    float pdf_li(const Receiver& ref, Vec3 wi) const override;
+    Spectrum le(Vec3 p, Vec3 n, Vec3 w) const override;
+    float power() const override;
+    std::string describe() const override;
+
+    const Sphere& sphere() const { return sphere_; }
+    Spectrum radiance() const { return radiance_; }
+    AreaSampling sampling() const { return sampling_; }
+
+  private:
+    std::optional<LightSample> sample_by_area(const Receiver& ref, Vec2 u) const;
+    std::optional<LightSample> sample_by_solid_angle(const Receiver& ref, Vec2 u) const;
+    bool inside(Vec3 p) const;
+    // cos θmax of the subtended cone seen from p (p outside the sphere).
+    float cos_theta_max(Vec3 p) const;
+
+    Sphere sphere_;
+    Spectrum radiance_;
+    AreaSampling sampling_;
+};
+
+} // namespace lumis

@@ -1,0 +1,42 @@
+// Rigid and projective transforms as 4x4 row-major matrices, with the inverse kept alongside so
+// normals transform by the inverse transpose without inverting at use.
+#pragma once
+
+#include <array>
+
+#include "lumis/math/vec.h"
+
+namespace lumis {
+
+struct Mat4 {
+    std::array<std::array<float, 4>, 4> m{};
+    static Mat4 identity();
+    Mat4 operator*(const Mat4& b) const;
+    Mat4 transposed() const;
+    Mat4 inverse() const; // throws lumis::Error when singular
+};
+
+class Transform {
+  public:
+    Transform() : m_(Mat4::identity()), inv_(Mat4::identity()) {}
+    explicit Transform(const Mat4& m);
+    Transform(const Mat4& m, const Mat4& inv) : m_(m), inv_(inv) {}
+
+    static Transform translate(Vec3 d);
+    static Transform scale(Vec3 s);
+    // Camera-to-world transform of a camera at `eye` looking at `target`; camera space looks
+    // down +z with +y up (pbrt's convention).
+    static Transform look_at(Vec3 eye, Vec3 target, Vec3 up);
+
+    Vec3 point(Vec3 p) const;
+    Vec3 vector(Vec3 v) const;
+    Vec3 normal(Vec3 n) const; // by the inverse transpose, not normalized
+    Transform inverse() const { return {inv_, m_}; }
+    Transform operator*(const Transform& b) const { return {m_ * b.m_, b.inv_ * inv_}; }
+    const Mat4& matrix() const { return m_; }
+
+  private:
+    Mat4 m_, inv_;
+};
+
+} // namespace lumis

@@ -1,0 +1,66 @@
+// Small fixed-size vectors: Vec2 for sample points and pixel coordinates, Vec3 for points,
+// directions and normals. Colors are never a Vec3: they are a Spectrum (math/spectrum.h).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace lumis {
+
+inline constexpr float kPi = 3.14159265358979323846f;
+inline constexpr float kInvPi = 1.0f / kPi;
+inline constexpr float kInv2Pi = 1.0f / (2.0f * kPi);
+inline constexpr float kInv4Pi = 1.0f / (4.0f * kPi);
+
+struct Vec2 {
+    float x = 0, y = 0;
+    constexpr Vec2() = default;
+    constexpr Vec2(float x_, float y_) : x(x_), y(y_) {}
+    constexpr float operator[](int i) const { return i == 0 ? x : y; }
+    constexpr Vec2 operator+(Vec2 b) const { return {x + b.x, y + b.y}; }
+    constexpr Vec2 operator-(Vec2 b) const { return {x - b.x, y - b.y}; }
+    constexpr Vec2 operator*(float s) const { return {x * s, y * s}; }
+};
+
+struct Vec3 {
+    float x = 0, y = 0, z = 0;
+    constexpr Vec3() = default;
+    constexpr Vec3(float x_, float y_, float z_) : x(x_), y(y_), z(z_) {}
+    constexpr float operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+    constexpr float& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
+    constexpr Vec3 operator+(Vec3 b) const { return {x + b.x, y + b.y, z + b.z}; }
+    constexpr Vec3 operator-(Vec3 b) const { return {x - b.x, y - b.y, z - b.z}; }
+    constexpr Vec3 operator-() const { return {-x, -y, -z}; }
+    constexpr Vec3 operator*(float s) const { return {x * s, y * s, z * s}; }
+    constexpr Vec3 operator/(float s) const { return {x / s, y / s, z / s}; }
+    constexpr Vec3& operator+=(Vec3 b) { return *this = *this + b; }
+    constexpr Vec3& operator-=(Vec3 b) { return *this = *this - b; }
+    constexpr Vec3& operator*=(float s) { return *this = *this * s; }
+    constexpr bool operator==(const Vec3&) const = default;
+};
+
+constexpr Vec3 operator*(float s, Vec3 v) { return v * s; }
+constexpr float dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr Vec3 cross(Vec3 a, Vec3 b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+constexpr float length_squared(Vec3 v) { return dot(v, v); }
+inline float length(Vec3 v) { return std::sqrt(dot(v, v)); }
+inline Vec3 normalize(Vec3 v) { return v / length(v); }
+inline float distance(Vec3 a, Vec3 b) { return length(a - b); }
+constexpr Vec3 min(Vec3 a, Vec3 b) {
+    return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+}
+constexpr Vec3 max(Vec3 a, Vec3 b) {
+    return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+}
+
+// Mirror reflection of w about n (both pointing away from the surface).
+constexpr Vec3 reflect(Vec3 w, Vec3 n) { return 2.0f * dot(w, n) * n - w; }
+
+// sqrt that clamps tiny negative arguments from rounding to zero.
+inline float safe_sqrt(float x) { return std::sqrt(std::max(0.0f, x)); }
+inline float safe_acos(float x) { return std::acos(std::clamp(x, -1.0f, 1.0f)); }
+constexpr float sqr(float x) { return x * x; }
+
+} // namespace lumis

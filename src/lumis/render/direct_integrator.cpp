@@ -1,0 +1,179 @@
+#include "lumis/render/direct_integrator.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lumis/math/error.h"
+#include "lumis/math/frame.h"
+#include "lumis/sampling/warp.h"
+
+namespace lumis {
+
+Strategy strategy_from_name(const std::string& name) {
+    if (name == "uniform") return Strategy::uniform;
+    if (name == "cosine") return Strategy::cosine;
+    if (name == "bsdf") return Strategy::bsdf;
+    if (name == "light") return Strategy::light;
+    if (name == "mis") return Strategy::mis;
+    throw Error("unknown strategy '" + name + "' (expected uniform, cosine, bsdf, light or mis)");
+}
+
+const char* strategy_name(Strategy s) {
+    switch (s) {
+    case Strategy::uniform: return "uniform";
+    case Strategy::cosine: return "cosine";
+    case Strategy::bsdf: return "bsdf";
+    case Strategy::light: return "light";
+    case Strategy::mis: return "mis";
+    }
+    return "?";
+}
+
+std::vector<std::string> technique_channel_names() { return {"emitted", "light", "bsdf"}; }
+
+// The shading point: position, the frame whose +z is the normal turned toward the viewer
+// (surfaces are two-sided), the local wo, and the BSDF.
+struct DirectIntegrator::Shading {
+    Vec3 p;
+    Vec3 n;
+    Frame frame;
+    Vec3 wo;
+    const Bsdf* bsdf;
+};
+
+namespace {
+
+// A ray leaving the surface at p, nudged off it along the normal on the side it leaves to.
+Ray spawn_ray(Vec3 p, Vec3 n, Vec3 d, float t_max = std::numeric_limits<float>::infinity()) {
+    const Vec3 offset = n * (dot(n, d) > 0 ? ray_epsilon(p) : -ray_epsilon(p));
+    return Ray{p + offset, d, 0.0f, t_max};
+}
+
+Ray trace_logged(const Ray& ray, bool shadow, TraceContext& ctx) {
+    ++ctx.rays;
+    if (ctx.log) ctx.log->push_back({ray, shadow});
+    return ray;
+}
+
+} // namespace
+
+DirectIntegrator::DirectIntegrator(DirectOptions options) : opt_(options) {
+    if (opt_.light_samples < 0 || opt_.bsdf_samples < 0)
+        throw Error("sample counts per technique must be >= 0");
+    const bool uses_light = opt_.strategy == Strategy::light || opt_.strategy == Strategy::mis;
+    const bool uses_dirs = opt_.strategy != Strategy::light;
+    if (uses_light && opt_.light_samples == 0 && opt_.strategy == Strategy::light)
+        throw Error("--strategy light needs --light-samples >= 1");
+    if (uses_dirs && opt_.bsdf_samples == 0 && opt_.strategy != Strategy::mis)
+        throw Error(fmt::format("--strategy {} needs --bsdf-samples >= 1", strategy_name(opt_.strategy)));
+    if (opt_.strategy == Strategy::mis && opt_.light_samples + opt_.bsdf_samples == 0)
+        throw Error("--strategy mis needs at least one light or BSDF sample");
+}
+
+std::string DirectIntegrator::describe() const {
+    return fmt::format("direct lighting, strategy {}, heuristic {}, {} light + {} bsdf samples",
+                       strategy_name(opt_.strategy), mis::heuristic_name(opt_.heuristic),
+                       opt_.light_samples, opt_.bsdf_samples);
+}
+
+SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
+                                 TraceContext& ctx) const {
+    SampleValue out;
+    const auto hit = scene.intersect(trace_logged(camera_ray, false, ctx));
+    if (!hit) return out;
+
+    const Vec3 wo_world = -camera_ray.d;
+    if (hit->light) out.techniques[kEmitted] = hit->light->le(hit->p, hit->ng, wo_world);
+
+    if (hit->bsdf) {
+        const Vec3 n = dot(hit->ng, wo_world) >= 0 ? hit->ng : -hit->ng;
+        const Frame frame(n);
+        const Shading sh{hit->p, n, frame, frame.to_local(wo_world), hit->bsdf};
+        if (opt_.strategy == Strategy::light || opt_.strategy == Strategy::mis)
+            out.techniques[kLightTechnique] = sample_lights(scene, sh, sampler, ctx);
+        if (opt_.strategy != Strategy::light)
+            out.techniques[kBsdfTechnique] = sample_directions(scene, sh, sampler, ctx);
+    }
+    out.value = out.techniques[kEmitted] + out.techniques[kLightTechnique] +
+                out.techniques[kBsdfTechnique];
+    return out;
+}
+
+float DirectIntegrator::light_pdf(const Scene& scene, const Shading& sh, const Light& light,
+                                  Vec3 wi) const {
+    // Uniform light selection: each of the K lights is chosen with probability 1/K.
+    return light.pdf_li({sh.p, sh.n}, wi) / float(scene.lights().size());
+}
+
+Spectrum DirectIntegrator::sample_lights(const Scene& scene, const Shading& sh, Sampler& sampler,
+                                         TraceContext& ctx) const {
+    Spectrum sum;
+    const auto& lights = scene.lights();
+    const int n = opt_.light_samples;
+    for (int i = 0; i < n; ++i) {
+        const float u_select = sampler.get1d();
+        const Vec2 u = sampler.get2d();
+        if (lights.empty()) continue;
+        const size_t k = std::min(size_t(u_select * lights.size()), lights.size() - 1);
+        const Light& light = *lights[k];
+        const auto ls = light.sample_li({sh.p, sh.n}, u);
+        if (!ls || ls->pdf <= 0 || ls->li.is_black()) continue;
+        const Vec3 wi = sh.frame.to_local(ls->wi);
+        const Spectrum f = sh.bsdf->eval(sh.wo, wi);
+        if (f.is_black()) continue;
+        const Ray shadow = spawn_ray(sh.p, sh.n, ls->wi, ls->distance * (1.0f - 1e-4f));
+        if (scene.occluded(trace_logged(shadow, true, ctx))) continue;
+
+        const float p_light = ls->pdf / float(lights.size());
+        float w = 1.0f;
+        if (opt_.strategy == Strategy::mis && !ls->delta && opt_.bsdf_samples > 0)
+            w = mis::weight(opt_.heuristic, n * p_light,
+                            opt_.bsdf_samples * sh.bsdf->pdf(sh.wo, wi));
+        sum += f * ls->li * (w * abs_cos_theta(wi) / (float(n) * p_light));
+    }
+    return sum;
+}
+
+Spectrum DirectIntegrator::sample_directions(const Scene& scene, const Shading& sh,
+                                             Sampler& sampler, TraceContext& ctx) const {
+    Spectrum sum;
+    const int m = opt_.bsdf_samples;
+    for (int j = 0; j < m; ++j) {
+        const float u_lobe = sampler.get1d();
+        const Vec2 u = sampler.get2d();
+        // Draw wi and its pdf by the strategy's technique; f is the BSDF's value there.
+        Vec3 wi;
+        float pdf = 0;
+        Spectrum f;
+        if (opt_.strategy == Strategy::uniform || opt_.strategy == Strategy::cosine) {
+            const bool uniform = opt_.strategy == Strategy::uniform;
+            wi = uniform ? sample_uniform_hemisphere(u) : sample_cosine_hemisphere(u);
+            pdf = uniform ? uniform_hemisphere_pdf() : cosine_hemisphere_pdf(cos_theta(wi));
+            f = sh.bsdf->eval(sh.wo, wi);
+        } else {
+            const auto bs = sh.bsdf->sample(sh.wo, u_lobe, u);
+            if (!bs) continue;
+            wi = bs->wi;
+            pdf = bs->pdf;
+            f = bs->f;
+        }
+        if (pdf <= 0 || f.is_black()) continue;
+
+        const Vec3 wi_world = sh.frame.to_world(wi);
+        const Ray ray = spawn_ray(sh.p, sh.n, wi_world);
+        const auto hit = scene.intersect(trace_logged(ray, false, ctx));
+        if (!hit || !hit->light) continue;
+        const Spectrum le = hit->light->le(hit->p, hit->ng, -wi_world);
+        if (le.is_black()) continue;
+
+        float w = 1.0f;
+        if (opt_.strategy == Strategy::mis && opt_.light_samples > 0)
+            w = mis::weight(opt_.heuristic, m * pdf,
+                            opt_.light_samples * light_pdf(scene, sh, *hit->light, wi_world));
+        sum += f * le * (w * abs_cos_theta(wi) / (float(m) * pdf));
+    }
+    return sum;
+}
+
+} // namespace lumis

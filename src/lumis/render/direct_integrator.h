@@ -1,0 +1,85 @@
+// The direct-illumination integrator of the lecture: the radiance reflected toward the camera at
+// the first surface hit, from light arriving straight from the emitters,
+//
+//   L_r(x, wo) = ∫ f(x, wo, wi) L_e(y(x, wi), −wi) |cos θi| dωi,
+//
+// estimated by one of five strategies (options of one integrator, not copies of it):
+//   uniform  wi uniform on the hemisphere, pdf 1/(2π)              (baseline)
+//   cosine   wi cosine-weighted, pdf cos θ/π, whatever the BSDF   (baseline)
+//   bsdf     wi from the BSDF's own sample(), pdf = bsdf.pdf
+//   light    a light chosen uniformly, then a point/direction on it by the light's technique
+//   mis      n_light light samples and n_bsdf BSDF samples, combined by a MIS heuristic with
+//            count-weighted pdfs (Veach's multi-sample model, thesis sec. 9.2.2):
+//              F = Σ_i w_l(x_i) f_i/(n_l p_l(x_i))  +  Σ_j w_b(y_j) f_j/(n_b p_b(y_j)),
+//              w_l(x) = weight(h, n_l p_l(x), n_b p_b(x)),  w_b likewise.
+// Emission that the camera ray sees directly is added once, outside every strategy.
+//
+// Sampler dimensions, in the order they are consumed per camera sample (the one place this
+// is written down):
+//   1. get_pixel2d()                    position in the pixel (the renderer)
+//   2. n_light × { get1d() light choice, get2d() point on the light }      (light, mis)
+//   3. n_bsdf  × { get1d() lobe choice,  get2d() direction }               (uniform, cosine,
+//                                                                           bsdf, mis)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lumis/math/ray.h"
+#include "lumis/render/film.h"
+#include "lumis/samplers/sampler.h"
+#include "lumis/sampling/mis.h"
+#include "lumis/scene/scene.h"
+
+namespace lumis {
+
+enum class Strategy { uniform, cosine, bsdf, light, mis };
+Strategy strategy_from_name(const std::string& name);
+const char* strategy_name(Strategy s);
+
+struct DirectOptions {
+    Strategy strategy = Strategy::mis;
+    mis::Heuristic heuristic = mis::Heuristic::power;
+    int light_samples = 1; // n_light per camera sample
+    int bsdf_samples = 1;  // n_bsdf per camera sample (also the direction count for uniform/cosine)
+};
+
+// Technique channels of the film, in this order.
+enum TechniqueChannel { kEmitted = 0, kLightTechnique = 1, kBsdfTechnique = 2 };
+std::vector<std::string> technique_channel_names();
+
+// A ray traced by the integrator, for the raw-Embree benchmark to replay.
+struct TracedRay {
+    Ray ray;
+    bool shadow;
+};
+
+// Per-thread counters and the optional log of traced rays.
+struct TraceContext {
+    uint64_t rays = 0;
+    std::vector<TracedRay>* log = nullptr;
+};
+
+class DirectIntegrator {
+  public:
+    explicit DirectIntegrator(DirectOptions options);
+
+    SampleValue li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
+                   TraceContext& ctx) const;
+    const DirectOptions& options() const { return opt_; }
+    std::string describe() const;
+
+  private:
+    struct Shading; // the frame and BSDF at the hit, see the .cpp
+    Spectrum sample_lights(const Scene& scene, const Shading& sh, Sampler& sampler,
+                           TraceContext& ctx) const;
+    Spectrum sample_directions(const Scene& scene, const Shading& sh, Sampler& sampler,
+                               TraceContext& ctx) const;
+    // The light technique's (selection × light) pdf of direction wi toward `light`.
+    float light_pdf(const Scene& scene, const Shading& sh, const Light& light, Vec3 wi) const;
+
+    DirectOptions opt_;
+};
+
+} // namespace lumis

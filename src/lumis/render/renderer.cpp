@@ -1,0 +1,106 @@
+#include "lumis/render/renderer.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+
+#include "lumis/math/error.h"
+#include "lumis/render/interrupt.h"
+#include "lumis/render/progress.h"
+
+namespace lumis {
+
+namespace {
+
+struct Tile {
+    int x0, y0, x1, y1;
+};
+
+std::vector<Tile> make_tiles(int w, int h) {
+    std::vector<Tile> tiles;
+    for (int y = 0; y < h; y += kTileSize)
+        for (int x = 0; x < w; x += kTileSize)
+            tiles.push_back({x, y, std::min(x + kTileSize, w), std::min(y + kTileSize, h)});
+    return tiles;
+}
+
+// Samples per pixel of each pass: small first passes so an early Ctrl-C still has samples
+// everywhere, growing to bound the per-pass overhead.
+std::vector<int> make_passes(int spp) {
+    std::vector<int> passes;
+    int batch = 1, done = 0;
+    while (done < spp) {
+        const int n = std::min(batch, spp - done);
+        passes.push_back(n);
+        done += n;
+        batch = std::min(batch * 2, 16);
+    }
+    return passes;
+}
+
+struct ThreadState {
+    std::unique_ptr<Sampler> sampler;
+    TraceContext trace;
+};
+
+} // namespace
+
+RenderStats render(const Scene& scene, const DirectIntegrator& integrator,
+                   const Sampler& sampler, Film& film, const RenderOptions& options) {
+    if (options.spp <= 0) throw Error("samples per pixel must be >= 1");
+    const PerspectiveCamera& camera = scene.camera();
+    if (film.width() != camera.width() || film.height() != camera.height())
+        throw Error("film and camera resolutions differ");
+    const std::vector<Tile> tiles = make_tiles(film.width(), film.height());
+    const std::vector<int> passes = make_passes(options.spp);
+    if (options.ray_log) options.ray_log->assign(tiles.size(), {});
+
+    const int threads =
+        options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    tbb::task_arena arena(threads);
+    tbb::enumerable_thread_specific<ThreadState> state(
+        [&] { return ThreadState{sampler.clone(), {}}; });
+    Progress progress(uint64_t(film.width()) * film.height() * options.spp, options.progress);
+    std::atomic<bool> stopped{false};
+
+    const auto start = std::chrono::steady_clock::now();
+    int first_index = 0;
+    for (const int pass_spp : passes) {
+        arena.execute([&] {
+            tbb::parallel_for(size_t(0), tiles.size(), [&](size_t t) {
+                if (interrupt_requested()) {
+                    stopped = true;
+                    return;
+                }
+                ThreadState& ts = state.local();
+                ts.trace.log = options.ray_log ? &(*options.ray_log)[t] : nullptr;
+                const Tile& tile = tiles[t];
+                for (int y = tile.y0; y < tile.y1; ++y)
+                    for (int x = tile.x0; x < tile.x1; ++x)
+                        for (int i = first_index; i < first_index + pass_spp; ++i) {
+                            ts.sampler->start_pixel_sample({x, y}, uint32_t(i));
+                            const Vec2 u = ts.sampler->get_pixel2d();
+                            const Ray ray = camera.generate_ray({float(x) + u.x, float(y) + u.y});
+                            film.add({x, y}, integrator.li(scene, ray, *ts.sampler, ts.trace));
+                        }
+                progress.advance(uint64_t(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * pass_spp);
+            });
+        });
+        first_index += pass_spp;
+        if (stopped || interrupt_requested()) break;
+    }
+    progress.finish();
+
+    RenderStats stats;
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const ThreadState& ts : state) stats.rays += ts.trace.rays;
+    stats.camera_samples = film.total_samples() + film.dropped_samples();
+    stats.interrupted = stopped || interrupt_requested();
+    return stats;
+}
+
+} // namespace lumis

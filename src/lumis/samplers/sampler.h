@@ -1,0 +1,38 @@
+// Sampler: the source of every random number an estimator uses.
+//
+// A render asks for sample `index` of pixel `pixel` with start_pixel_sample(), then draws
+// dimensions in order: get_pixel2d() for the position inside the pixel, then get1d()/get2d() as
+// the integrator needs them (the order is written down once, in render/direct_integrator.h).
+// A value depends only on (seed, pixel, sample index, dimension) — never on the thread or the
+// tile order — so an image is bit-identical for any thread count and one pixel can be
+// re-rendered alone. Samplers are cheap to copy: each thread clones its own.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "lumis/math/vec.h"
+
+namespace lumis {
+
+struct PixelCoord {
+    int x = 0, y = 0;
+};
+
+class Sampler {
+  public:
+    virtual ~Sampler() = default;
+
+    virtual void start_pixel_sample(PixelCoord pixel, uint32_t index) = 0;
+    virtual float get1d() = 0;
+    virtual Vec2 get2d() = 0;
+    // The film position inside the pixel, in [0,1)^2. A separate call so that samplers with
+    // structure (stratified, Sobol', …) can give the pixel its best-distributed dimensions.
+    virtual Vec2 get_pixel2d() = 0;
+
+    virtual std::unique_ptr<Sampler> clone() const = 0;
+    virtual std::string describe() const = 0;
+};
+
+} // namespace lumis

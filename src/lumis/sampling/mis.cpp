@@ -1,0 +1,56 @@
+#include "lumis/sampling/mis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "lumis/math/error.h"
+
+namespace lumis::mis {
+
+Heuristic heuristic_from_name(std::string_view name) {
+    if (name == "balance") return Heuristic::balance;
+    if (name == "power") return Heuristic::power;
+    if (name == "max" || name == "maximum") return Heuristic::maximum;
+    if (name == "cutoff") return Heuristic::cutoff;
+    throw Error("unknown MIS heuristic '" + std::string(name) +
+                "' (expected balance, power, max or cutoff)");
+}
+
+std::string_view heuristic_name(Heuristic h) {
+    switch (h) {
+    case Heuristic::balance: return "balance";
+    case Heuristic::power: return "power";
+    case Heuristic::maximum: return "max";
+    case Heuristic::cutoff: return "cutoff";
+    }
+    return "?";
+}
+
+float weight(Heuristic h, float p_self, float p_other) {
+    // A technique that cannot produce this sample has no say; if neither can, the sample does not
+    // exist and its weight is irrelevant (0 keeps the estimate finite).
+    if (p_self <= 0) return 0;
+    if (std::isinf(p_self)) return std::isinf(p_other) ? 0.5f : 1.0f;
+    switch (h) {
+    case Heuristic::balance: return p_self / (p_self + p_other);
+    case Heuristic::power: {
+        // Divide through by the larger pdf so the squares cannot overflow.
+        const float m = std::max(p_self, p_other);
+        const float a = p_self / m, b = p_other / m;
+        return (a * a) / (a * a + b * b);
+    }
+    case Heuristic::maximum:
+        if (p_self == p_other) return 0.5f;
+        return p_self > p_other ? 1.0f : 0.0f;
+    case Heuristic::cutoff: {
+        const float threshold = kCutoffAlpha * std::max(p_self, p_other);
+        if (p_self < threshold) return 0;
+        const float other = p_other >= threshold ? p_other : 0.0f;
+        return p_self / (p_self + other);
+    }
+    }
+    return 0;
+}
+
+} // namespace lumis::mis

@@ -1,0 +1,68 @@
+#include "lumis/sampling/warp.h"
+
+#include <cmath>
+
+namespace lumis {
+
+namespace {
+// Direction with the given cos θ and azimuth φ around +z.
+Vec3 spherical_direction(float cos_theta, float phi) {
+    const float sin_theta = safe_sqrt(1.0f - cos_theta * cos_theta);
+    return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
+}
+} // namespace
+
+Vec2 sample_concentric_disk(Vec2 u) {
+    // Map to [-1,1]^2, then send squares to rings: the wedge |x| > |y| goes to r = x,
+    // φ = π/4 · y/x, and the other wedge symmetrically.
+    const float ox = 2.0f * u.x - 1.0f, oy = 2.0f * u.y - 1.0f;
+    if (ox == 0 && oy == 0) return {0, 0};
+    float r, phi;
+    if (std::abs(ox) > std::abs(oy)) {
+        r = ox;
+        phi = (kPi / 4.0f) * (oy / ox);
+    } else {
+        r = oy;
+        phi = kPi / 2.0f - (kPi / 4.0f) * (ox / oy);
+    }
+    return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+Vec3 sample_uniform_hemisphere(Vec2 u) { return spherical_direction(u.x, 2.0f * kPi * u.y); }
+
+Vec3 sample_uniform_sphere(Vec2 u) { return spherical_direction(1.0f - 2.0f * u.x, 2.0f * kPi * u.y); }
+
+Vec3 sample_cosine_hemisphere(Vec2 u) {
+    // Malley: uniform on the disk has density 1/π per area; projecting up to the hemisphere
+    // multiplies the density by cos θ, giving cos θ / π per solid angle.
+    const Vec2 d = sample_concentric_disk(u);
+    const float z = safe_sqrt(1.0f - d.x * d.x - d.y * d.y);
+    return {d.x, d.y, z};
+}
+
+Vec3 sample_uniform_cone(Vec2 u, float cos_theta_max) {
+    const float cos_theta = (1.0f - u.x) + u.x * cos_theta_max;
+    return spherical_direction(cos_theta, 2.0f * kPi * u.y);
+}
+
+float uniform_cone_pdf(float cos_theta_max) {
+    return 1.0f / (2.0f * kPi * (1.0f - cos_theta_max));
+}
+
+Vec3 sample_power_cosine(Vec2 u, float exponent) {
+    // The cdf of cos θ under p ∝ cosⁿθ sin θ is cos^(n+1) θ; invert it: cos θ = u^(1/(n+1)).
+    // For a sharp lobe (n in the thousands) cos θ is within a few ulps of 1, so compute
+    // 1 − cos θ = −expm1(ln u / (n+1)) directly and take sin θ from it without cancellation.
+    const double one_minus_cos = -std::expm1(std::log(double(1.0f - u.x)) / (exponent + 1.0));
+    const double sin_theta = std::sqrt(std::max(0.0, one_minus_cos * (2.0 - one_minus_cos)));
+    const float phi = 2.0f * kPi * u.y;
+    return {float(sin_theta * std::cos(phi)), float(sin_theta * std::sin(phi)),
+            float(1.0 - one_minus_cos)};
+}
+
+float power_cosine_pdf(float cos_theta, float exponent) {
+    if (cos_theta <= 0) return 0;
+    return (exponent + 1.0f) * kInv2Pi * std::pow(cos_theta, exponent);
+}
+
+} // namespace lumis

@@ -1,0 +1,40 @@
+// Warps: maps from the unit square [0,1)^2 to the domains the estimators sample, each as a named
+// pair sample_X(u) / X_pdf(...) whose pdf is with respect to the domain's own measure (solid
+// angle for directions, area for disks). Every pair is proven by a chi-square test
+// (tests/sampling/warp_test.cpp). Derivations: Pharr, Jakob & Humphreys, PBRT 4th ed., ch. A.5.
+#pragma once
+
+#include "lumis/math/frame.h"
+#include "lumis/math/vec.h"
+
+namespace lumis {
+
+// Uniform point on the unit disk by Shirley & Chiu's concentric map (1997), which keeps strata
+// compact. pdf = 1/π per unit area.
+Vec2 sample_concentric_disk(Vec2 u);
+inline float concentric_disk_pdf() { return kInvPi; }
+
+// Uniform direction on the hemisphere z > 0: z = u1, φ = 2π u2. pdf = 1/(2π).
+Vec3 sample_uniform_hemisphere(Vec2 u);
+inline float uniform_hemisphere_pdf() { return kInv2Pi; }
+
+// Uniform direction on the whole sphere: z = 1 − 2 u1. pdf = 1/(4π).
+Vec3 sample_uniform_sphere(Vec2 u);
+inline float uniform_sphere_pdf() { return kInv4Pi; }
+
+// Cosine-weighted hemisphere (Malley's method: a uniform disk point projected up).
+// pdf = cos θ / π.
+Vec3 sample_cosine_hemisphere(Vec2 u);
+inline float cosine_hemisphere_pdf(float cos_theta) { return cos_theta > 0 ? cos_theta * kInvPi : 0; }
+
+// Uniform direction in the cone of half-angle θmax around +z: cos θ uniform in [cos θmax, 1].
+// pdf = 1 / (2π (1 − cos θmax)).
+Vec3 sample_uniform_cone(Vec2 u, float cos_theta_max);
+float uniform_cone_pdf(float cos_theta_max);
+
+// Power-cosine lobe around +z, p(ω) ∝ cosⁿθ: cos θ = u1^(1/(n+1)).
+// pdf = (n+1)/(2π) cosⁿθ (Lafortune & Willems 1994).
+Vec3 sample_power_cosine(Vec2 u, float exponent);
+float power_cosine_pdf(float cos_theta, float exponent);
+
+} // namespace lumis

@@ -1,0 +1,109 @@
+#include "lumis/scene/builtin_scenes.h"
+
+#include "lumis/bsdfs/lambert.h"
+#include "lumis/bsdfs/mixture.h"
+#include "lumis/bsdfs/phong.h"
+#include "lumis/lights/sphere_light.h"
+#include "lumis/math/error.h"
+
+namespace lumis {
+
+namespace {
+
+void add_sphere_light(Scene& scene, Vec3 center, float radius, float radiance,
+                      AreaSampling sampling) {
+    const Sphere s{center, radius};
+    scene.add_sphere(s, nullptr, std::make_shared<SphereLight>(s, Spectrum(radiance), sampling));
+}
+
+// A plate of the Veach scene: the rectangle x ∈ [−4, 4] through the two edge points (y, z)
+// given by the scene's plate files.
+TriangleMesh plate(float y0, float z0, float y1, float z1) {
+    return TriangleMesh::quad({4, y0, z0}, {4, y1, z1}, {-4, y1, z1}, {-4, y0, z0});
+}
+
+std::unique_ptr<Scene> build_sphere_over_plane(const SceneOptions& o) {
+    return make_sphere_over_plane_scene(o);
+}
+
+} // namespace
+
+std::unique_ptr<Scene> make_veach_mis_scene(const SceneOptions& options) {
+    // Camera of the classic scene: at (0, 2, 15) looking at (0, −2, 2.5), 28° on the smaller
+    // axis, 768×512. The mirror Scale(−1, 1, 1) turns pbrt's look-at (camera +x = up × dir)
+    // into the right-handed view of the original, which puts the smallest light on the left.
+    const Transform view = Transform::look_at({0, 2, 15}, {0, -2, 2.5f}, {0, 1, 0}) *
+                           Transform::scale({-1, 1, 1});
+    auto scene = std::make_unique<Scene>(PerspectiveCamera(view, 28.0f, 768, 512));
+
+    // Four lights of equal power (radius² · radiance constant), and the fill light.
+    const AreaSampling ls = options.light_sampling;
+    add_sphere_light(*scene, {-3.75f, 0, 0}, 0.03333f, 901.803f, ls);
+    add_sphere_light(*scene, {-1.25f, 0, 0}, 0.1f, 100.0f, ls);
+    add_sphere_light(*scene, {1.25f, 0, 0}, 0.3f, 11.1111f, ls);
+    add_sphere_light(*scene, {3.75f, 0, 0}, 0.9f, 1.23457f, ls);
+    add_sphere_light(*scene, {10, 10, 4}, 0.5f, 800.0f, ls);
+
+    // Plates: a dark diffuse base (the original's rough-plastic diffuse reflectance) plus a
+    // Phong gloss. Exponents follow the original's Beckmann roughness α = 0.005, 0.02, 0.05, 0.1
+    // through n = 2/α² − 2 (Walter et al. 2007, sec. 5.2), rounded: from near-mirror (back
+    // plate) to rough (front plate). ρs = 0.25 stands in for the dielectric Fresnel
+    // reflectance (IOR 2) at the grazing angles the camera sees the plates from.
+    const Spectrum base(0.07f, 0.09f, 0.13f);
+    const float exponents[4] = {80000, 5000, 800, 200};
+    const float edges[4][4] = {{-2.70651f, 0.25609f, -2.08375f, -0.526323f},
+                               {-3.28825f, 1.36972f, -2.83856f, 0.476536f},
+                               {-3.73096f, 2.70046f, -3.43378f, 1.74564f},
+                               {-3.99615f, 4.0667f, -3.82069f, 3.08221f}};
+    for (int i = 0; i < 4; ++i) {
+        auto bsdf = std::make_shared<MixtureBsdf>(std::make_shared<Lambert>(base),
+                                                  std::make_shared<Phong>(Spectrum(0.25f), exponents[i]));
+        scene->add_mesh(plate(edges[i][0], edges[i][1], edges[i][2], edges[i][3]), bsdf);
+    }
+
+    // Floor (y = −4.14615) and back wall (z = −2), diffuse grey 0.4.
+    auto grey = std::make_shared<Lambert>(Spectrum(0.4f));
+    scene->add_mesh(TriangleMesh::quad({-10, -4.14615f, -10}, {-10, -4.14615f, 10},
+                                       {10, -4.14615f, 10}, {10, -4.14615f, -10}),
+                    grey);
+    scene->add_mesh(TriangleMesh::quad({-10, -10, -2}, {10, -10, -2}, {10, 10, -2}, {-10, 10, -2}),
+                    grey);
+    scene->commit();
+    return scene;
+}
+
+std::unique_ptr<Scene> make_sphere_over_plane_scene(const SceneOptions& options,
+                                                    const SphereOverPlane& p) {
+    // Camera straight down the −z axis onto the origin, with a narrow field of view so every
+    // pixel sees points close to the origin.
+    const Transform view = Transform::look_at({0, 0, 0.1f * p.height}, {0, 0, 0}, {0, 1, 0});
+    auto scene = std::make_unique<Scene>(PerspectiveCamera(view, 1.0f, 16, 16));
+    add_sphere_light(*scene, {0, 0, p.height}, p.radius, p.radiance, options.light_sampling);
+    const float s = 100.0f * p.height; // wide enough to look infinite from the origin
+    scene->add_mesh(TriangleMesh::quad({-s, -s, 0}, {s, -s, 0}, {s, s, 0}, {-s, s, 0}),
+                    std::make_shared<Lambert>(Spectrum(p.albedo)));
+    scene->commit();
+    return scene;
+}
+
+const std::vector<BuiltinScene>& builtin_scenes() {
+    static const std::vector<BuiltinScene> scenes = {
+        {"veach-mis", "Veach's MIS comparison: four glossy plates, four sphere lights",
+         make_veach_mis_scene},
+        {"sphere-over-plane",
+         "closed-form check: Lambertian plane under a sphere light, L = rho L_e (r/d)^2",
+         build_sphere_over_plane},
+    };
+    return scenes;
+}
+
+std::unique_ptr<Scene> make_builtin_scene(const std::string& name, const SceneOptions& options) {
+    std::string valid;
+    for (const auto& s : builtin_scenes()) {
+        if (s.name == name) return s.build(options);
+        valid += (valid.empty() ? "" : ", ") + s.name;
+    }
+    throw Error("unknown built-in scene 'builtin:" + name + "' (expected one of: " + valid + ")");
+}
+
+} // namespace lumis

@@ -1,0 +1,44 @@
+// Built-in scenes, named builtin:NAME on the command line. One registry maps each name to the
+// function that builds it; an unknown name lists the valid ones.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lumis/lights/light.h"
+#include "lumis/scene/scene.h"
+
+namespace lumis {
+
+// Choices that shape how a scene is built rather than how it is rendered.
+struct SceneOptions {
+    AreaSampling light_sampling = AreaSampling::solid_angle;
+};
+
+struct BuiltinScene {
+    std::string name;
+    std::string summary;
+    std::unique_ptr<Scene> (*build)(const SceneOptions&);
+};
+
+const std::vector<BuiltinScene>& builtin_scenes();
+std::unique_ptr<Scene> make_builtin_scene(const std::string& name, const SceneOptions& options);
+
+// Veach's multiple-importance-sampling scene (thesis fig. 9.2), classic four-light layout.
+std::unique_ptr<Scene> make_veach_mis_scene(const SceneOptions& options);
+
+// The closed-form test: a Lambertian square of albedo `albedo` at z = 0 facing +z, under a sphere
+// light of radius `radius` and radiance `radiance` centred at height `height` straight above the
+// origin, seen by a camera looking straight down at the origin. Its outgoing radiance at the
+// origin is albedo · radiance · (radius / height)² (Lambert: L = ρ E / π with E = π L (r/d)²).
+struct SphereOverPlane {
+    float albedo = 0.5f;
+    float radius = 0.5f;
+    float height = 2.0f;
+    float radiance = 4.0f;
+};
+std::unique_ptr<Scene> make_sphere_over_plane_scene(const SceneOptions& options,
+                                                    const SphereOverPlane& params = {});
+
+} // namespace lumis

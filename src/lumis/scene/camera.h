@@ -1,0 +1,33 @@
+// A pinhole perspective camera. Camera space: +x is image right, +y image up, +z the view
+// direction (pbrt's convention). The field of view spans the smaller image axis, as in pbrt-v4
+// and Mitsuba's fovAxis "smaller".
+#pragma once
+
+#include "lumis/math/ray.h"
+#include "lumis/math/transform.h"
+#include "lumis/math/vec.h"
+
+namespace lumis {
+
+class PerspectiveCamera {
+  public:
+    PerspectiveCamera(const Transform& camera_to_world, float fov_degrees, int width, int height);
+
+    // The primary ray through raster position (x, y): x in [0, width) to the right, y in
+    // [0, height) downward, pixel (i, j) covering [i, i+1) × [j, j+1).
+    Ray generate_ray(Vec2 raster) const;
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    float fov_degrees() const { return fov_; }
+    // The same camera with another resolution (the field of view keeps its axis).
+    PerspectiveCamera with_resolution(int width, int height) const;
+
+  private:
+    Transform camera_to_world_;
+    float fov_;
+    int width_, height_;
+    float tan_half_; // tan(fov/2): the half-extent of the smaller axis on the z = 1 plane
+};
+
+} // namespace lumis
