@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +21,7 @@
 #include "lumis/math/vec.h"
 #include "lumis/sampling/rng.h"
 #include "stats/chi2.h"
+#include "stats/grid_chi2.h"
 #include "stats/quadrature.h"
 
 namespace lumis::stats {
@@ -109,6 +109,10 @@ struct ThetaMap {
     }
 };
 
+inline double dot_d(Vec3 a, Vec3 b) {
+    return double(a.x) * b.x + double(a.y) * b.y + double(a.z) * b.z;
+}
+
 inline double deg(double rad) { return rad * 180.0 / kPiD; }
 
 } // namespace detail
@@ -185,7 +189,8 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
             ++r.lost;
             continue;
         }
-        const double x = dot(*w, cfg.frame.s), y = dot(*w, cfg.frame.t), z = dot(*w, cfg.frame.n);
+        const double x = detail::dot_d(*w, cfg.frame.s), y = detail::dot_d(*w, cfg.frame.t),
+                     z = detail::dot_d(*w, cfg.frame.n);
         const double len2 = double(w->x) * w->x + double(w->y) * w->y + double(w->z) * w->z;
         if (!std::isfinite(len2) || len2 == 0) {
             ++r.invalid;
@@ -250,44 +255,28 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
     r.expected_outside = n_samples * outside_integral;
     r.expected_lost = n_samples * std::max(0.0, 1.0 - r.pdf_integral);
 
-    // 3. The three Pearson tests. Cells are sorted by expected count so that low-density cells
-    //    pool with each other.
-    auto run = [&](std::vector<double> o, std::vector<double> e) {
-        if (has_outside) {
-            o.push_back(double(r.outside));
-            e.push_back(r.expected_outside);
-        }
-        o.push_back(double(r.lost));
-        e.push_back(r.expected_lost);
-        std::vector<size_t> order(o.size());
-        std::iota(order.begin(), order.end(), size_t(0));
-        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return e[a] < e[b]; });
-        std::vector<double> os, es;
-        os.reserve(o.size());
-        es.reserve(o.size());
-        for (size_t k : order) {
-            os.push_back(o[k]);
-            es.push_back(e[k]);
-        }
-        return pearson_chi2(os, es, cfg.min_expected);
-    };
-    std::vector<double> ring_o(nt, 0.0), ring_e(nt, 0.0), sector_o(np, 0.0), sector_e(np, 0.0);
+    // 3. The three Pearson tests (grid, θ rings, φ sectors), each with the outside and lost cells.
+    std::vector<double> extra_o, extra_e;
+    if (has_outside) {
+        extra_o.push_back(double(r.outside));
+        extra_e.push_back(r.expected_outside);
+    }
+    extra_o.push_back(double(r.lost));
+    extra_e.push_back(r.expected_lost);
+    const GridChi2 g = grid_chi2(observed, expected, nt, np, extra_o, extra_e, cfg.min_expected);
+    r.grid = g.grid;
+    r.theta_marginal = g.rows;
+    r.phi_marginal = g.columns;
+    r.statistic = r.grid.statistic;
+    r.dof = r.grid.dof;
+    r.p_value = g.p_value;
+    if (!r.pdf_finite) r.p_value = 0; // a pdf that is NaN or infinite somewhere is a failure
+    std::vector<double> ring_o(nt, 0.0), ring_e(nt, 0.0);
     for (int i = 0; i < nt; ++i)
         for (int j = 0; j < np; ++j) {
             ring_o[i] += observed[i * np + j];
             ring_e[i] += expected[i * np + j];
-            sector_o[j] += observed[i * np + j];
-            sector_e[j] += expected[i * np + j];
         }
-    r.grid = run(observed, expected);
-    r.theta_marginal = run(ring_o, ring_e);
-    r.phi_marginal = run(sector_o, sector_e);
-    r.statistic = r.grid.statistic;
-    r.dof = r.grid.dof;
-    const double p_min =
-        std::min({r.grid.p_value, r.theta_marginal.p_value, r.phi_marginal.p_value});
-    r.p_value = sidak_combine(p_min, 3);
-    if (!r.pdf_finite) r.p_value = 0; // a pdf that is NaN or infinite somewhere is a failure
 
     // 4. The report.
     auto theta_edge = [&](int i) {

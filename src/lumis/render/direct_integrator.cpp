@@ -45,9 +45,19 @@ struct DirectIntegrator::Shading {
 namespace {
 
 // A ray leaving the surface at p, nudged off it along the normal on the side it leaves to.
-Ray spawn_ray(Vec3 p, Vec3 n, Vec3 d, float t_max = std::numeric_limits<float>::infinity()) {
+Ray spawn_ray(Vec3 p, Vec3 n, Vec3 d) {
     const Vec3 offset = n * (dot(n, d) > 0 ? ray_epsilon(p) : -ray_epsilon(p));
-    return Ray{p + offset, d, 0.0f, t_max};
+    return Ray{p + offset, d};
+}
+
+// A shadow ray from the surface at p to the light point `target`. It is aimed from the nudged
+// origin at the target itself (not along the original wi) and stops 0.01% short, so it can
+// neither re-hit the surface it leaves nor the light it is testing.
+Ray spawn_shadow_ray(Vec3 p, Vec3 n, Vec3 wi, float distance) {
+    if (!std::isfinite(distance)) return spawn_ray(p, n, wi);
+    const Vec3 target = p + wi * distance;
+    const Ray start = spawn_ray(p, n, wi);
+    return Ray{start.o, target - start.o, 0.0f, 1.0f - 1e-4f};
 }
 
 Ray trace_logged(const Ray& ray, bool shadow, TraceContext& ctx) {
@@ -122,7 +132,7 @@ Spectrum DirectIntegrator::sample_lights(const Scene& scene, const Shading& sh, 
         const Vec3 wi = sh.frame.to_local(ls->wi);
         const Spectrum f = sh.bsdf->eval(sh.wo, wi);
         if (f.is_black()) continue;
-        const Ray shadow = spawn_ray(sh.p, sh.n, ls->wi, ls->distance * (1.0f - 1e-4f));
+        const Ray shadow = spawn_shadow_ray(sh.p, sh.n, ls->wi, ls->distance);
         if (scene.occluded(trace_logged(shadow, true, ctx))) continue;
 
         const float p_light = ls->pdf / float(lights.size());

@@ -1,0 +1,143 @@
+// Unbiasedness of every direct-lighting strategy against a closed form, and the variance
+// ranking theory predicts.
+//
+// Scene: a Lambertian plane (albedo ρ) under a sphere light of radius r and radiance L whose
+// centre is at height d straight above the shaded point. The reflected radiance is
+//   L_r = ρ/π · E,  E = π L sin²θmax = π L (r/d)²   ⇒   L_r = ρ L (r/d)².
+// Each strategy's sample mean must match within 4 standard errors (two-sided p ≈ 6e-5 per
+// check, fixed seeds). With N chosen so the standard error is below 1% of L_r, a pdf that is 5%
+// off, or a dropped cosine, fails the check by far.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lumis/math/error.h"
+#include "lumis/render/direct_integrator.h"
+#include "lumis/samplers/independent.h"
+#include "lumis/scene/builtin_scenes.h"
+
+namespace lumis {
+namespace {
+
+constexpr SphereOverPlane kSetup{0.5f, 1.0f, 2.0f, 4.0f};
+constexpr double kExpected = 0.5 * 4.0 * (1.0 / 2.0) * (1.0 / 2.0); // ρ L (r/d)²
+
+struct Estimate {
+    double mean = 0, stderr_ = 0, variance = 0;
+};
+
+// The mean of N independent estimates at the point straight below the light, with Welford's
+// update in double.
+Estimate estimate(const DirectOptions& opt, AreaSampling sampling, int n, uint64_t seed) {
+    SceneOptions so;
+    so.light_sampling = sampling;
+    const auto scene = make_sphere_over_plane_scene(so, kSetup);
+    const DirectIntegrator integrator(opt);
+    IndependentSampler sampler(seed);
+    const Ray ray{{0, 0, 0.5f}, {0, 0, -1}};
+    TraceContext ctx;
+    double mean = 0, m2 = 0;
+    for (int i = 0; i < n; ++i) {
+        sampler.start_pixel_sample({0, 0}, uint32_t(i));
+        const double x = integrator.li(*scene, ray, sampler, ctx).value.g;
+        const double delta = x - mean;
+        mean += delta / (i + 1);
+        m2 += delta * (x - mean);
+    }
+    const double var = m2 / (n - 1);
+    return {mean, std::sqrt(var / n), var};
+}
+
+DirectOptions options(Strategy s, mis::Heuristic h = mis::Heuristic::power, int nl = 1,
+                      int nb = 1) {
+    DirectOptions o;
+    o.strategy = s;
+    o.heuristic = h;
+    o.light_samples = nl;
+    o.bsdf_samples = nb;
+    return o;
+}
+
+void expect_unbiased(const Estimate& e, const std::string& what) {
+    EXPECT_LT(std::abs(e.mean - kExpected), 4.0 * e.stderr_)
+        << what << ": mean " << e.mean << " expected " << kExpected << " stderr " << e.stderr_;
+    // The check must be sharp enough to see a 5% bias.
+    EXPECT_LT(4.0 * e.stderr_, 0.05 * kExpected) << what << ": too few samples to catch 5%";
+}
+
+TEST(DirectIntegrator, EveryBaseStrategyIsUnbiased) {
+    expect_unbiased(estimate(options(Strategy::uniform), AreaSampling::area, 400000, 1), "uniform");
+    expect_unbiased(estimate(options(Strategy::cosine), AreaSampling::area, 200000, 2), "cosine");
+    expect_unbiased(estimate(options(Strategy::bsdf), AreaSampling::area, 200000, 3), "bsdf");
+    expect_unbiased(estimate(options(Strategy::light), AreaSampling::area, 100000, 4),
+                    "light by area");
+    expect_unbiased(estimate(options(Strategy::light), AreaSampling::solid_angle, 100000, 5),
+                    "light by solid angle");
+}
+
+TEST(DirectIntegrator, MisIsUnbiasedForEveryHeuristicAndSampleCount) {
+    const mis::Heuristic heuristics[] = {mis::Heuristic::balance, mis::Heuristic::power,
+                                         mis::Heuristic::maximum, mis::Heuristic::cutoff};
+    const int counts[][2] = {{1, 1}, {2, 3}, {4, 1}, {0, 2}, {3, 0}};
+    uint64_t seed = 100;
+    for (auto h : heuristics)
+        for (auto c : counts)
+            for (auto sampling : {AreaSampling::area, AreaSampling::solid_angle}) {
+                const auto e = estimate(options(Strategy::mis, h, c[0], c[1]), sampling, 60000,
+                                        ++seed);
+                expect_unbiased(e, std::string("mis ") + std::string(mis::heuristic_name(h)) +
+                                       " nl=" + std::to_string(c[0]) +
+                                       " nb=" + std::to_string(c[1]) + " " +
+                                       area_sampling_name(sampling));
+            }
+}
+
+TEST(DirectIntegrator, VarianceRanksAsTheorySays) {
+    const auto uniform = estimate(options(Strategy::uniform), AreaSampling::area, 200000, 7);
+    const auto cosine = estimate(options(Strategy::cosine), AreaSampling::area, 200000, 8);
+    const auto area = estimate(options(Strategy::light), AreaSampling::area, 100000, 9);
+    const auto cone = estimate(options(Strategy::light), AreaSampling::solid_angle, 100000, 10);
+    // A Lambertian receiver: cosine-weighted sampling cancels the cosine, uniform does not.
+    EXPECT_GT(uniform.variance, 1.2 * cosine.variance);
+    // Solid-angle sampling wastes no draws on the sphere's hidden half and has no 1/d² spread.
+    EXPECT_GT(area.variance, 2.0 * cone.variance);
+    // For a small light, light sampling beats BSDF sampling on a diffuse surface by far.
+    EXPECT_GT(cosine.variance, 5.0 * cone.variance);
+}
+
+TEST(DirectIntegrator, MisWithCountsIsAtLeastAsGoodAsTheWorseTechnique) {
+    const auto bsdf = estimate(options(Strategy::bsdf), AreaSampling::area, 100000, 11);
+    const auto light = estimate(options(Strategy::light), AreaSampling::area, 100000, 12);
+    const auto mis = estimate(options(Strategy::mis, mis::Heuristic::balance), AreaSampling::area,
+                              100000, 13);
+    EXPECT_LT(mis.variance, std::max(bsdf.variance, light.variance));
+}
+
+TEST(DirectIntegrator, TechniquesSumToTheValue) {
+    const auto scene = make_veach_mis_scene({});
+    const DirectIntegrator integrator(options(Strategy::mis));
+    IndependentSampler sampler(3);
+    TraceContext ctx;
+    const auto& cam = scene->camera();
+    int nonzero = 0;
+    for (int i = 0; i < 2000; ++i) {
+        sampler.start_pixel_sample({i % cam.width(), i / cam.width()}, 0);
+        const float x = float((i * 37) % cam.width()) + 0.5f;
+        const float y = float((i * 11) % cam.height()) + 0.5f;
+        const SampleValue s = integrator.li(*scene, cam.generate_ray({x, y}), sampler, ctx);
+        const Spectrum sum = s.techniques[0] + s.techniques[1] + s.techniques[2];
+        for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(sum[c], s.value[c]);
+        nonzero += s.value.g > 0;
+    }
+    EXPECT_GT(nonzero, 1000);
+}
+
+TEST(DirectIntegrator, BadOptionsAreErrors) {
+    EXPECT_THROW(DirectIntegrator{options(Strategy::light, mis::Heuristic::power, 0, 1)}, Error);
+    EXPECT_THROW(DirectIntegrator{options(Strategy::bsdf, mis::Heuristic::power, 1, 0)}, Error);
+    EXPECT_THROW(DirectIntegrator{options(Strategy::mis, mis::Heuristic::power, 0, 0)}, Error);
+    EXPECT_THROW(strategy_from_name("mist"), Error);
+}
+
+} // namespace
+} // namespace lumis

@@ -1,0 +1,100 @@
+// The renderer: determinism across threads and seeds, technique layers, interruption, and the
+// thesis' result on the built-in Veach scene.
+#include <gtest/gtest.h>
+
+#include "lumis/image/metrics.h"
+#include "lumis/render/interrupt.h"
+#include "lumis/render/renderer.h"
+#include "lumis/samplers/independent.h"
+#include "lumis/scene/builtin_scenes.h"
+
+namespace lumis {
+namespace {
+
+struct Result {
+    Image mean;
+    std::vector<NamedLayer> layers;
+    RenderStats stats;
+};
+
+Result render_veach(int w, int h, int spp, uint64_t seed, int threads, DirectOptions opt = {}) {
+    auto scene = make_veach_mis_scene({});
+    scene->set_camera(scene->camera().with_resolution(w, h));
+    const DirectIntegrator integrator(opt);
+    Film film(w, h, technique_channel_names());
+    RenderOptions ro;
+    ro.spp = spp;
+    ro.threads = threads;
+    const RenderStats stats = render(*scene, integrator, IndependentSampler(seed), film, ro);
+    return {film.mean(), film.technique_layers(), stats};
+}
+
+bool identical(const Image& a, const Image& b) {
+    return a.width() == b.width() && a.height() == b.height() && a.pixels() == b.pixels();
+}
+
+TEST(Renderer, BitIdenticalForAnyThreadCountAndSameSeed) {
+    const Result one = render_veach(96, 64, 5, 42, 1);
+    const Result two = render_veach(96, 64, 5, 42, 2);
+    const Result again = render_veach(96, 64, 5, 42, 2);
+    const Result other = render_veach(96, 64, 5, 43, 2);
+    EXPECT_TRUE(identical(one.mean, two.mean));
+    EXPECT_TRUE(identical(two.mean, again.mean));
+    EXPECT_FALSE(identical(two.mean, other.mean));
+    EXPECT_EQ(one.stats.camera_samples, 96u * 64u * 5u);
+    EXPECT_EQ(one.stats.rays, two.stats.rays);
+}
+
+TEST(Renderer, TechniqueLayersSumToTheImage) {
+    const Result r = render_veach(64, 48, 4, 1, 2);
+    ASSERT_EQ(r.layers.size(), 3u);
+    double total = 0;
+    for (int y = 0; y < r.mean.height(); ++y)
+        for (int x = 0; x < r.mean.width(); ++x) {
+            const Spectrum sum =
+                r.layers[0].image.at(x, y) + r.layers[1].image.at(x, y) + r.layers[2].image.at(x, y);
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(sum[c], r.mean.at(x, y)[c], 1e-5f * std::abs(r.mean.at(x, y)[c]) + 1e-6f);
+            total += r.mean.at(x, y).g;
+        }
+    EXPECT_GT(total, 0);
+}
+
+TEST(Renderer, InterruptStopsEarlyWithFinishedSamplesOnly) {
+    auto scene = make_veach_mis_scene({});
+    scene->set_camera(scene->camera().with_resolution(32, 32));
+    const DirectIntegrator integrator({});
+    Film film(32, 32);
+    RenderOptions ro;
+    ro.spp = 1000;
+    request_interrupt();
+    const RenderStats stats = render(*scene, integrator, IndependentSampler(1), film, ro);
+    clear_interrupt();
+    EXPECT_TRUE(stats.interrupted);
+    EXPECT_LT(film.total_samples(), 32u * 32u * 1000u);
+}
+
+TEST(Renderer, MisBeatsBothTechniquesOnTheVeachScene) {
+    // Veach's thesis, fig. 9.2: BSDF sampling fails on small lights and rough plates, light
+    // sampling on large lights and sharp plates; MIS is good everywhere, so its error over the
+    // whole image is lower than either alone at equal camera samples.
+    const int w = 192, h = 128;
+    DirectOptions ref_opt;
+    ref_opt.light_samples = 4;
+    ref_opt.bsdf_samples = 4;
+    const Image reference = render_veach(w, h, 256, 999, 0, ref_opt).mean;
+
+    auto rel_mse = [&](Strategy s) {
+        DirectOptions o;
+        o.strategy = s;
+        return compare_images(render_veach(w, h, 8, 5, 0, o).mean, reference).overall.rel_mse;
+    };
+    const double bsdf = rel_mse(Strategy::bsdf);
+    const double light = rel_mse(Strategy::light);
+    const double mis = rel_mse(Strategy::mis);
+    EXPECT_LT(mis, bsdf) << "bsdf " << bsdf << " light " << light << " mis " << mis;
+    EXPECT_LT(mis, light) << "bsdf " << bsdf << " light " << light << " mis " << mis;
+}
+
+} // namespace
+} // namespace lumis
