@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# We never read errno after a math call; without this, every sqrt and pow keeps a slow path
+# that sets it, and sqrt cannot become one instruction.
+add_compile_options(-fno-math-errno)
 
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)

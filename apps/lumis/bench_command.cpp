@@ -25,51 +25,39 @@ struct BenchArgs {
     int repeats = 3;
 };
 
-// Best of `repeats` timed renders (the least disturbed by other load on the machine).
-RenderStats timed_render(const Scene& scene, const DirectIntegrator& integrator,
-                         const Sampler& sampler, RenderOptions options, int repeats) {
-    RenderStats best;
-    for (int r = 0; r < repeats; ++r) {
-        Film film(scene.camera().width(), scene.camera().height());
-        const RenderStats s = render(scene, integrator, sampler, film, options);
-        if (r == 0 || s.seconds < best.seconds) best = s;
-    }
-    return best;
+double timed_render(const Scene& scene, const DirectIntegrator& integrator,
+                    const Sampler& sampler, const RenderOptions& options) {
+    Film film(scene.camera().width(), scene.camera().height());
+    return render(scene, integrator, sampler, film, options).seconds;
 }
 
-// Replays the logged rays through bare Embree queries; returns the best time of `repeats`.
+// Traces the logged rays through bare Embree queries; returns the seconds taken.
 double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>& log,
-                  int threads, int repeats) {
+                  int threads) {
     const RTCScene handle = scene.embree().handle();
     tbb::task_arena arena(threads);
-    double best = 1e300;
-    for (int r = 0; r < repeats; ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        arena.execute([&] {
-            tbb::parallel_for(size_t(0), log.size(), [&](size_t t) {
-                RTCIntersectContext ctx;
-                rtcInitIntersectContext(&ctx);
-                unsigned sink = 0;
-                for (const TracedRay& tr : log[t]) {
-                    if (tr.shadow) {
-                        RTCRay ray = to_embree_ray(tr.ray);
-                        rtcOccluded1(handle, &ctx, &ray);
-                        sink += ray.tfar < 0;
-                    } else {
-                        RTCRayHit rh = to_embree_rayhit(tr.ray);
-                        rtcIntersect1(handle, &ctx, &rh);
-                        sink += rh.hit.geomID;
-                    }
+    const auto start = std::chrono::steady_clock::now();
+    arena.execute([&] {
+        tbb::parallel_for(size_t(0), log.size(), [&](size_t t) {
+            RTCIntersectContext ctx;
+            rtcInitIntersectContext(&ctx);
+            unsigned sink = 0;
+            for (const TracedRay& tr : log[t]) {
+                if (tr.shadow) {
+                    RTCRay ray = to_embree_ray(tr.ray);
+                    rtcOccluded1(handle, &ctx, &ray);
+                    sink += ray.tfar < 0;
+                } else {
+                    RTCRayHit rh = to_embree_rayhit(tr.ray);
+                    rtcIntersect1(handle, &ctx, &rh);
+                    sink += rh.hit.geomID;
                 }
-                // Keep the queries from being optimised away.
-                if (sink == 0xdeadbeefu) fmt::print(stderr, " ");
-            });
+            }
+            // Keep the queries from being optimised away.
+            if (sink == 0xdeadbeefu) fmt::print(stderr, " ");
         });
-        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                            start)
-                                  .count());
-    }
-    return best;
+    });
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 int run_bench(const BenchArgs& a) {
@@ -82,44 +70,49 @@ int run_bench(const BenchArgs& a) {
     const int threads = s.threads > 0 ? s.threads : tbb::this_task_arena::max_concurrency();
     options.threads = threads;
 
-    const RenderStats full = timed_render(*scene, integrator, *sampler, options, a.repeats);
-
+    // One untimed render records the rays (and counts them).
     std::vector<std::vector<TracedRay>> log;
     RenderOptions logging = options;
     logging.ray_log = &log;
     Film scratch(scene->camera().width(), scene->camera().height());
-    render(*scene, integrator, *sampler, scratch, logging);
-    const double raw_seconds = replay_raw(*scene, log, threads, a.repeats);
+    const uint64_t ray_count = render(*scene, integrator, *sampler, scratch, logging).rays;
 
+    // The three timings alternate, so that load from elsewhere on the machine falls on all of
+    // them alike; the best of each counts.
     RenderOptions single = options;
     single.threads = 1;
-    const RenderStats one = timed_render(*scene, integrator, *sampler, single, a.repeats);
+    double render_seconds = 1e300, raw_seconds = 1e300, one_seconds = 1e300;
+    for (int r = 0; r < a.repeats; ++r) {
+        render_seconds = std::min(render_seconds, timed_render(*scene, integrator, *sampler, options));
+        raw_seconds = std::min(raw_seconds, replay_raw(*scene, log, threads));
+        one_seconds = std::min(one_seconds, timed_render(*scene, integrator, *sampler, single));
+    }
 
-    const double rays = double(full.rays);
-    const double render_rate = rays / full.seconds, raw_rate = rays / raw_seconds;
-    const double ratio = render_rate / raw_rate, scaling = one.seconds / full.seconds;
+    const double rays = double(ray_count);
+    const double render_rate = rays / render_seconds, raw_rate = rays / raw_seconds;
+    const double ratio = render_rate / raw_rate, scaling = one_seconds / render_seconds;
     if (a.json) {
         nlohmann::json j = {{"scene", s.scene},          {"spp", s.spp},
-                            {"threads", threads},        {"rays", full.rays},
-                            {"render_seconds", full.seconds}, {"raw_seconds", raw_seconds},
+                            {"threads", threads},        {"rays", ray_count},
+                            {"render_seconds", render_seconds}, {"raw_seconds", raw_seconds},
                             {"render_rays_per_second", render_rate},
                             {"raw_rays_per_second", raw_rate},
                             {"render_to_raw_ratio", ratio},
-                            {"one_thread_seconds", one.seconds},
+                            {"one_thread_seconds", one_seconds},
                             {"thread_scaling", scaling}};
         fmt::print("{}\n", j.dump(2));
         return 0;
     }
     fmt::print("scene {}  {}x{}  {} spp  {}\n", s.scene, scene->camera().width(),
                scene->camera().height(), s.spp, integrator.describe());
-    fmt::print("rays traced            {:>12}\n", full.rays);
+    fmt::print("rays traced            {:>12}\n", ray_count);
     fmt::print("renderer ({} threads)   {:>9.2f} Mrays/s  ({:.3f} s)\n", threads,
-               render_rate * 1e-6, full.seconds);
+               render_rate * 1e-6, render_seconds);
     fmt::print("raw Embree ({} threads) {:>9.2f} Mrays/s  ({:.3f} s)\n", threads,
                raw_rate * 1e-6, raw_seconds);
     fmt::print("renderer / raw          {:>9.3f}   (target >= 0.6)\n", ratio);
     fmt::print("renderer, 1 thread      {:>9.2f} Mrays/s  ({:.3f} s)\n",
-               rays / one.seconds * 1e-6, one.seconds);
+               rays / one_seconds * 1e-6, one_seconds);
     fmt::print("{} threads / 1 thread    {:>9.3f}x  (target >= 1.8 on 2 threads)\n", threads,
                scaling);
     return 0;

@@ -1,6 +1,7 @@
 // `lumis render SCENE [options]`: one image of one estimator.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <memory>
 
 #include "commands.h"
@@ -12,19 +13,23 @@ namespace lumis::cli {
 
 namespace {
 
+constexpr const char* kDefaultOutput = "out/render.exr";
+
 struct RenderArgs {
     RenderSetup setup;
-    std::string output = "out/render.exr";
+    std::string output = kDefaultOutput;
     float exposure = 0;
     bool technique_layers = false;
 };
 
 int run_render(const RenderArgs& a) {
-    check_output_path(a.output);
-    const auto scene = load_scene(a.setup);
+    // Every option is checked before the render starts, so a typo costs no render time.
     const DirectIntegrator integrator(direct_options(a.setup));
-    const auto sampler = make_sampler(a.setup);
     const RenderOptions options = render_options(a.setup);
+    const auto scene = load_scene(a.setup);
+    const auto sampler = make_sampler(a.setup);
+    if (a.output == kDefaultOutput) std::filesystem::create_directories("out");
+    check_output_path(a.output);
     Film film(scene->camera().width(), scene->camera().height(),
               a.technique_layers ? technique_channel_names() : std::vector<std::string>{});
 

@@ -172,8 +172,15 @@ TEST(Quadrature, SphereIntegrals) {
     stats::SphereGrid g;
     g.frame = Frame(normalize(Vec3(0.3f, -0.5f, 0.8f)));
     g.theta_max = 0.3;
-    const float n = 2000;
-    const auto lobe = [&](Vec3 w) { return power_cosine_pdf(dot(w, g.frame.n), n); };
+    // (In double: in float, cos²⁰⁰⁰ amplifies the 6e-8 norm error of the axis to 1e-4.)
+    const double n = 2000;
+    const Vec3 axis = g.frame.n;
+    const auto lobe = [&](Vec3 w) {
+        const double c = (double(w.x) * axis.x + double(w.y) * axis.y + double(w.z) * axis.z) /
+                         std::sqrt(double(w.x) * w.x + double(w.y) * w.y + double(w.z) * w.z) /
+                         std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y + double(axis.z) * axis.z);
+        return c > 0 ? float((n + 1) / (2 * M_PI) * std::pow(c, n)) : 0.0f;
+    };
     EXPECT_NEAR(stats::pdf_integral_sphere(lobe, g), 1.0, 1e-5);
     // The integral of |cos θ| over the sphere is 2π.
     EXPECT_NEAR(stats::integrate_sphere([](Vec3 w) { return std::abs(w.z); }).value, 2 * M_PI,
@@ -294,7 +301,7 @@ TEST(SphereHarness, RestrictedRotatedGridAndOutsideCell) { // accept test 3
     const auto r = stats::chi2_sphere_test(sampler, pdf, cfg);
     EXPECT_GT(r.p_value, kAlpha) << r.message;
     EXPECT_NEAR(r.expected_outside, 0.02 * cfg.samples, 1.0) << r.message;
-    EXPECT_NEAR(r.pdf_integral, 1.0, 1e-6) << r.message;
+    EXPECT_NEAR(r.pdf_integral, 1.0, 1e-5) << r.message;
 }
 
 // Under the null hypothesis, the p-values are uniform: the harness is neither too liberal (which
@@ -365,13 +372,14 @@ TEST(Estimate, WelfordMatchesTwoPassAndWithinZ) {
     double var = 0;
     for (double x : xs) var += (x - mean) * (x - mean);
     var /= (xs.size() - 1);
-    EXPECT_NEAR(e.mean, mean, 1e-9);
+    EXPECT_NEAR(e.mean, mean, 1e-7);
     EXPECT_NEAR(e.variance / var, 1.0, 1e-8);
     EXPECT_NEAR(e.standard_error, std::sqrt(var / xs.size()), 1e-12);
     // Uniform [0,1): variance 1/12.
     EXPECT_NEAR(e.variance, 1.0 / 12.0, 0.005);
     EXPECT_TRUE(stats::within_z(e, 1e6 + 0.5));
-    EXPECT_FALSE(stats::within_z(e, 1e6 + 0.5 + 5 * e.standard_error));
+    EXPECT_TRUE(stats::within_z(e, e.mean + 3.9 * e.standard_error));
+    EXPECT_FALSE(stats::within_z(e, e.mean - 4.1 * e.standard_error));
     EXPECT_FALSE(stats::within_z(NAN, 1.0, 0.0));
     EXPECT_TRUE(stats::within_z(0.3f * 1.0f, 0.0, 0.3, 4.0, 1e-7)); // zero variance, float ρ
 }

@@ -53,11 +53,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <span>
 #include <vector>
 
 namespace lumis::stats {
+
+// Set LUMIS_STATS_VERBOSE=1 to have every harness print a one-line summary to stderr (passing
+// tests included), e.g. to see how far from the threshold a sampler's p-values are.
+inline bool verbose() {
+    static const bool v = [] {
+        const char* e = std::getenv("LUMIS_STATS_VERBOSE");
+        return e != nullptr && e[0] != '\0' && e[0] != '0';
+    }();
+    return v;
+}
 
 // ---------------------------------------------------------------------------------------------
 // The chi-square distribution.

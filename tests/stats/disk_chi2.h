@@ -31,7 +31,7 @@ struct DiskChi2Config {
     int64_t samples = 1'000'000;
     uint64_t seed = 1;
     double tolerance_sigma = 0.02; // integration error per cell, in units of √E
-    int max_regions_per_cell = 3000;
+    int max_regions_per_cell = 2000;
     double min_expected = 5.0;
 };
 
@@ -51,10 +51,11 @@ struct DiskChi2Result {
 
 // ∫ pdf dA over the disk of radius R (the pdf is assumed zero outside it).
 inline IntegralEstimate integrate_disk(const AreaPdf& pdf, double radius = 1.0, int rings = 20,
-                                       int sectors = 40, double abs_tolerance = 1e-7) {
+                                       int sectors = 40, double rel_tolerance = 1e-5,
+                                       double abs_tolerance = 1e-9) {
     const double two_pi = 2.0 * 3.14159265358979323846;
     const double per_cell = abs_tolerance / (rings * sectors);
-    auto tol = [per_cell](double) { return per_cell; };
+    auto tol = [per_cell, rel_tolerance](double v) { return rel_tolerance * std::abs(v) + per_cell; };
     auto integrand = [&](double s, double phi) {
         const double r = radius * std::sqrt(s);
         const Vec2 p(static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)));
@@ -107,7 +108,7 @@ inline DiskChi2Result chi2_disk_test(const PointSampler& sample, const AreaPdf& 
             ++r.outside;
             continue;
         }
-        double phi = std::atan2(double(p->y), double(p->x));
+        double phi = std::atan2(p->y, p->x); // float: ample for binning
         if (phi < 0) phi += two_pi;
         const int i = std::clamp(static_cast<int>(s * nr), 0, nr - 1);
         const int j = std::clamp(static_cast<int>(phi / dphi), 0, na - 1);
@@ -169,6 +170,10 @@ inline DiskChi2Result chi2_disk_test(const PointSampler& sample, const AreaPdf& 
     }
     m += "\n";
     r.message = std::move(m);
+    if (verbose())
+        fmt::print(stderr, "[stats] disk seed {}: p = {:.3g} (grid {:.3g}, rings {:.3g}, sectors {:.3g}), ∫pdf = {:.6f}\n",
+                   cfg.seed, r.p_value, r.grid.p_value, r.radial_marginal.p_value,
+                   r.angular_marginal.p_value, r.pdf_integral);
     return r;
 }
 

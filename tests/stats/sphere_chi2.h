@@ -45,7 +45,7 @@ struct SphereChi2Config : SphereGrid {
     // Allowed integration error of a cell's expected count, in units of its √E (and of 0.1
     // counts for empty cells). 0.02 inflates X² by well under 0.1 % of its dof.
     double tolerance_sigma = 0.02;
-    int max_regions_per_cell = 3000;
+    int max_regions_per_cell = 2000;
     double min_expected = 5.0;
     int report_cells = 10; // cells listed in the failure message
 };
@@ -118,15 +118,20 @@ inline double deg(double rad) { return rad * 180.0 / kPiD; }
 } // namespace detail
 
 // ∫ f(ω) dω over the whole sphere, on the grid's cells (refined adaptively) plus the region
-// θ > theta_max. `abs_tolerance` is the total target error.
+// θ > theta_max. Each cell is refined to rel_tolerance·|its value| + abs_tolerance/cells. A pdf
+// evaluated in float carries a relative noise of ~1e-7 (cosⁿ lobes: n·6e-8, since cos θ itself
+// is rounded), which no quadrature can get below; asking for less only burns the region budget.
+// Likewise a support boundary near the pole is quantized by the float spacing of z (6e-8): a
+// cone with 1 − cos θmax = 1e-3 integrates to 1 ± 3e-5 whatever the quadrature does.
 inline IntegralEstimate integrate_sphere(const DirectionPdf& f, const SphereGrid& grid = {},
-                                         double abs_tolerance = 1e-7, int max_regions_per_cell = 3000) {
+                                         double rel_tolerance = 1e-5, double abs_tolerance = 1e-9,
+                                         int max_regions_per_cell = 400) {
     const detail::ThetaMap map(grid.theta_bins, grid.theta_max);
     const int cells = grid.theta_cells * grid.phi_cells;
     const bool has_outside = grid.theta_max < kPiD;
     const int out_theta = 16, out_phi = 32;
     const double per_cell = abs_tolerance / (cells + (has_outside ? out_theta * out_phi : 0));
-    auto tol = [per_cell](double) { return per_cell; };
+    auto tol = [per_cell, rel_tolerance](double v) { return rel_tolerance * std::abs(v) + per_cell; };
     IntegralEstimate total;
     auto add = [&](const IntegralEstimate& e) {
         total.value += e.value;
@@ -198,12 +203,14 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
             continue;
         }
         if (std::abs(std::sqrt(len2) - 1.0) > 1e-4) ++r.non_unit;
-        const double theta = std::atan2(std::hypot(x, y), z);
+        // atan2 in float: its relative precision (1e-7 of θ) is ample for binning, even for
+        // cones of a few milliradians, and it halves the cost of the loop.
+        const double theta = std::atan2(static_cast<float>(std::sqrt(x * x + y * y)), static_cast<float>(z));
         if (has_outside && theta > cfg.theta_max) {
             ++r.outside;
             continue;
         }
-        double phi = std::atan2(y, x);
+        double phi = std::atan2(static_cast<float>(y), static_cast<float>(x));
         if (phi < 0) phi += two_pi;
         const int i = std::clamp(static_cast<int>(map.s_of_theta(theta) * nt), 0, nt - 1);
         const int j = std::clamp(static_cast<int>(phi / dphi), 0, np - 1);
@@ -331,6 +338,10 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
     }
     m += "\n";
     r.message = std::move(m);
+    if (verbose())
+        fmt::print(stderr, "[stats] sphere seed {}: p = {:.3g} (grid {:.3g}, θ {:.3g}, φ {:.3g}), ∫pdf = {:.6f}, lost {}/{:.1f}\n",
+                   cfg.seed, r.p_value, r.grid.p_value, r.theta_marginal.p_value,
+                   r.phi_marginal.p_value, r.pdf_integral, r.lost, r.expected_lost);
     return r;
 }
 

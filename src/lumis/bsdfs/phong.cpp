@@ -22,9 +22,8 @@ float Phong::cos_alpha(Vec3 wo, Vec3 wi) const {
 
 Spectrum Phong::eval(Vec3 wo, Vec3 wi) const {
     if (cos_theta(wo) <= 0 || cos_theta(wi) <= 0) return {};
-    const float c = cos_alpha(wo, wi);
-    if (c <= 0) return {};
-    return specular_ * ((n_ + 2.0f) * kInv2Pi * std::pow(c, n_));
+    // f = ρs (n+2)/(2π) cosⁿα = ρs (n+2)/(n+1) · p(wi), with p the lobe's sampling density.
+    return specular_ * ((n_ + 2.0f) / (n_ + 1.0f) * power_cosine_pdf(cos_alpha(wo, wi), n_));
 }
 
 std::optional<BsdfSample> Phong::sample(Vec3 wo, float, Vec2 u) const {

@@ -47,26 +47,33 @@ std::optional<LightSample> SphereLight::sample_by_area(const Receiver& ref, Vec2
 
 std::optional<LightSample> SphereLight::sample_by_solid_angle(const Receiver& ref, Vec2 u) const {
     const Vec3 to_center = sphere_.center - ref.p;
-    const float dc = length(to_center);
+    const float dc2 = length_squared(to_center);
+    const float dc = std::sqrt(dc2);
     const float cos_max = cos_theta_max(ref.p);
     if (cos_max >= 1.0f) return sample_by_area(ref, u); // cone too thin for float: no better
-    const Frame cone(to_center / dc);
-    const Vec3 wi = normalize(cone.to_world(sample_uniform_cone(u, cos_max)));
-    // Distance to the near intersection; a direction at the cone's rim may graze past the
-    // sphere in float, so fall back to the tangent distance there.
-    const Ray ray{ref.p, wi, 0.0f, std::numeric_limits<float>::infinity()};
-    const auto t = sphere_.intersect(ray);
-    const float dist = t ? *t : dc * cos_max;
+    const Vec3 local = sample_uniform_cone(u, cos_max);
+    const Vec3 wi = normalize(Frame(to_center / dc).to_world(local));
+    // Distance to the near side along wi, from the triangle (receiver, centre, hit point):
+    // t = dc cos θ − sqrt(r² − dc² sin²θ). At the cone's rim the root is 0 (the tangent point).
+    const float cos_t = local.z;
+    const float sin2 = std::max(0.0f, 1.0f - cos_t * cos_t);
+    const float dist = dc * cos_t - safe_sqrt(sqr(sphere_.radius) - dc2 * sin2);
     return LightSample{wi, radiance_, uniform_cone_pdf(cos_max), dist, false};
 }
 
 float SphereLight::pdf_li(const Receiver& ref, Vec3 wi) const {
+    if (sampling_ == AreaSampling::solid_angle && !inside(ref.p)) {
+        // wi reaches the sphere exactly when it lies inside the subtended cone.
+        const float cos_max = cos_theta_max(ref.p);
+        if (cos_max < 1.0f) {
+            const float cos_w = dot(wi, normalize(sphere_.center - ref.p));
+            return cos_w >= cos_max ? uniform_cone_pdf(cos_max) : 0.0f;
+        }
+    }
+    // By area: the pdf of the first point the ray meets, if it faces the receiver.
     const Ray ray{ref.p, wi, 0.0f, std::numeric_limits<float>::infinity()};
     const auto t = sphere_.intersect(ray);
     if (!t) return 0;
-    if (sampling_ == AreaSampling::solid_angle && !inside(ref.p))
-        return uniform_cone_pdf(cos_theta_max(ref.p));
-    // By area: the pdf of the first point the ray meets, if it faces the receiver.
     const Vec3 y = ray.at(*t);
     const float cos_y = -dot(sphere_.normal_at(y), wi);
     if (cos_y <= 0) return 0;

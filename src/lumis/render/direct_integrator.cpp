@@ -60,7 +60,7 @@ Ray spawn_shadow_ray(Vec3 p, Vec3 n, Vec3 wi, float distance) {
     return Ray{start.o, target - start.o, 0.0f, 1.0f - 1e-4f};
 }
 
-Ray trace_logged(const Ray& ray, bool shadow, TraceContext& ctx) {
+const Ray& trace_logged(const Ray& ray, bool shadow, TraceContext& ctx) {
     ++ctx.rays;
     if (ctx.log) ctx.log->push_back({ray, shadow});
     return ray;

@@ -5,7 +5,8 @@
 namespace lumis {
 
 Film::Film(int width, int height, std::vector<std::string> technique_names)
-    : w_(width), h_(height), names_(std::move(technique_names)), px_(size_t(width) * height) {
+    : w_(width), h_(height), names_(std::move(technique_names)), px_(size_t(width) * height),
+      technique_sums_(px_.size() * names_.size()) {
     if (width <= 0 || height <= 0) throw Error("film resolution must be positive");
     if (names_.size() > kMaxTechniques) throw Error("too many technique channels");
 }
@@ -25,8 +26,9 @@ void Film::add(PixelCoord p, const SampleValue& s) {
         px.mean[c] += delta * inv_n;
         px.m2[c] += delta * (x - px.mean[c]);
     }
+    TechniqueSums* sums = technique_sums_.data() + index(p) * names_.size();
     for (size_t t = 0; t < names_.size(); ++t)
-        for (int c = 0; c < 3; ++c) px.technique_sum[t][c] += s.techniques[t][c];
+        for (int c = 0; c < 3; ++c) sums[t][c] += s.techniques[t][c];
 }
 
 uint64_t Film::total_samples() const {
@@ -69,7 +71,7 @@ std::vector<NamedLayer> Film::technique_layers() const {
             const Pixel& p = px_[i];
             if (p.n == 0) continue;
             const double inv = 1.0 / double(p.n);
-            const auto& s = p.technique_sum[t];
+            const TechniqueSums& s = technique_sums_[i * names_.size() + t];
             img.pixels()[i] = Spectrum(float(s[0] * inv), float(s[1] * inv), float(s[2] * inv));
         }
         layers.push_back({names_[t], std::move(img)});

@@ -52,13 +52,14 @@ class Film {
         uint64_t n = 0;
         uint32_t dropped = 0;
         std::array<double, 3> mean{}, m2{};
-        std::array<std::array<double, 3>, kMaxTechniques> technique_sum{};
     };
+    using TechniqueSums = std::array<double, 3>;
     size_t index(PixelCoord p) const { return size_t(p.y) * w_ + p.x; }
 
     int w_, h_;
     std::vector<std::string> names_;
     std::vector<Pixel> px_;
+    std::vector<TechniqueSums> technique_sums_; // names_.size() per pixel, only when asked for
 };
 
 } // namespace lumis

@@ -62,7 +62,11 @@ Vec3 sample_power_cosine(Vec2 u, float exponent) {
 
 float power_cosine_pdf(float cos_theta, float exponent) {
     if (cos_theta <= 0) return 0;
-    return (exponent + 1.0f) * kInv2Pi * std::pow(cos_theta, exponent);
+    // cosⁿθ as exp(n ln cos θ), returning 0 once it is far below float's range: for sharp
+    // lobes most directions underflow, and powf's underflow path is many times slower.
+    const float e = exponent * std::log(cos_theta);
+    if (e < -100.0f) return 0;
+    return (exponent + 1.0f) * kInv2Pi * std::exp(e);
 }
 
 } // namespace lumis

@@ -17,6 +17,7 @@ PerspectiveCamera::PerspectiveCamera(const Transform& camera_to_world, float fov
     if (width <= 0 || height <= 0)
         throw Error(fmt::format("image resolution must be positive, got {}x{}", width, height));
     tan_half_ = std::tan(0.5f * fov_degrees * kPi / 180.0f);
+    origin_ = camera_to_world_.point(Vec3(0, 0, 0));
 }
 
 Ray PerspectiveCamera::generate_ray(Vec2 raster) const {
@@ -25,8 +26,8 @@ Ray PerspectiveCamera::generate_ray(Vec2 raster) const {
     const float smaller = float(std::min(width_, height_));
     const float sx = (2.0f * raster.x - width_) / smaller;
     const float sy = (height_ - 2.0f * raster.y) / smaller;
-    const Vec3 d_cam = normalize(Vec3(sx * tan_half_, sy * tan_half_, 1.0f));
-    return Ray{camera_to_world_.point(Vec3(0, 0, 0)), normalize(camera_to_world_.vector(d_cam))};
+    const Vec3 d_cam(sx * tan_half_, sy * tan_half_, 1.0f);
+    return Ray{origin_, normalize(camera_to_world_.vector(d_cam))};
 }
 
 PerspectiveCamera PerspectiveCamera::with_resolution(int width, int height) const {

@@ -25,6 +25,7 @@ class PerspectiveCamera {
 
   private:
     Transform camera_to_world_;
+    Vec3 origin_; // the eye, cached: every primary ray starts here
     float fov_;
     int width_, height_;
     float tan_half_; // tan(fov/2): the half-extent of the smaller axis on the z = 1 plane
