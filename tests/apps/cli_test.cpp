@@ -156,6 +156,8 @@ TEST_P(CliBadInputTest, FailsWithStatus2AndAClearMessage) {
     for (const std::string& m : c.mentions)
         EXPECT_NE(r.err.find(m), std::string::npos) << "message should mention '" << m << "'\n"
                                                     << r.err;
+    // Guards the table itself: a case that repeats an option fails for that reason instead.
+    EXPECT_EQ(r.err.find("required but received"), std::string::npos) << r.err;
     EXPECT_TRUE(listing().empty()) << "a file was written: " << testing::PrintToString(listing());
     EXPECT_FALSE(fs::exists("/nonexistent-dir"));
 }
@@ -169,11 +171,10 @@ std::vector<std::string> render_args(std::vector<std::string> extra,
     return args;
 }
 
-std::vector<std::string> args_without_resolution(std::vector<std::string> extra) {
-    std::vector<std::string> args = {"render", "builtin:veach-mis", "--spp", "1", "-o",
-                                     "@/out.exr"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    return args;
+// A render with the given --spp (and nothing else that could fail).
+std::vector<std::string> render_args_with_spp(const std::string& spp) {
+    return {"render", "builtin:veach-mis", "--resolution", "16x10", "--spp", spp, "-o",
+            "@/out.exr"};
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -185,8 +186,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"UnknownHeuristic",
                      render_args({"--heuristic", "foo"}),
                      {"foo", "balance", "power", "max", "cutoff"}},
-        BadInputCase{"NegativeSpp", args_without_resolution({"--spp", "-3"}), {"--spp"}},
-        BadInputCase{"ZeroSpp", args_without_resolution({"--spp", "0"}), {"--spp"}},
+        BadInputCase{"NegativeSpp", render_args_with_spp("-3"), {"--spp", "-3"}},
+        BadInputCase{"ZeroSpp", render_args_with_spp("0"), {"--spp", "got 0"}},
         BadInputCase{"NegativeThreads", render_args({"--threads", "-1"}), {"--threads"}},
         BadInputCase{"OutputDirectoryMissing",
                      render_args({"-o", "/nonexistent-dir/x.exr"}),

@@ -122,6 +122,9 @@ TEST_P(BsdfCase, Chi2SampleMatchesPdf) {
     static_cast<stats::SphereGrid&>(cfg) = grid_for(c());
     cfg.samples = 500'000;
     cfg.seed = 1000 + GetParam();
+    // cosⁿα amplifies the float rounding of wo (|wo| = 1 ± 6e-8) n-fold in pdf()'s
+    // normalization: forgive n·1e-7 of it (stats/sphere_chi2.h); (c) checks ∫pdf separately.
+    cfg.normalization_slack = c().phong_exponent * 1e-7;
     const auto r = stats::chi2_sphere_test(
         [&](Vec2 u, float ue) -> std::optional<Vec3> {
             const auto s = bsdf.sample(wo, ue, u);
@@ -203,8 +206,9 @@ TEST_P(BsdfCase, AlbedoClosedFormAndEnergyConservation) {
     // Lambert: ρ exactly, at every angle. Phong at θo = 0: ρs (n+2)/(2π) ∫ cosⁿ⁺¹θ dω = ρs.
     // Mixture: the sum of its lobes' albedos.
     const double bound = c().closed_form_albedo_normal;
-    if (c().theta_o_deg == 0.0f || c().albedo_exact_at_all_angles)
+    if (c().theta_o_deg == 0.0f || c().albedo_exact_at_all_angles) {
         EXPECT_NEAR(a.value, bound, 1e-3 * bound) << bsdf.describe();
+    }
     EXPECT_LE(a.value, bound * (1 + 1e-3)) << bsdf.describe();
     EXPECT_GT(a.value, 0.0);
 }

@@ -220,7 +220,7 @@ TEST(Transform, LookAtWithUpParallelToTheViewThrows) {
 // BUG (see the report): a degenerate look-at whose basis is NaN rather than merely parallel
 // slips past the guard `length(c) < 1e-6f` (every comparison with NaN is false), and returns a
 // NaN camera instead of throwing: eye == target (normalize of a zero vector) or a zero up.
-TEST(Transform, DISABLED_DegenerateLookAtThrowsInsteadOfReturningNaN) {
+TEST(Transform, DegenerateLookAtThrowsInsteadOfReturningNaN) {
     EXPECT_THROW(Transform::look_at({1, 2, 3}, {1, 2, 3}, {0, 1, 0}), Error);
     EXPECT_THROW(Transform::look_at({1, 2, 3}, {1, 2, 4}, {0, 0, 0}), Error);
 }

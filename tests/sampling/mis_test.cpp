@@ -108,9 +108,7 @@ TEST(Mis, UnknownNameThrowsAndListsTheValidNames) {
 // A delta technique (infinite density) takes the whole weight against a finite one, and the
 // finite one gets 0 — for every heuristic. (The header says a delta technique has weight 1;
 // callers usually skip MIS for it, but the weights must still be a partition of unity.)
-// DISABLED: fails today for the power heuristic, whose weight(power, p, ∞) is NaN (p/∞ = 0 and
-// ∞/∞ = NaN after dividing by the larger pdf). Enable when sampling/mis.cpp handles it.
-TEST(Mis, DISABLED_InfinitePdfAgainstFinite) {
+TEST(Mis, InfinitePdfAgainstFinite) {
     const float inf = std::numeric_limits<float>::infinity();
     for (Heuristic h : kAll) {
         EXPECT_EQ(mis::weight(h, inf, 2.0f), 1.0f) << name_of(h);

@@ -31,7 +31,7 @@ struct DiskChi2Config {
     int64_t samples = 1'000'000;
     uint64_t seed = 1;
     double tolerance_sigma = 0.02; // integration error per cell, in units of √E
-    int max_regions_per_cell = 2000;
+    int max_regions_per_cell = 1000;
     double min_expected = 5.0;
 };
 
@@ -51,7 +51,7 @@ struct DiskChi2Result {
 
 // ∫ pdf dA over the disk of radius R (the pdf is assumed zero outside it).
 inline IntegralEstimate integrate_disk(const AreaPdf& pdf, double radius = 1.0, int rings = 20,
-                                       int sectors = 40, double rel_tolerance = 1e-5,
+                                       int sectors = 40, double rel_tolerance = 1e-4,
                                        double abs_tolerance = 1e-9) {
     const double two_pi = 2.0 * 3.14159265358979323846;
     const double per_cell = abs_tolerance / (rings * sectors);

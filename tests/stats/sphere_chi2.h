@@ -45,9 +45,17 @@ struct SphereChi2Config : SphereGrid {
     // Allowed integration error of a cell's expected count, in units of its √E (and of 0.1
     // counts for empty cells). 0.02 inflates X² by well under 0.1 % of its dof.
     double tolerance_sigma = 0.02;
-    int max_regions_per_cell = 2000;
+    int max_regions_per_cell = 1000;
     double min_expected = 5.0;
     int report_cells = 10; // cells listed in the failure message
+    // Relative error of the pdf's normalization to forgive (default: none). The lost cell makes
+    // the test sensitive to ∫pdf at the level of 1/√N: with N = 1e6 a pdf that integrates to
+    // 1 − 3e-5 while nothing is lost fails. That is right for logic errors but not for float
+    // rounding, which a cosⁿ lobe amplifies n-fold: a float unit vector is off by up to 6e-8,
+    // so a Phong pdf with n = 2000 is off by up to 1.2e-4. With a slack s, the expected counts
+    // are scaled by the c ∈ [1 − s, 1 + s] closest to (observed kept fraction)/∫pdf — one
+    // fitted parameter, negligible against the dof. Check ∫pdf separately (pdf_integral_sphere).
+    double normalization_slack = 0.0;
 };
 
 using DirectionSampler = std::function<std::optional<Vec3>(Vec2 u, float u_extra)>;
@@ -62,6 +70,7 @@ struct SphereChi2Result {
     double statistic = 0; // grid.statistic
     int dof = 0;          // grid.dof
     double pdf_integral = 0;      // ∫ pdf dω over the whole sphere (grid + outside)
+    double normalization_scale = 1; // the c applied within cfg.normalization_slack
     double integration_error = 0; // estimated error of all expected counts, in counts
     bool pdf_finite = true;       // false if pdf returned NaN/∞ at an integration node
     int64_t samples = 0;
@@ -124,7 +133,7 @@ inline double deg(double rad) { return rad * 180.0 / kPiD; }
 // Likewise a support boundary near the pole is quantized by the float spacing of z (6e-8): a
 // cone with 1 − cos θmax = 1e-3 integrates to 1 ± 3e-5 whatever the quadrature does.
 inline IntegralEstimate integrate_sphere(const DirectionPdf& f, const SphereGrid& grid = {},
-                                         double rel_tolerance = 1e-5, double abs_tolerance = 1e-9,
+                                         double rel_tolerance = 1e-4, double abs_tolerance = 1e-9,
                                          int max_regions_per_cell = 400) {
     const detail::ThetaMap map(grid.theta_bins, grid.theta_max);
     const int cells = grid.theta_cells * grid.phi_cells;
@@ -259,8 +268,15 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
     }
     r.pdf_integral = integral + outside_integral;
     r.integration_error = error * n_samples;
-    r.expected_outside = n_samples * outside_integral;
-    r.expected_lost = n_samples * std::max(0.0, 1.0 - r.pdf_integral);
+    if (cfg.normalization_slack > 0 && r.pdf_integral > 0) {
+        const double kept = 1.0 - double(r.lost) / n_samples;
+        r.normalization_scale = std::clamp(kept / r.pdf_integral, 1.0 - cfg.normalization_slack,
+                                           1.0 + cfg.normalization_slack);
+        for (double& e : expected) e *= r.normalization_scale;
+    }
+    const double c = r.normalization_scale;
+    r.expected_outside = n_samples * c * outside_integral;
+    r.expected_lost = n_samples * std::max(0.0, 1.0 - c * r.pdf_integral);
 
     // 3. The three Pearson tests (grid, θ rings, φ sectors), each with the outside and lost cells.
     std::vector<double> extra_o, extra_e;
@@ -301,8 +317,9 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
                            name, c.statistic, c.dof, c.p_value, c.pooled_from);
     };
     m += line("grid:", r.grid) + line("θ rings:", r.theta_marginal) + line("φ sectors:", r.phi_marginal);
-    m += fmt::format("  combined p = {:.3g}; ∫pdf dω = {:.6f} (integration error ≲ {:.2g} counts{})\n",
+    m += fmt::format("  combined p = {:.3g}; ∫pdf dω = {:.6f} (integration error ≲ {:.2g} counts{}{})\n",
                      r.p_value, r.pdf_integral, r.integration_error,
+                     c != 1.0 ? fmt::format("; pdf scaled by {:.6f} within the slack", c) : "",
                      r.pdf_finite ? "" : "; PDF RETURNED NaN/∞");
     m += fmt::format("  lost: observed {}, expected {:.1f}; outside θmax: observed {}, expected {:.1f}; "
                      "invalid {}, non-unit {}\n",

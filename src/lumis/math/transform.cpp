@@ -68,6 +68,7 @@ Transform Transform::translate(Vec3 d) {
 }
 
 Transform Transform::scale(Vec3 s) {
+    if (s.x == 0 || s.y == 0 || s.z == 0) throw Error("scale by zero cannot be inverted");
     Mat4 m = Mat4::identity(), inv = Mat4::identity();
     for (int i = 0; i < 3; ++i) {
         m.m[i][i] = s[i];
@@ -77,9 +78,12 @@ Transform Transform::scale(Vec3 s) {
 }
 
 Transform Transform::look_at(Vec3 eye, Vec3 target, Vec3 up) {
+    // Written as !(x > eps) so that NaN input is rejected too.
+    if (!(length(target - eye) > 1e-12f)) throw Error("look-at: the eye and the target coincide");
+    if (!(length(up) > 1e-12f)) throw Error("look-at: the up vector is zero");
     const Vec3 dir = normalize(target - eye);
     const Vec3 c = cross(normalize(up), dir);
-    if (length(c) < 1e-6f) throw Error("look-at: the up vector is parallel to the view direction");
+    if (!(length(c) >= 1e-6f)) throw Error("look-at: the up vector is parallel to the view direction");
     const Vec3 right = normalize(c);
     const Vec3 new_up = cross(dir, right);
     Mat4 m = Mat4::identity();

@@ -32,6 +32,7 @@ float weight(Heuristic h, float p_self, float p_other) {
     // exist and its weight is irrelevant (0 keeps the estimate finite).
     if (p_self <= 0) return 0;
     if (std::isinf(p_self)) return std::isinf(p_other) ? 0.5f : 1.0f;
+    if (std::isinf(p_other)) return 0; // a delta technique takes the whole weight
     switch (h) {
     case Heuristic::balance: return p_self / (p_self + p_other);
     case Heuristic::power: {

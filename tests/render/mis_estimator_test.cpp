@@ -1,0 +1,90 @@
+// The multi-sample MIS estimator, checked sample by sample: with a sampler that returns fixed
+// numbers, the directions each technique draws are known, so each technique's weighted
+// contribution can be computed by hand from the lecture's formula
+//   light: w_l f L |cos| / (n_l p_l),   w_l = weight(h, n_l p_l, n_b p_b)
+//   bsdf:  w_b f L |cos| / (n_b p_b),   w_b = weight(h, n_b p_b, n_l p_l)
+// and compared with the integrator's technique channels. This catches what an unbiasedness test
+// cannot: weights that still sum to one but ignore the sample counts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lumis/bsdfs/lambert.h"
+#include "lumis/math/frame.h"
+#include "lumis/render/direct_integrator.h"
+#include "lumis/scene/builtin_scenes.h"
+
+namespace lumis {
+namespace {
+
+// Returns the same numbers for every sample: light choice, light point, lobe, direction.
+class FixedSampler final : public Sampler {
+  public:
+    FixedSampler(Vec2 light_u, Vec2 dir_u) : light_u_(light_u), dir_u_(dir_u) {}
+    void start_pixel_sample(PixelCoord, uint32_t) override { count2d_ = 0; }
+    float get1d() override { return 0.5f; }
+    Vec2 get2d() override { return (count2d_++ < light_samples) ? light_u_ : dir_u_; }
+    Vec2 get_pixel2d() override { return {0.5f, 0.5f}; }
+    std::unique_ptr<Sampler> clone() const override { return std::make_unique<FixedSampler>(*this); }
+    std::string describe() const override { return "fixed"; }
+    int light_samples = 0;
+
+  private:
+    Vec2 light_u_, dir_u_;
+    int count2d_ = 0;
+};
+
+TEST(MisEstimator, TechniqueContributionsMatchTheFormula) {
+    const SphereOverPlane setup{0.5f, 1.0f, 2.0f, 4.0f};
+    const auto scene = make_sphere_over_plane_scene({}, setup);
+    const Light& light = *scene->lights()[0];
+    const Receiver ref{{0, 0, 0}, {0, 0, 1}};
+    const float albedo_over_pi = setup.albedo * kInvPi;
+
+    // A light direction, and a cosine-sampled direction that hits the light (u near the pole).
+    const Vec2 light_u(0.3f, 0.7f), dir_u(0.52f, 0.47f);
+    const auto ls = light.sample_li(ref, light_u);
+    ASSERT_TRUE(ls.has_value());
+    const Frame frame(Vec3(0, 0, 1));
+    const Vec3 wo(0, 0, 1);
+
+    for (const auto h : {mis::Heuristic::balance, mis::Heuristic::power}) {
+        for (const auto counts : {std::pair{1, 1}, std::pair{2, 3}, std::pair{3, 1}}) {
+            DirectOptions opt;
+            opt.strategy = Strategy::mis;
+            opt.heuristic = h;
+            opt.light_samples = counts.first;
+            opt.bsdf_samples = counts.second;
+            const DirectIntegrator integrator(opt);
+            FixedSampler sampler(light_u, dir_u);
+            sampler.light_samples = counts.first;
+            sampler.start_pixel_sample({0, 0}, 0);
+            TraceContext ctx;
+            const SampleValue v = integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, -1}}, sampler, ctx);
+
+            const float nl = float(counts.first), nb = float(counts.second);
+            // Light technique: every light sample is the same direction.
+            const float cos_l = ls->wi.z;
+            const float pb_at_l = cos_l * kInvPi; // the Lambert BSDF's cosine pdf
+            const float wl = mis::weight(h, nl * ls->pdf, nb * pb_at_l);
+            const float expected_light = wl * albedo_over_pi * setup.radiance * cos_l / ls->pdf;
+            EXPECT_NEAR(v.techniques[kLightTechnique].g, expected_light, 1e-4f * expected_light)
+                << mis::heuristic_name(h) << " " << nl << "+" << nb;
+
+            // BSDF technique: the cosine-sampled direction, which hits the light.
+            const auto bs = Lambert(Spectrum(setup.albedo)).sample(wo, 0.5f, dir_u);
+            ASSERT_TRUE(bs.has_value());
+            const float pl_at_b = light.pdf_li(ref, bs->wi);
+            ASSERT_GT(pl_at_b, 0) << "the test direction must hit the light";
+            const float wb = mis::weight(h, nb * bs->pdf, nl * pl_at_b);
+            const float expected_bsdf =
+                wb * albedo_over_pi * setup.radiance * bs->wi.z / bs->pdf;
+            EXPECT_NEAR(v.techniques[kBsdfTechnique].g, expected_bsdf, 1e-4f * expected_bsdf)
+                << mis::heuristic_name(h) << " " << nl << "+" << nb;
+            EXPECT_EQ(v.techniques[kEmitted].g, 0.0f);
+        }
+    }
+}
+
+} // namespace
+} // namespace lumis
