@@ -25,15 +25,14 @@ struct BenchArgs {
     int repeats = 3;
 };
 
-double timed_render(const Scene& scene, const DirectIntegrator& integrator,
-                    const Sampler& sampler, const RenderOptions& options) {
+double timed_render(const Scene& scene, const DirectIntegrator& integrator, const Sampler& sampler,
+                    const RenderOptions& options) {
     Film film(scene.camera().width(), scene.camera().height());
     return render(scene, integrator, sampler, film, options).seconds;
 }
 
 // Traces the logged rays through bare Embree queries; returns the seconds taken.
-double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>& log,
-                  int threads) {
+double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>& log, int threads) {
     const RTCScene handle = scene.embree().handle();
     tbb::task_arena arena(threads);
     const auto start = std::chrono::steady_clock::now();
@@ -83,7 +82,8 @@ int run_bench(const BenchArgs& a) {
     single.threads = 1;
     double render_seconds = 1e300, raw_seconds = 1e300, one_seconds = 1e300;
     for (int r = 0; r < a.repeats; ++r) {
-        render_seconds = std::min(render_seconds, timed_render(*scene, integrator, *sampler, options));
+        render_seconds =
+            std::min(render_seconds, timed_render(*scene, integrator, *sampler, options));
         raw_seconds = std::min(raw_seconds, replay_raw(*scene, log, threads));
         one_seconds = std::min(one_seconds, timed_render(*scene, integrator, *sampler, single));
     }
@@ -92,9 +92,12 @@ int run_bench(const BenchArgs& a) {
     const double render_rate = rays / render_seconds, raw_rate = rays / raw_seconds;
     const double ratio = render_rate / raw_rate, scaling = one_seconds / render_seconds;
     if (a.json) {
-        nlohmann::json j = {{"scene", s.scene},          {"spp", s.spp},
-                            {"threads", threads},        {"rays", ray_count},
-                            {"render_seconds", render_seconds}, {"raw_seconds", raw_seconds},
+        nlohmann::json j = {{"scene", s.scene},
+                            {"spp", s.spp},
+                            {"threads", threads},
+                            {"rays", ray_count},
+                            {"render_seconds", render_seconds},
+                            {"raw_seconds", raw_seconds},
                             {"render_rays_per_second", render_rate},
                             {"raw_rays_per_second", raw_rate},
                             {"render_to_raw_ratio", ratio},
@@ -108,11 +111,11 @@ int run_bench(const BenchArgs& a) {
     fmt::print("rays traced            {:>12}\n", ray_count);
     fmt::print("renderer ({} threads)   {:>9.2f} Mrays/s  ({:.3f} s)\n", threads,
                render_rate * 1e-6, render_seconds);
-    fmt::print("raw Embree ({} threads) {:>9.2f} Mrays/s  ({:.3f} s)\n", threads,
-               raw_rate * 1e-6, raw_seconds);
+    fmt::print("raw Embree ({} threads) {:>9.2f} Mrays/s  ({:.3f} s)\n", threads, raw_rate * 1e-6,
+               raw_seconds);
     fmt::print("renderer / raw          {:>9.3f}   (target >= 0.6)\n", ratio);
-    fmt::print("renderer, 1 thread      {:>9.2f} Mrays/s  ({:.3f} s)\n",
-               rays / one_seconds * 1e-6, one_seconds);
+    fmt::print("renderer, 1 thread      {:>9.2f} Mrays/s  ({:.3f} s)\n", rays / one_seconds * 1e-6,
+               one_seconds);
     fmt::print("{} threads / 1 thread    {:>9.3f}x  (target >= 1.8 on 2 threads)\n", threads,
                scaling);
     return 0;

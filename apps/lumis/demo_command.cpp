@@ -52,8 +52,8 @@ int run_demo(DemoArgs a) {
         const DirectIntegrator integrator(direct_options(s));
         Film film(scene->camera().width(), scene->camera().height(), technique_channel_names());
         if (!s.quiet) fmt::print(stderr, "{}: {}\n", v.label, integrator.describe());
-        const RenderStats stats = render(*scene, integrator, *make_sampler(s), film,
-                                         render_options(s));
+        const RenderStats stats =
+            render(*scene, integrator, *make_sampler(s), film, render_options(s));
         std::vector<NamedLayer> layers = {{"variance", film.variance_of_mean()}};
         for (auto& l : film.technique_layers()) layers.push_back(std::move(l));
         const std::string base = a.output_dir + "/" + v.file;
@@ -69,8 +69,8 @@ int run_demo(DemoArgs a) {
     // Row 1: the strategies. Row 2: for each MIS variant, its two techniques' contributions.
     std::vector<MontageCell> top, bottom;
     for (const Rendered& r : done)
-        top.push_back({&r.image, fmt::format("{} ({} spp)", r.variant.label, a.setup.spp),
-                       a.exposure});
+        top.push_back(
+            {&r.image, fmt::format("{} ({} spp)", r.variant.label, a.setup.spp), a.exposure});
     for (const Rendered& r : done) {
         if (r.variant.strategy != "mis") continue;
         bottom.push_back({&r.techniques[1].image,

@@ -11,8 +11,9 @@
 
 int main(int argc, char** argv) {
     using namespace lumis::cli;
-    CLI::App app{"lumis: Monte Carlo illumination renderer and estimator lab.\n"
-                 "Run with no arguments for the demo (Veach's MIS scene, every strategy, in out/)."};
+    CLI::App app{
+        "lumis: Monte Carlo illumination renderer and estimator lab.\n"
+        "Run with no arguments for the demo (Veach's MIS scene, every strategy, in out/)."};
     app.require_subcommand(0, 1);
     std::vector<Run> commands = {add_render_command(app), add_demo_command(app),
                                  add_compare_command(app), add_bench_command(app)};

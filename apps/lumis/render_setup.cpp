@@ -107,11 +107,11 @@ void check_output_path(const std::string& path) {
                                 ext, path));
     const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
     if (!std::filesystem::is_directory(dir))
-        throw Error(fmt::format("cannot write '{}': directory '{}' does not exist", path,
-                                dir.string()));
+        throw Error(
+            fmt::format("cannot write '{}': directory '{}' does not exist", path, dir.string()));
     if (access(dir.c_str(), W_OK) != 0)
-        throw Error(fmt::format("cannot write '{}': directory '{}' is not writable", path,
-                                dir.string()));
+        throw Error(
+            fmt::format("cannot write '{}': directory '{}' is not writable", path, dir.string()));
 }
 
 } // namespace lumis::cli

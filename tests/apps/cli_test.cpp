@@ -65,9 +65,9 @@ class CliTest : public testing::Test {
     // A small render of the Veach scene into `name`; asserts success.
     void render(const std::string& name, const std::vector<std::string>& extra = {},
                 const std::string& resolution = "64x40", const std::string& spp = "4") const {
-        std::vector<std::string> args = {"render", "builtin:veach-mis", "--resolution", resolution,
-                                         "--spp",  spp,                 "-o",           file(name),
-                                         "--quiet"};
+        std::vector<std::string> args = {
+            "render", "builtin:veach-mis", "--resolution", resolution, "--spp", spp,
+            "-o",     file(name),          "--quiet"};
         args.insert(args.end(), extra.begin(), extra.end());
         const ProcessResult r = lumis(args);
         ASSERT_EQ(r.exit_code, 0) << describe(r);
@@ -121,10 +121,9 @@ TEST_F(CliTest, TopLevelHelpListsTheSubcommands) {
 TEST_F(CliTest, RenderHelpListsEveryFlag) {
     const ProcessResult r = lumis({"render", "--help"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
-    for (const char* flag :
-         {"--spp", "--seed", "--threads", "-o", "--output", "--resolution", "--integrator",
-          "--strategy", "--heuristic", "--light-samples", "--bsdf-samples", "--light-sampling",
-          "--quiet", "--technique-layers"})
+    for (const char* flag : {"--spp", "--seed", "--threads", "-o", "--output", "--resolution",
+                             "--integrator", "--strategy", "--heuristic", "--light-samples",
+                             "--bsdf-samples", "--light-sampling", "--quiet", "--technique-layers"})
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag << "\n" << r.out;
     EXPECT_TRUE(listing().empty()) << "help wrote a file";
 }
@@ -134,8 +133,8 @@ TEST_F(CliTest, RenderHelpListsEveryFlag) {
 
 struct BadInputCase {
     const char* name;
-    std::vector<std::string> args;       // "@" is replaced by the temp dir
-    std::vector<std::string> mentions;   // substrings the error message must contain
+    std::vector<std::string> args;     // "@" is replaced by the temp dir
+    std::vector<std::string> mentions; // substrings the error message must contain
 };
 
 // Names the case in test listings instead of dumping its bytes.
@@ -173,8 +172,8 @@ std::vector<std::string> render_args(std::vector<std::string> extra,
 
 // A render with the given --spp (and nothing else that could fail).
 std::vector<std::string> render_args_with_spp(const std::string& spp) {
-    return {"render", "builtin:veach-mis", "--resolution", "16x10", "--spp", spp, "-o",
-            "@/out.exr"};
+    return {"render", "builtin:veach-mis", "--resolution", "16x10", "--spp", spp,
+            "-o",     "@/out.exr"};
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -198,10 +197,10 @@ INSTANTIATE_TEST_SUITE_P(
                      {"render", "builtin:veach-mis", "--resolution", "12by3", "--spp", "1", "-o",
                       "@/out.exr"},
                      {"--resolution", "12by3"}},
-        BadInputCase{"ZeroResolution",
-                     {"render", "builtin:veach-mis", "--resolution", "0x3", "--spp", "1", "-o",
-                      "@/out.exr"},
-                     {"--resolution"}},
+        BadInputCase{
+            "ZeroResolution",
+            {"render", "builtin:veach-mis", "--resolution", "0x3", "--spp", "1", "-o", "@/out.exr"},
+            {"--resolution"}},
         BadInputCase{"UnknownBuiltinScene",
                      render_args({}, "builtin:nope"),
                      {"nope", "veach-mis", "sphere-over-plane"}},
@@ -276,11 +275,10 @@ TEST_F(CliTest, ThreadCountDoesNotChangeThePixels) {
     // Not a multiple of the 16-pixel tile, so partial tiles are covered too.
     render("one-odd.exr", {"--seed", "3", "--threads", "1"}, "37x23");
     render("two-odd.exr", {"--seed", "3", "--threads", "2"}, "37x23");
-    EXPECT_EQ(count_different_pixels(read_image(file("one.exr")), read_image(file("two.exr"))),
-              0);
-    EXPECT_EQ(count_different_pixels(read_image(file("one-odd.exr")),
-                                     read_image(file("two-odd.exr"))),
-              0);
+    EXPECT_EQ(count_different_pixels(read_image(file("one.exr")), read_image(file("two.exr"))), 0);
+    EXPECT_EQ(
+        count_different_pixels(read_image(file("one-odd.exr")), read_image(file("two-odd.exr"))),
+        0);
 }
 
 TEST_F(CliTest, DifferentSeedGivesADifferentImage) {
@@ -298,10 +296,9 @@ TEST_F(CliTest, SigintWritesThePartialImageAndExits130) {
     ProcessOptions options;
     options.sigint_after = std::chrono::milliseconds(1500);
     options.timeout = std::chrono::seconds(30);
-    const ProcessResult r =
-        lumis({"render", "builtin:veach-mis", "--resolution", "320x200", "--spp", "100000", "-o",
-               file("int.exr"), "--quiet"},
-              options);
+    const ProcessResult r = lumis({"render", "builtin:veach-mis", "--resolution", "320x200",
+                                   "--spp", "100000", "-o", file("int.exr"), "--quiet"},
+                                  options);
     ASSERT_FALSE(r.timed_out) << "the render did not stop after SIGINT\n" << describe(r);
     ASSERT_TRUE(r.sigint_sent) << "the render ended before SIGINT\n" << describe(r);
     EXPECT_EQ(r.term_signal, 0) << describe(r);
@@ -483,15 +480,15 @@ TEST_F(CliTest, BenchJsonHasPositiveRates) {
 
 TEST_F(CliTest, DemoWritesEveryStrategyAndAMontage) {
     const std::string out = file("demo");
-    const ProcessResult r = lumis({"demo", "--output-dir", out, "--resolution", "48x32", "--spp",
-                                   "2", "--quiet"});
+    const ProcessResult r =
+        lumis({"demo", "--output-dir", out, "--resolution", "48x32", "--spp", "2", "--quiet"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
     const std::vector<std::string> expected = {
-        "bsdf.exr",        "bsdf.png",        "light.exr",     "light.png",    "mis-balance.exr",
-        "mis-balance.png", "mis-power.exr",   "mis-power.png", "montage.png"};
+        "bsdf.exr",        "bsdf.png",      "light.exr",     "light.png",  "mis-balance.exr",
+        "mis-balance.png", "mis-power.exr", "mis-power.png", "montage.png"};
     EXPECT_EQ(names, expected);
     for (const char* v : {"bsdf", "light", "mis-balance", "mis-power"}) {
         SCOPED_TRACE(v);

@@ -21,14 +21,14 @@
 namespace lumis::testing_process {
 
 struct ProcessOptions {
-    std::string cwd;                                 // empty: the parent's working directory
+    std::string cwd;                                       // empty: the parent's working directory
     std::optional<std::chrono::milliseconds> sigint_after; // send SIGINT once, after this delay
-    std::chrono::milliseconds timeout{60000};        // then SIGKILL and timed_out = true
+    std::chrono::milliseconds timeout{60000};              // then SIGKILL and timed_out = true
 };
 
 struct ProcessResult {
-    int exit_code = -1;   // the status passed to exit(), or -1 if the child did not exit
-    int term_signal = 0;  // the signal that ended the child, or 0
+    int exit_code = -1;  // the status passed to exit(), or -1 if the child did not exit
+    int term_signal = 0; // the signal that ended the child, or 0
     bool timed_out = false;
     bool sigint_sent = false;
     std::string out, err; // everything the child wrote to stdout and stderr
@@ -112,11 +112,11 @@ inline ProcessResult run_process(const std::string& program, const std::vector<s
         auto next_event = deadline;
         if (options.sigint_after && !result.sigint_sent)
             next_event = std::min(next_event, start + *options.sigint_after);
-        int wait_ms = killed ? 1000
-                             : int(std::chrono::duration_cast<std::chrono::milliseconds>(
-                                       next_event - now)
-                                       .count()) +
-                                   1;
+        int wait_ms =
+            killed ? 1000
+                   : int(std::chrono::duration_cast<std::chrono::milliseconds>(next_event - now)
+                             .count()) +
+                         1;
         if (wait_ms < 1) wait_ms = 1;
         const int ready = ::poll(fds, 2, wait_ms);
         if (ready < 0) {

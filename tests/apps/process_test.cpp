@@ -63,10 +63,11 @@ TEST(Process, SendsSigintAfterTheDelay) {
     EXPECT_GE(r.seconds, 0.19);
     EXPECT_LT(r.seconds, 10);
     // A handler in the child sees it and chooses its own status.
-    const ProcessResult h = run_process(
-        "/bin/sh", {"-c", "trap 'exit 130' INT; i=0; while [ $i -lt 300 ]; do sleep 0.1; "
-                          "i=$((i+1)); done; exit 0"},
-        o);
+    const ProcessResult h =
+        run_process("/bin/sh",
+                    {"-c", "trap 'exit 130' INT; i=0; while [ $i -lt 300 ]; do sleep 0.1; "
+                           "i=$((i+1)); done; exit 0"},
+                    o);
     EXPECT_EQ(h.exit_code, 130);
 }
 

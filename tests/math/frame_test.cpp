@@ -43,8 +43,8 @@ void expect_orthonormal_right_handed(const Frame& f, Vec3 n) {
 // Unit normals: random ones over the sphere, the axes, and a sweep toward −z (and +z) from
 // 1e-1 down to 1e-8 off the pole, in every quadrant.
 std::vector<Vec3> test_normals() {
-    std::vector<Vec3> normals = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
-                                 {0, -1, 0}, {1, 0, -0.0f}, {0, 1, -0.0f}};
+    std::vector<Vec3> normals = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0},     {-1, 0, 0},
+                                 {0, 1, 0}, {0, -1, 0}, {1, 0, -0.0f}, {0, 1, -0.0f}};
     std::mt19937 engine(5);
     std::normal_distribution<float> gauss;
     for (int i = 0; i < 20000; ++i) {
@@ -60,8 +60,8 @@ std::vector<Vec3> test_normals() {
                     normals.push_back(normalize(Vec3(0, sy * eps, pole)));
                 }
     // Directly below the pole, the float just above −1 in z.
-    normals.push_back(Vec3(0, std::sqrt(1 - sqr(std::nextafter(-1.0f, 0.0f))),
-                           std::nextafter(-1.0f, 0.0f)));
+    normals.push_back(
+        Vec3(0, std::sqrt(1 - sqr(std::nextafter(-1.0f, 0.0f))), std::nextafter(-1.0f, 0.0f)));
     return normals;
 }
 

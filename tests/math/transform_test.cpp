@@ -18,7 +18,9 @@ namespace {
 class Random {
   public:
     explicit Random(unsigned seed) : engine_(seed) {}
-    float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(engine_); }
+    float uniform(float lo, float hi) {
+        return std::uniform_real_distribution<float>(lo, hi)(engine_);
+    }
     int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(engine_); }
     Vec3 vec(float lo, float hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
     Vec3 unit() {
@@ -54,9 +56,15 @@ Transform random_transform(Random& r) {
     const int factors = r.integer(1, 4);
     for (int i = 0; i < factors; ++i) {
         switch (r.integer(0, 2)) {
-        case 0: t = Transform::translate(r.vec(-10, 10)) * t; break;
-        case 1: t = Transform::scale({scale_factor(r), scale_factor(r), scale_factor(r)}) * t; break;
-        default: t = random_look_at(r) * t; break;
+        case 0:
+            t = Transform::translate(r.vec(-10, 10)) * t;
+            break;
+        case 1:
+            t = Transform::scale({scale_factor(r), scale_factor(r), scale_factor(r)}) * t;
+            break;
+        default:
+            t = random_look_at(r) * t;
+            break;
         }
     }
     return t;
@@ -185,7 +193,8 @@ TEST(Transform, LookAtMapsCameraAxesToTheView) {
     Random r(4);
     for (int k = 0; k < 200; ++k) {
         const Vec3 eye = r.vec(-5, 5), target = r.vec(-5, 5), up = r.unit() * r.uniform(0.5f, 3);
-        if (length(target - eye) < 0.5f || length(cross(normalize(target - eye), normalize(up))) < 0.2f)
+        if (length(target - eye) < 0.5f ||
+            length(cross(normalize(target - eye), normalize(up))) < 0.2f)
             continue;
         const Transform cam = Transform::look_at(eye, target, up);
         const Vec3 dir = normalize(target - eye);

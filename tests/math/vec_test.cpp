@@ -78,7 +78,7 @@ TEST(Vec3, NormalizeGivesAUnitVectorInTheSameDirection) {
         const Vec3 n = normalize(v);
         EXPECT_NEAR(length(n), 1, 1e-6f);
         EXPECT_NEAR(dot(n, v), length(v), 1e-4f * length(v)); // parallel, not anti-parallel
-        expect_vec_near(normalize(n), n, 3e-7f);                // idempotent
+        expect_vec_near(normalize(n), n, 3e-7f);              // idempotent
     }
     expect_vec_near(normalize(Vec3(0, 0, -5)), {0, 0, -1}, 0);
     expect_vec_near(normalize(Vec3(3, 0, 4)), {0.6f, 0, 0.8f}, 1e-7f);
@@ -99,9 +99,9 @@ TEST(Vec3, ReflectMirrorsAboutTheNormal) {
     for (int i = 0; i < 1000; ++i) {
         const Vec3 w = random_unit(engine), n = random_unit(engine);
         const Vec3 r = reflect(w, n);
-        EXPECT_NEAR(length(r), 1, 1e-5f);                 // a unit stays a unit
-        EXPECT_NEAR(dot(r, n), dot(w, n), 1e-5f);         // same angle with the normal
-        expect_vec_near(reflect(r, n), w, 1e-5f);         // an involution
+        EXPECT_NEAR(length(r), 1, 1e-5f);         // a unit stays a unit
+        EXPECT_NEAR(dot(r, n), dot(w, n), 1e-5f); // same angle with the normal
+        expect_vec_near(reflect(r, n), w, 1e-5f); // an involution
         // w and r are symmetric about n: their sum lies along n, their difference across it.
         EXPECT_NEAR(length(cross(w + r, n)), 0, 1e-5f);
         EXPECT_NEAR(dot(w - r, n), 0, 1e-5f);

@@ -83,12 +83,11 @@ TEST(DirectIntegrator, MisIsUnbiasedForEveryHeuristicAndSampleCount) {
     for (auto h : heuristics)
         for (auto c : counts)
             for (auto sampling : {AreaSampling::area, AreaSampling::solid_angle}) {
-                const auto e = estimate(options(Strategy::mis, h, c[0], c[1]), sampling, 60000,
-                                        ++seed);
+                const auto e =
+                    estimate(options(Strategy::mis, h, c[0], c[1]), sampling, 60000, ++seed);
                 expect_unbiased(e, std::string("mis ") + std::string(mis::heuristic_name(h)) +
-                                       " nl=" + std::to_string(c[0]) +
-                                       " nb=" + std::to_string(c[1]) + " " +
-                                       area_sampling_name(sampling));
+                                       " nl=" + std::to_string(c[0]) + " nb=" +
+                                       std::to_string(c[1]) + " " + area_sampling_name(sampling));
             }
 }
 
@@ -108,8 +107,8 @@ TEST(DirectIntegrator, VarianceRanksAsTheorySays) {
 TEST(DirectIntegrator, MisWithCountsIsAtLeastAsGoodAsTheWorseTechnique) {
     const auto bsdf = estimate(options(Strategy::bsdf), AreaSampling::area, 100000, 11);
     const auto light = estimate(options(Strategy::light), AreaSampling::area, 100000, 12);
-    const auto mis = estimate(options(Strategy::mis, mis::Heuristic::balance), AreaSampling::area,
-                              100000, 13);
+    const auto mis =
+        estimate(options(Strategy::mis, mis::Heuristic::balance), AreaSampling::area, 100000, 13);
     EXPECT_LT(mis.variance, std::max(bsdf.variance, light.variance));
 }
 

@@ -25,7 +25,9 @@ class FixedSampler final : public Sampler {
     float get1d() override { return 0.5f; }
     Vec2 get2d() override { return (count2d_++ < light_samples) ? light_u_ : dir_u_; }
     Vec2 get_pixel2d() override { return {0.5f, 0.5f}; }
-    std::unique_ptr<Sampler> clone() const override { return std::make_unique<FixedSampler>(*this); }
+    std::unique_ptr<Sampler> clone() const override {
+        return std::make_unique<FixedSampler>(*this);
+    }
     std::string describe() const override { return "fixed"; }
     int light_samples = 0;
 
@@ -49,7 +51,7 @@ TEST(MisEstimator, TechniqueContributionsMatchTheFormula) {
     const Vec3 wo(0, 0, 1);
 
     for (const auto h : {mis::Heuristic::balance, mis::Heuristic::power}) {
-        for (const auto counts : {std::pair{1, 1}, std::pair{2, 3}, std::pair{3, 1}}) {
+        for (const auto& counts : {std::pair{1, 1}, std::pair{2, 3}, std::pair{3, 1}}) {
             DirectOptions opt;
             opt.strategy = Strategy::mis;
             opt.heuristic = h;
@@ -60,7 +62,8 @@ TEST(MisEstimator, TechniqueContributionsMatchTheFormula) {
             sampler.light_samples = counts.first;
             sampler.start_pixel_sample({0, 0}, 0);
             TraceContext ctx;
-            const SampleValue v = integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, -1}}, sampler, ctx);
+            const SampleValue v =
+                integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, -1}}, sampler, ctx);
 
             const float nl = float(counts.first), nb = float(counts.second);
             // Light technique: every light sample is the same direction.
@@ -77,8 +80,7 @@ TEST(MisEstimator, TechniqueContributionsMatchTheFormula) {
             const float pl_at_b = light.pdf_li(ref, bs->wi);
             ASSERT_GT(pl_at_b, 0) << "the test direction must hit the light";
             const float wb = mis::weight(h, nb * bs->pdf, nl * pl_at_b);
-            const float expected_bsdf =
-                wb * albedo_over_pi * setup.radiance * bs->wi.z / bs->pdf;
+            const float expected_bsdf = wb * albedo_over_pi * setup.radiance * bs->wi.z / bs->pdf;
             EXPECT_NEAR(v.techniques[kBsdfTechnique].g, expected_bsdf, 1e-4f * expected_bsdf)
                 << mis::heuristic_name(h) << " " << nl << "+" << nb;
             EXPECT_EQ(v.techniques[kEmitted].g, 0.0f);

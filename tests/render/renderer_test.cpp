@@ -51,10 +51,11 @@ TEST(Renderer, TechniqueLayersSumToTheImage) {
     double total = 0;
     for (int y = 0; y < r.mean.height(); ++y)
         for (int x = 0; x < r.mean.width(); ++x) {
-            const Spectrum sum =
-                r.layers[0].image.at(x, y) + r.layers[1].image.at(x, y) + r.layers[2].image.at(x, y);
+            const Spectrum sum = r.layers[0].image.at(x, y) + r.layers[1].image.at(x, y) +
+                                 r.layers[2].image.at(x, y);
             for (int c = 0; c < 3; ++c)
-                EXPECT_NEAR(sum[c], r.mean.at(x, y)[c], 1e-5f * std::abs(r.mean.at(x, y)[c]) + 1e-6f);
+                EXPECT_NEAR(sum[c], r.mean.at(x, y)[c],
+                            1e-5f * std::abs(r.mean.at(x, y)[c]) + 1e-6f);
             total += r.mean.at(x, y).g;
         }
     EXPECT_GT(total, 0);

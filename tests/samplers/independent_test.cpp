@@ -29,7 +29,9 @@ std::vector<float> draw(Sampler& s, int n) {
             v.push_back(p.y);
             break;
         }
-        case 1: v.push_back(s.get1d()); break;
+        case 1:
+            v.push_back(s.get1d());
+            break;
         default: {
             const Vec2 p = s.get2d();
             v.push_back(p.x);

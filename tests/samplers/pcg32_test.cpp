@@ -123,7 +123,7 @@ TEST(HashValues, DeterministicAndSensitiveToEveryArgument) {
         if (x != y) {
             EXPECT_NE(h, hash_values(seed, y, x, i)); // the order of arguments counts
         }
-        EXPECT_NE(h, hash_values(seed, x, y));                // and their number
+        EXPECT_NE(h, hash_values(seed, x, y)); // and their number
     }
     // Small inputs (pixel 0, index 0, seed 0) are not special.
     std::set<uint64_t> seen;

@@ -16,17 +16,20 @@ Spectrum MixtureBsdf::eval(Vec3 wo, Vec3 wi) const { return a_->eval(wo, wi) + b
 std::optional<BsdfSample> MixtureBsdf::sample(Vec3 wo, float u_lobe, Vec2 u) const {
     const bool pick_a = u_lobe < q_;
     const Bsdf& lobe = pick_a ? *a_ : *b_;
+    const Bsdf& other = pick_a ? *b_ : *a_;
+    const float q = pick_a ? q_ : 1.0f - q_;
     // Rescale u_lobe to [0,1) so a nested mixture can reuse it for its own choice.
     const float u_rest = pick_a ? u_lobe / q_ : (u_lobe - q_) / (1.0f - q_);
     auto s = lobe.sample(wo, std::min(u_rest, 0x1.fffffep-1f), u);
     if (!s) return std::nullopt;
     if (s->delta) {
         // A delta lobe's direction has probability zero under the other lobe.
-        s->pdf *= pick_a ? q_ : 1.0f - q_;
+        s->pdf *= q;
         return s;
     }
-    s->f = eval(wo, s->wi);
-    s->pdf = pdf(wo, s->wi);
+    // The sampled lobe already returned its own f and pdf; add the other lobe's.
+    s->f += other.eval(wo, s->wi);
+    s->pdf = q * s->pdf + (1.0f - q) * other.pdf(wo, s->wi);
     if (s->pdf <= 0) return std::nullopt;
     return s;
 }
@@ -35,12 +38,8 @@ float MixtureBsdf::pdf(Vec3 wo, Vec3 wi) const {
     return q_ * a_->pdf(wo, wi) + (1.0f - q_) * b_->pdf(wo, wi);
 }
 
-float MixtureBsdf::albedo_estimate() const {
-    return a_->albedo_estimate() + b_->albedo_estimate();
-}
+float MixtureBsdf::albedo_estimate() const { return a_->albedo_estimate() + b_->albedo_estimate(); }
 
-std::string MixtureBsdf::describe() const {
-    return a_->describe() + " + " + b_->describe();
-}
+std::string MixtureBsdf::describe() const { return a_->describe() + " + " + b_->describe(); }
 
 } // namespace lumis

@@ -18,8 +18,8 @@ void on_embree_error(void*, RTCError code, const char* message) {
 
 void check(RTCDevice device, const char* what) {
     const RTCError e = rtcGetDeviceError(device);
-    if (e != RTC_ERROR_NONE) throw Error(std::string("Embree error in ") + what + ": code " +
-                                         std::to_string(int(e)));
+    if (e != RTC_ERROR_NONE)
+        throw Error(std::string("Embree error in ") + what + ": code " + std::to_string(int(e)));
 }
 
 void sphere_bounds(const RTCBoundsFunctionArguments* args) {
@@ -87,7 +87,8 @@ EmbreeScene::~EmbreeScene() {
 }
 
 unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
-    if (mesh.indices.size() % 3 != 0) throw Error("triangle mesh index count is not a multiple of 3");
+    if (mesh.indices.size() % 3 != 0)
+        throw Error("triangle mesh index count is not a multiple of 3");
     for (uint32_t i : mesh.indices)
         if (i >= mesh.positions.size()) throw Error("triangle mesh index out of range");
     RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -98,8 +99,9 @@ unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
         v[3 * i + 1] = mesh.positions[i].y;
         v[3 * i + 2] = mesh.positions[i].z;
     }
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangle_count()));
+    auto* idx = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                mesh.triangle_count()));
     std::copy(mesh.indices.begin(), mesh.indices.end(), idx);
     rtcCommitGeometry(g);
     const unsigned id = rtcAttachGeometry(scene_, g);

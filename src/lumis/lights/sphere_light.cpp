@@ -13,7 +13,8 @@ namespace lumis {
 
 SphereLight::SphereLight(Sphere sphere, Spectrum radiance, AreaSampling sampling)
     : sphere_(sphere), radiance_(radiance), sampling_(sampling) {
-    if (!(sphere.radius > 0)) throw Error(fmt::format("sphere light radius must be > 0, got {}", sphere.radius));
+    if (!(sphere.radius > 0))
+        throw Error(fmt::format("sphere light radius must be > 0, got {}", sphere.radius));
 }
 
 bool SphereLight::inside(Vec3 p) const {
@@ -49,10 +50,10 @@ std::optional<LightSample> SphereLight::sample_by_solid_angle(const Receiver& re
     const Vec3 to_center = sphere_.center - ref.p;
     const float dc2 = length_squared(to_center);
     const float dc = std::sqrt(dc2);
-    const float cos_max = cos_theta_max(ref.p);
+    const float cos_max = safe_sqrt(1.0f - sqr(sphere_.radius) / dc2);
     if (cos_max >= 1.0f) return sample_by_area(ref, u); // cone too thin for float: no better
     const Vec3 local = sample_uniform_cone(u, cos_max);
-    const Vec3 wi = normalize(Frame(to_center / dc).to_world(local));
+    const Vec3 wi = Frame(to_center / dc).to_world(local);
     // Distance to the near side along wi, from the triangle (receiver, centre, hit point):
     // t = dc cos θ − sqrt(r² − dc² sin²θ). At the cone's rim the root is 0 (the tangent point).
     const float cos_t = local.z;

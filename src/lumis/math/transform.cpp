@@ -83,7 +83,8 @@ Transform Transform::look_at(Vec3 eye, Vec3 target, Vec3 up) {
     if (!(length(up) > 1e-12f)) throw Error("look-at: the up vector is zero");
     const Vec3 dir = normalize(target - eye);
     const Vec3 c = cross(normalize(up), dir);
-    if (!(length(c) >= 1e-6f)) throw Error("look-at: the up vector is parallel to the view direction");
+    if (!(length(c) >= 1e-6f))
+        throw Error("look-at: the up vector is parallel to the view direction");
     const Vec3 right = normalize(c);
     const Vec3 new_up = cross(dir, right);
     Mat4 m = Mat4::identity();

@@ -21,11 +21,16 @@ Strategy strategy_from_name(const std::string& name) {
 
 const char* strategy_name(Strategy s) {
     switch (s) {
-    case Strategy::uniform: return "uniform";
-    case Strategy::cosine: return "cosine";
-    case Strategy::bsdf: return "bsdf";
-    case Strategy::light: return "light";
-    case Strategy::mis: return "mis";
+    case Strategy::uniform:
+        return "uniform";
+    case Strategy::cosine:
+        return "cosine";
+    case Strategy::bsdf:
+        return "bsdf";
+    case Strategy::light:
+        return "light";
+    case Strategy::mis:
+        return "mis";
     }
     return "?";
 }
@@ -76,7 +81,8 @@ DirectIntegrator::DirectIntegrator(DirectOptions options) : opt_(options) {
     if (uses_light && opt_.light_samples == 0 && opt_.strategy == Strategy::light)
         throw Error("--strategy light needs --light-samples >= 1");
     if (uses_dirs && opt_.bsdf_samples == 0 && opt_.strategy != Strategy::mis)
-        throw Error(fmt::format("--strategy {} needs --bsdf-samples >= 1", strategy_name(opt_.strategy)));
+        throw Error(
+            fmt::format("--strategy {} needs --bsdf-samples >= 1", strategy_name(opt_.strategy)));
     if (opt_.strategy == Strategy::mis && opt_.light_samples + opt_.bsdf_samples == 0)
         throw Error("--strategy mis needs at least one light or BSDF sample");
 }
@@ -105,8 +111,8 @@ SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray, Samp
         if (opt_.strategy != Strategy::light)
             out.techniques[kBsdfTechnique] = sample_directions(scene, sh, sampler, ctx);
     }
-    out.value = out.techniques[kEmitted] + out.techniques[kLightTechnique] +
-                out.techniques[kBsdfTechnique];
+    out.value =
+        out.techniques[kEmitted] + out.techniques[kLightTechnique] + out.techniques[kBsdfTechnique];
     return out;
 }
 

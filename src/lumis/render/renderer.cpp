@@ -49,8 +49,8 @@ struct ThreadState {
 
 } // namespace
 
-RenderStats render(const Scene& scene, const DirectIntegrator& integrator,
-                   const Sampler& sampler, Film& film, const RenderOptions& options) {
+RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const Sampler& sampler,
+                   Film& film, const RenderOptions& options) {
     if (options.spp <= 0) throw Error("samples per pixel must be >= 1");
     const PerspectiveCamera& camera = scene.camera();
     if (film.width() != camera.width() || film.height() != camera.height())
@@ -62,8 +62,9 @@ RenderStats render(const Scene& scene, const DirectIntegrator& integrator,
     const int threads =
         options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(threads);
-    tbb::enumerable_thread_specific<ThreadState> state(
-        [&] { return ThreadState{sampler.clone(), {}}; });
+    tbb::enumerable_thread_specific<ThreadState> state([&] {
+        return ThreadState{sampler.clone(), {}};
+    });
     Progress progress(uint64_t(film.width()) * film.height() * options.spp, options.progress);
     std::atomic<bool> stopped{false};
 

@@ -31,7 +31,7 @@ struct RenderStats {
 
 inline constexpr int kTileSize = 16;
 
-RenderStats render(const Scene& scene, const DirectIntegrator& integrator,
-                   const Sampler& sampler, Film& film, const RenderOptions& options);
+RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const Sampler& sampler,
+                   Film& film, const RenderOptions& options);
 
 } // namespace lumis

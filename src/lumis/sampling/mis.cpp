@@ -19,10 +19,14 @@ Heuristic heuristic_from_name(std::string_view name) {
 
 std::string_view heuristic_name(Heuristic h) {
     switch (h) {
-    case Heuristic::balance: return "balance";
-    case Heuristic::power: return "power";
-    case Heuristic::maximum: return "max";
-    case Heuristic::cutoff: return "cutoff";
+    case Heuristic::balance:
+        return "balance";
+    case Heuristic::power:
+        return "power";
+    case Heuristic::maximum:
+        return "max";
+    case Heuristic::cutoff:
+        return "cutoff";
     }
     return "?";
 }
@@ -34,7 +38,8 @@ float weight(Heuristic h, float p_self, float p_other) {
     if (std::isinf(p_self)) return std::isinf(p_other) ? 0.5f : 1.0f;
     if (std::isinf(p_other)) return 0; // a delta technique takes the whole weight
     switch (h) {
-    case Heuristic::balance: return p_self / (p_self + p_other);
+    case Heuristic::balance:
+        return p_self / (p_self + p_other);
     case Heuristic::power: {
         // Divide through by the larger pdf so the squares cannot overflow.
         const float m = std::max(p_self, p_other);

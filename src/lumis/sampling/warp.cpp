@@ -30,7 +30,9 @@ Vec2 sample_concentric_disk(Vec2 u) {
 
 Vec3 sample_uniform_hemisphere(Vec2 u) { return spherical_direction(u.x, 2.0f * kPi * u.y); }
 
-Vec3 sample_uniform_sphere(Vec2 u) { return spherical_direction(1.0f - 2.0f * u.x, 2.0f * kPi * u.y); }
+Vec3 sample_uniform_sphere(Vec2 u) {
+    return spherical_direction(1.0f - 2.0f * u.x, 2.0f * kPi * u.y);
+}
 
 Vec3 sample_cosine_hemisphere(Vec2 u) {
     // Malley: uniform on the disk has density 1/π per area; projecting up to the hemisphere
@@ -45,9 +47,7 @@ Vec3 sample_uniform_cone(Vec2 u, float cos_theta_max) {
     return spherical_direction(cos_theta, 2.0f * kPi * u.y);
 }
 
-float uniform_cone_pdf(float cos_theta_max) {
-    return 1.0f / (2.0f * kPi * (1.0f - cos_theta_max));
-}
+float uniform_cone_pdf(float cos_theta_max) { return 1.0f / (2.0f * kPi * (1.0f - cos_theta_max)); }
 
 Vec3 sample_power_cosine(Vec2 u, float exponent) {
     // The cdf of cos θ under p ∝ cosⁿθ sin θ is cos^(n+1) θ; invert it: cos θ = u^(1/(n+1)).

@@ -25,7 +25,9 @@ inline float uniform_sphere_pdf() { return kInv4Pi; }
 // Cosine-weighted hemisphere (Malley's method: a uniform disk point projected up).
 // pdf = cos θ / π.
 Vec3 sample_cosine_hemisphere(Vec2 u);
-inline float cosine_hemisphere_pdf(float cos_theta) { return cos_theta > 0 ? cos_theta * kInvPi : 0; }
+inline float cosine_hemisphere_pdf(float cos_theta) {
+    return cos_theta > 0 ? cos_theta * kInvPi : 0;
+}
 
 // Uniform direction in the cone of half-angle θmax around +z: cos θ uniform in [cos θmax, 1].
 // pdf = 1 / (2π (1 − cos θmax)).

@@ -32,8 +32,8 @@ std::unique_ptr<Scene> make_veach_mis_scene(const SceneOptions& options) {
     // Camera of the classic scene: at (0, 2, 15) looking at (0, −2, 2.5), 28° on the smaller
     // axis, 768×512. The mirror Scale(−1, 1, 1) turns pbrt's look-at (camera +x = up × dir)
     // into the right-handed view of the original, which puts the smallest light on the left.
-    const Transform view = Transform::look_at({0, 2, 15}, {0, -2, 2.5f}, {0, 1, 0}) *
-                           Transform::scale({-1, 1, 1});
+    const Transform view =
+        Transform::look_at({0, 2, 15}, {0, -2, 2.5f}, {0, 1, 0}) * Transform::scale({-1, 1, 1});
     auto scene = std::make_unique<Scene>(PerspectiveCamera(view, 28.0f, 768, 512));
 
     // Four lights of equal power (radius² · radiance constant), and the fill light.
@@ -56,8 +56,9 @@ std::unique_ptr<Scene> make_veach_mis_scene(const SceneOptions& options) {
                                {-3.73096f, 2.70046f, -3.43378f, 1.74564f},
                                {-3.99615f, 4.0667f, -3.82069f, 3.08221f}};
     for (int i = 0; i < 4; ++i) {
-        auto bsdf = std::make_shared<MixtureBsdf>(std::make_shared<Lambert>(base),
-                                                  std::make_shared<Phong>(Spectrum(0.25f), exponents[i]));
+        auto bsdf =
+            std::make_shared<MixtureBsdf>(std::make_shared<Lambert>(base),
+                                          std::make_shared<Phong>(Spectrum(0.25f), exponents[i]));
         scene->add_mesh(plate(edges[i][0], edges[i][1], edges[i][2], edges[i][3]), bsdf);
     }
 

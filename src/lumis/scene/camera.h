@@ -25,7 +25,9 @@ class PerspectiveCamera {
 
   private:
     Transform camera_to_world_;
-    Vec3 origin_; // the eye, cached: every primary ray starts here
+    // Cached for generate_ray: the eye, and the world-space offsets of one raster step in x
+    // and y and of the top-left corner on the z = 1 plane of camera space.
+    Vec3 origin_, step_x_, step_y_, corner_;
     float fov_;
     int width_, height_;
     float tan_half_; // tan(fov/2): the half-extent of the smaller axis on the z = 1 plane
