@@ -28,7 +28,10 @@ int run_render(const RenderArgs& a) {
     const RenderOptions options = render_options(a.setup);
     const auto scene = load_scene(a.setup);
     const auto sampler = make_sampler(a.setup);
-    if (a.output == kDefaultOutput) std::filesystem::create_directories("out");
+    // out/ is where the documentation sends every image, so it is made when missing; any other
+    // directory must exist (a typo in a path should not silently create a tree).
+    if (std::filesystem::path(a.output).parent_path() == "out")
+        std::filesystem::create_directories("out");
     check_output_path(a.output);
     Film film(scene->camera().width(), scene->camera().height(),
               a.technique_layers ? technique_channel_names() : std::vector<std::string>{});

@@ -32,7 +32,11 @@ struct Vec3 {
     constexpr Vec3 operator-(Vec3 b) const { return {x - b.x, y - b.y, z - b.z}; }
     constexpr Vec3 operator-() const { return {-x, -y, -z}; }
     constexpr Vec3 operator*(float s) const { return {x * s, y * s, z * s}; }
-    constexpr Vec3 operator/(float s) const { return {x / s, y / s, z / s}; }
+    // One division and three products: a division costs several multiplications.
+    constexpr Vec3 operator/(float s) const {
+        const float inv = 1.0f / s;
+        return {x * inv, y * inv, z * inv};
+    }
     constexpr Vec3& operator+=(Vec3 b) { return *this = *this + b; }
     constexpr Vec3& operator-=(Vec3 b) { return *this = *this - b; }
     constexpr Vec3& operator*=(float s) { return *this = *this * s; }

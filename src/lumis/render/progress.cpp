@@ -42,11 +42,12 @@ void Progress::draw(bool final) {
     std::string bar(size_t(filled), '=');
     if (filled < width) bar += '>';
     bar.resize(size_t(width), ' ');
+    // "\r\033[K": back to the line start and erase it, so a shorter line leaves no tail.
     if (final) {
-        std::fprintf(stderr, "\r[%s] %3.0f%% %.1fs          ", bar.c_str(), frac * 100, elapsed);
+        std::fprintf(stderr, "\r\033[K[%s] %3.0f%% %.1fs", bar.c_str(), frac * 100, elapsed);
     } else {
         const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-        std::fprintf(stderr, "\r[%s] %3.0f%% %.1fs elapsed, ETA %.1fs ", bar.c_str(), frac * 100,
+        std::fprintf(stderr, "\r\033[K[%s] %3.0f%% %.1fs elapsed, ETA %.1fs", bar.c_str(), frac * 100,
                      elapsed, eta);
     }
     std::fflush(stderr);
