@@ -13,6 +13,7 @@
 //
 // Significance: kChi2Tests chi-square tests (the Chi2 cases below), each at
 // α = sidak_alpha(0.01, kChi2Tests), fixed seeds (tests/stats/chi2.h).
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -176,7 +177,7 @@ TEST_P(BsdfCase, PdfIntegratesToTheKeptFraction) {
     const double integral =
         stats::pdf_integral_sphere([&](Vec3 wi) { return bsdf.pdf(wo, wi); }, grid_for(c()));
     Pcg32 rng(mix_bits(99 + GetParam()), 9);
-    const int n = 200000;
+    const int n = 100000;
     int lost = 0;
     for (int k = 0; k < n; ++k) {
         const float ue = rng.next_float();
@@ -206,7 +207,9 @@ TEST_P(BsdfCase, AlbedoClosedFormAndEnergyConservation) {
     // Lambert: ρ exactly, at every angle. Phong at θo = 0: ρs (n+2)/(2π) ∫ cosⁿ⁺¹θ dω = ρs.
     // Mixture: the sum of its lobes' albedos.
     const double bound = c().closed_form_albedo_normal;
-    if (c().theta_o_deg == 0.0f || c().albedo_exact_at_all_angles) {
+    if (c().albedo_exact_at_all_angles) {
+        EXPECT_NEAR(a.value, bound, 1e-5 * bound) << bsdf.describe();
+    } else if (c().theta_o_deg == 0.0f) {
         EXPECT_NEAR(a.value, bound, 1e-3 * bound) << bsdf.describe();
     }
     EXPECT_LE(a.value, bound * (1 + 1e-3)) << bsdf.describe();

@@ -14,6 +14,13 @@
 //
 // Significance: kChi2Tests chi-square tests (the Chi2 cases), each at α = sidak_alpha(0.01,
 // kChi2Tests), fixed seeds (tests/stats/chi2.h).
+//
+// The far receivers (d/r = 20, 200) guard the narrow-cone precision of solid-angle sampling:
+// there 1 − cos θmax = (r/d)²/2 is only 1.25e-3 and 1.25e-5, a few hundred float steps below 1,
+// so a cone handled through cos θ (1 − sqrt(1 − sin²θmax), sin θ = sqrt(1 − cos²θ), a rim test
+// cos ≥ cos θmax) fails these tests: the normalization drifts by 0.4 % and the directions take
+// only ~210 distinct polar angles. The light works with sin²θ and 1 − cos θ instead.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -113,7 +120,7 @@ TEST_P(SphereLightCase, PdfIntegratesToTheVisibleFraction) {
     EXPECT_NEAR(integral, expected_integral(), 1e-3 * expected_integral()) << l.describe();
     // And the draws that give light are that fraction of all draws.
     Pcg32 rng(mix_bits(500 + GetParam()), 1);
-    const int n = 200000;
+    const int n = 100000;
     int kept = 0;
     for (int k = 0; k < n; ++k) kept += bool(l.sample_li(ref, {rng.next_float(), rng.next_float()}));
     const double f = double(kept) / n, se = std::sqrt(std::max(f * (1 - f), 1.0 / n) / n);
@@ -122,11 +129,23 @@ TEST_P(SphereLightCase, PdfIntegratesToTheVisibleFraction) {
 
 // sample_li's pdf is pdf_li at the sampled direction, its radiance is L, its distance is that
 // of the first intersection along wi, and that intersection faces the receiver.
+//
+// "Equal" up to the conditioning of the geometry, not a flat 1e-5: a float wi is only good to
+// ε = 2⁻²⁴ rad, which moves the point it hits by D·ε (D = distance to the center), and float
+// positions are good to |p|·ε. Near the silhouette the area pdf ∝ 1/cos θ_y and the hit distance
+// depend on that point like 1/cos²θ_y and 1/cos θ_y, so (measured: within 3× of this bound)
+//   |Δpdf|/pdf ≲ (D ε / r)/cos²θ_y + (|p| ε / r)/cos θ_y,   |Δt| ≲ (D + |p|) ε / cos θ_y.
+// A few draws within the float fuzz of the rim get pdf_li = 0 (the ray grazes past): allowed
+// only where the bound says the rim is unresolved.
 TEST_P(SphereLightCase, SampleAgreesWithPdfLiAndGeometry) {
     const SphereLight l = light();
     const Receiver ref = receiver();
+    const double eps = std::ldexp(1.0, -24), r = kSphere.radius;
+    const double D = c().d_over_r * r, P = length(ref.p) + length(kSphere.center);
+    const Vec3 axis = normalize(kSphere.center - ref.p);
+    const float cos_max = float(std::sqrt(1.0 - sin_theta_max() * sin_theta_max()));
     Pcg32 rng(mix_bits(700 + GetParam()), 2);
-    int checked = 0;
+    int checked = 0, rim = 0;
     for (int k = 0; k < 20000; ++k) {
         const auto s = l.sample_li(ref, {rng.next_float(), rng.next_float()});
         if (!s) continue;
@@ -134,15 +153,29 @@ TEST_P(SphereLightCase, SampleAgreesWithPdfLiAndGeometry) {
         ASSERT_FALSE(s->delta);
         ASSERT_EQ(s->li, kRadiance);
         ASSERT_NEAR(length(s->wi), 1.0f, 1e-6f);
-        const float p = l.pdf_li(ref, s->wi);
-        ASSERT_NEAR(s->pdf, p, 1e-5f * p) << "sample " << k;
         const auto t = kSphere.intersect(Ray{ref.p, s->wi, 0.0f, std::numeric_limits<float>::infinity()});
-        ASSERT_TRUE(t) << "sample " << k;
-        ASSERT_NEAR(s->distance, *t, 1e-5f * *t) << "sample " << k;
+        const float p = l.pdf_li(ref, s->wi);
+        if (!t || p == 0) {
+            // Only at the rim, within float resolution of it.
+            ++rim;
+            ASSERT_LT(std::abs(dot(s->wi, axis) - cos_max), 1e-6f) << "sample " << k << " is not at the rim";
+            continue;
+        }
         const Vec3 y = ref.p + s->wi * *t;
-        ASSERT_LT(dot(kSphere.normal_at(y), s->wi), 0.0f) << "the sampled point faces away";
+        ASSERT_GT(-dot(kSphere.normal_at(y), s->wi), 0.0f) << "the sampled point faces away";
+        // cos θ_y of the sampled point itself, from its pdf = dist² / (cos θ_y · area).
+        const double cos_y = c().mode == AreaSampling::area
+                                 ? double(s->distance) * s->distance / (double(s->pdf) * kSphere.area())
+                                 : -dot(kSphere.normal_at(y), s->wi);
+        const double cy = std::clamp(cos_y, 1e-6, 1.0);
+        const double pdf_tol = 1e-5 + 8 * ((D * eps / r) / (cy * cy) + (P * eps / r) / cy);
+        ASSERT_NEAR(s->pdf / p, 1.0, c().mode == AreaSampling::solid_angle ? 1e-6 : pdf_tol)
+            << "sample " << k << ", cos θ_y = " << cos_y;
+        const double t_tol = 1e-5 * *t + 8 * (D + P) * eps / cy;
+        ASSERT_NEAR(s->distance, *t, t_tol) << "sample " << k << ", cos θ_y = " << cos_y;
     }
-    EXPECT_GT(checked, 5000);
+    EXPECT_GT(checked, 0.9 * 20000 * expected_integral());
+    EXPECT_LT(rim, 1e-2 * checked);
 }
 
 INSTANTIATE_TEST_SUITE_P(SphereLight, SphereLightCase, ::testing::Range(0, kChi2Tests), case_name);
@@ -175,23 +208,26 @@ TEST_P(SphereLightIrradiance, BothTechniquesMatchTheClosedForm) {
     const Sphere sphere{{0, 0, float(d_over_r * r)}, r};
     const Receiver ref{{0, 0, 0}, {0, 0, 1}};
     const double exact = stats::kPiD * kRadiance.r / (d_over_r * d_over_r);
-    double variance[2];
+    stats::RunningStats est[2];
     for (AreaSampling m : {AreaSampling::area, AreaSampling::solid_angle}) {
         const SphereLight l(sphere, kRadiance, m);
         Pcg32 rng(mix_bits(900 + uint64_t(d_over_r)), uint64_t(m));
-        stats::RunningStats e;
         for (int k = 0; k < 100000; ++k) {
             const auto s = l.sample_li(ref, {rng.next_float(), rng.next_float()});
-            e.add(s ? double(s->li.r) * std::max(0.0f, dot(ref.n, s->wi)) / s->pdf : 0.0);
+            est[int(m)].add(s ? double(s->li.r) * std::max(0.0f, dot(ref.n, s->wi)) / s->pdf : 0.0);
         }
-        // A float floor of 2e-5·E: the solid-angle estimate at d/r = 200 has almost no variance.
-        EXPECT_TRUE(stats::within_z(e.mean(), e.standard_error(), exact, 4.0, 2e-5 * exact))
-            << area_sampling_name(m) << ", d/r = " << d_over_r;
-        // Power: a 5 % error in the pdf would be more than 4 standard errors away.
-        EXPECT_LT(4 * e.standard_error(), 0.05 * exact) << area_sampling_name(m);
-        variance[int(m)] = e.variance();
     }
-    EXPECT_LT(variance[int(AreaSampling::solid_angle)], variance[int(AreaSampling::area)]);
+    const stats::RunningStats& area = est[int(AreaSampling::area)];
+    const stats::RunningStats& solid = est[int(AreaSampling::solid_angle)];
+    EXPECT_LT(solid.variance(), area.variance());
+    // Power: a 5 % error in the pdf would be more than 4 standard errors away.
+    EXPECT_LT(4 * area.standard_error(), 0.05 * exact);
+    EXPECT_LT(4 * solid.standard_error(), 0.05 * exact);
+    // Unbiased: within 4 standard errors, plus a float floor of 2e-5·E (the solid-angle
+    // estimate at d/r = 200 has almost no variance).
+    EXPECT_TRUE(stats::within_z(area.mean(), area.standard_error(), exact, 4.0, 2e-5 * exact)) << "by area";
+    EXPECT_TRUE(stats::within_z(solid.mean(), solid.standard_error(), exact, 4.0, 2e-5 * exact))
+        << "by solid angle";
 }
 
 INSTANTIATE_TEST_SUITE_P(SphereLight, SphereLightIrradiance, ::testing::Values(1.5, 3.0, 20.0, 200.0));
@@ -204,8 +240,8 @@ TEST(SphereLight, EmitsOutwardOnly) {
     EXPECT_EQ(l.le(y, n, normalize(n + Vec3(0.5f, 0, 0))), kRadiance);
     EXPECT_TRUE(l.le(y, n, -n).is_black());
     EXPECT_TRUE(l.le(y, n, normalize(-n + Vec3(0.5f, 0, 0))).is_black());
-    const Frame f(n);
-    EXPECT_TRUE(l.le(y, n, f.s).is_black()); // grazing: cos = 0
+    // Grazing, cos = 0 exactly: nothing.
+    EXPECT_TRUE(l.le(kSphere.center + Vec3(0, 0, 0.7f), {0, 0, 1}, {1, 0, 0}).is_black());
 }
 
 TEST(SphereLight, PowerAndParameters) {

@@ -119,6 +119,14 @@ TEST(Sphere, FarRayIsAccurate) {
             const double pz = double(o.z) + double(*t) * d.z - s.center.z;
             EXPECT_NEAR(std::sqrt(px * px + py * py + pz * pz), r, 1e-6 * 1e4)
                 << "r = " << r << ", k = " << k;
+            // The exit point, past the entry (t_min between the roots).
+            const Ray beyond = ray(o, d, *t * (1 + 1e-6f) + 1e-3f * r);
+            const auto t_exit = s.intersect(beyond);
+            const auto t_exit_ref = reference_t(s, beyond);
+            ASSERT_EQ(bool(t_exit), bool(t_exit_ref)) << "r = " << r << ", k = " << k;
+            if (t_exit) {
+                EXPECT_NEAR(*t_exit / double(*t_exit_ref), 1.0, 1e-6) << "r = " << r << ", k = " << k;
+            }
         }
     }
 }

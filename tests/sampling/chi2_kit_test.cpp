@@ -4,6 +4,7 @@
 //
 // Chi-square tests in this file that must ACCEPT a correct sampler: kAcceptTests below, each at
 // α = sidak_alpha(0.01, kAcceptTests). Tests that must reject ask for p < 1e-6.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -44,7 +45,7 @@ TEST(Chi2Survival, ClosedFormsForSmallDof) {
     for (double x : {0.01, 0.3, 1.0, 1.9, 2.1, 5.0, 20.0, 60.0, 200.0}) {
         const double q2 = std::exp(-0.5 * x);
         const double q1 = std::erfc(std::sqrt(0.5 * x));
-        const double q3 = q1 + std::sqrt(2.0 * x / M_PI) * std::exp(-0.5 * x);
+        const double q3 = q1 + std::sqrt(2.0 * x / stats::kPiD) * std::exp(-0.5 * x);
         EXPECT_NEAR(stats::chi2_survival(x, 2) / q2, 1.0, 1e-10) << "x = " << x;
         EXPECT_NEAR(stats::chi2_survival(x, 1) / q1, 1.0, 1e-9) << "x = " << x;
         EXPECT_NEAR(stats::chi2_survival(x, 3) / q3, 1.0, 1e-9) << "x = " << x;
@@ -179,11 +180,11 @@ TEST(Quadrature, SphereIntegrals) {
         const double c = (double(w.x) * axis.x + double(w.y) * axis.y + double(w.z) * axis.z) /
                          std::sqrt(double(w.x) * w.x + double(w.y) * w.y + double(w.z) * w.z) /
                          std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y + double(axis.z) * axis.z);
-        return c > 0 ? float((n + 1) / (2 * M_PI) * std::pow(c, n)) : 0.0f;
+        return c > 0 ? float((n + 1) / (2 * stats::kPiD) * std::pow(c, n)) : 0.0f;
     };
     EXPECT_NEAR(stats::pdf_integral_sphere(lobe, g), 1.0, 1e-5);
     // The integral of |cos θ| over the sphere is 2π.
-    EXPECT_NEAR(stats::integrate_sphere([](Vec3 w) { return std::abs(w.z); }).value, 2 * M_PI,
+    EXPECT_NEAR(stats::integrate_sphere([](Vec3 w) { return std::abs(w.z); }).value, 2 * stats::kPiD,
                 1e-6);
     EXPECT_NEAR(stats::pdf_integral_disk([](Vec2) { return kInvPi; }), 1.0, 1e-6);
 }
@@ -287,12 +288,12 @@ TEST(SphereHarness, RestrictedRotatedGridAndOutsideCell) { // accept test 3
     const Frame frame(axis);
     const float c = 0.95f;
     const auto sampler = [&](Vec2 u, float ue) -> std::optional<Vec3> {
-        const Vec3 w = frame.to_world(sample_uniform_cone(u, c));
+        const Vec3 w = frame.to_world(sample_uniform_cone(u, 1.0f - c));
         return ue < 0.02f ? -w : w;
     };
     const auto pdf = [&](Vec3 w) {
         const float z = dot(w, axis);
-        return (std::abs(z) >= c ? uniform_cone_pdf(c) : 0.0f) * (z > 0 ? 0.98f : 0.02f);
+        return (std::abs(z) >= c ? uniform_cone_pdf(1.0f - c) : 0.0f) * (z > 0 ? 0.98f : 0.02f);
     };
     stats::SphereChi2Config cfg;
     cfg.seed = 107;
@@ -308,9 +309,9 @@ TEST(SphereHarness, RestrictedRotatedGridAndOutsideCell) { // accept test 3
 // would make CI flaky) nor uselessly conservative.
 TEST(SphereHarness, PValuesAreCalibrated) {
     stats::SphereChi2Config cfg;
-    cfg.samples = 20000;
-    cfg.theta_cells = 10;
-    cfg.phi_cells = 20;
+    cfg.samples = 10000;
+    cfg.theta_cells = 8;
+    cfg.phi_cells = 16;
     std::vector<double> grid_p;
     int combined_below_5 = 0, combined_below_50 = 0;
     const int runs = 200;

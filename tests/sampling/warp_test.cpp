@@ -86,14 +86,14 @@ class UniformCone : public ::testing::TestWithParam<float> {};
 
 TEST_P(UniformCone, Chi2AndIntegral) {
     const float cos_max = GetParam();
-    const auto pdf = [cos_max](Vec3 w) { return w.z >= cos_max ? uniform_cone_pdf(cos_max) : 0.0f; };
+    const auto pdf = [cos_max](Vec3 w) { return w.z >= cos_max ? uniform_cone_pdf(1.0f - cos_max) : 0.0f; };
     stats::SphereChi2Config cfg = config(20 + uint64_t(std::lround(1000 * (cos_max + 1))));
     cfg.theta_max = std::min(stats::kPiD, 1.05 * std::acos(double(cos_max)));
     // 1e-4: float directions quantize z near the pole by 6e-8, 3e-5 of the narrow cone's
     // 1 − cos θmax = 1e-3 (see integrate_sphere).
     EXPECT_NEAR(stats::pdf_integral_sphere(pdf, cfg), 1.0, 1e-4);
     const auto r = stats::chi2_sphere_test(
-        [cos_max](Vec2 u, float) -> std::optional<Vec3> { return sample_uniform_cone(u, cos_max); },
+        [cos_max](Vec2 u, float) -> std::optional<Vec3> { return sample_uniform_cone(u, 1.0f - cos_max); },
         pdf, cfg);
     EXPECT_GT(r.p_value, kAlpha) << r.message;
     EXPECT_EQ(r.outside, 0) << r.message;
@@ -145,7 +145,7 @@ TEST(Warp, PowerCosinePdfSpecialCases) {
     EXPECT_EQ(power_cosine_pdf(-0.3f, 10.0f), 0.0f);
     EXPECT_EQ(cosine_hemisphere_pdf(-0.3f), 0.0f);
     // The mode of a lobe: (n + 1)/(2π).
-    EXPECT_NEAR(power_cosine_pdf(1.0f, 1000.0f), 1001.0 / (2 * M_PI), 1e-3);
+    EXPECT_NEAR(power_cosine_pdf(1.0f, 1000.0f), 1001.0 / (2 * stats::kPiD), 1e-3);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -191,7 +191,7 @@ TEST(Warp, DirectionsAreUnitAndInTheirDomain) {
         check("uniform hemisphere", sample_uniform_hemisphere(u), u, 0.0f);
         check("uniform sphere", sample_uniform_sphere(u), u, -1.0f);
         check("cosine hemisphere", sample_cosine_hemisphere(u), u, 0.0f);
-        for (float c : {-0.5f, 0.5f, 0.999f}) check("cone", sample_uniform_cone(u, c), u, c - 1e-6f);
+        for (float c : {-0.5f, 0.5f, 0.999f}) check("cone", sample_uniform_cone(u, 1.0f - c), u, c - 1e-6f);
         for (float n : {1.0f, 10.0f, 100.0f, 1000.0f}) check("power cosine", sample_power_cosine(u, n), u, 0.0f);
     }
 }

@@ -1,7 +1,12 @@
 // The statistical test kit: Pearson's chi-square goodness-of-fit test and the helpers every
-// sampling test of lumis uses. Header-only; include "stats/chi2.h" (the maths), and
-// "stats/sphere_chi2.h" (directions), "stats/disk_chi2.h" (points on a disk) or
-// "stats/estimate.h" (mean ± standard error) for the harnesses.
+// sampling test of lumis uses. Header-only (nothing to add to the build but the include path
+// tests/):
+//   stats/chi2.h           the chi-square distribution, Pearson's statistic with pooling, Šidák
+//   stats/sphere_chi2.h    chi2_sphere_test: a direction sampler against its pdf per solid angle;
+//                          integrate_sphere / pdf_integral_sphere
+//   stats/disk_chi2.h      chi2_disk_test: a point sampler on a disk against its pdf per area
+//   stats/estimate.h       RunningStats (Welford), mean_and_stderr, within_z: unbiasedness tests
+//   stats/quadrature.h, stats/grid_chi2.h   the machinery underneath
 //
 // ## What a sampling test proves
 // A routine `sample(u) → ω` and its density `pdf(ω)` agree when the histogram of many samples
@@ -14,41 +19,61 @@
 // the pdf to be chance: the sampler, the pdf, or both are wrong.
 //
 // ## Significance level and determinism
-// - Each test file runs k chi-square tests and rejects a single one when p < α_k with
-//   α_k = sidak_alpha(0.01, k) = 1 − (1 − 0.01)^(1/k): a correct implementation then fails the
-//   whole file with probability 1 %, however many tests it contains (Šidák correction).
-// - Every test uses a fixed seed for its PCG32 stream (lumis::Pcg32 seeded with the test's seed),
-//   so CI is deterministic: a test that passes once passes always, and a failure is reproducible
-//   bit for bit. Do not "fix" a failure by changing the seed: a failure at α = 1 % Šidák-
-//   corrected is far more likely a bug than bad luck. Changing a seed is legitimate only when the
-//   sampler's consumption of random numbers changes, and then the new seed is simply the next one.
-// - To prove a test CAN fail, each harness is also run against a deliberately wrong pdf (a 5 %
-//   shape error) in tests/sampling/chi2_kit_test.cpp, which must give p < 1e-6.
+// - α = 0.01 per test file, Šidák-corrected: a file that runs k chi-square tests rejects one
+//   when its p < sidak_alpha(0.01, k) = 1 − 0.99^(1/k). A correct implementation then fails the
+//   file with probability 1 %, however many tests it holds. Each file states its k.
+// - Seeds are fixed: every harness draws its u from lumis::Pcg32 seeded with the test's seed, so
+//   CI is deterministic — a test that passes once passes always, and a failure reproduces bit for
+//   bit. Do not "fix" a failure by changing the seed: at α = 1 % Šidák-corrected a failure is far
+//   more likely a bug than bad luck. (Changing a seed is fine when a sampler's consumption of
+//   random numbers changes; then every seed of the file is equally arbitrary.)
+// - The tests can fail: tests/sampling/chi2_kit_test.cpp runs the harnesses against
+//   deliberately wrong pdfs (a 5 % shape error, a wrong lobe, a localized defect, unaccounted
+//   lost samples) and requires p < 1e-6, and checks that p-values of correct samplers are uniform.
 //
 // ## Testing a new sampling routine (microfacet BSDFs, triangle/rectangle/disk lights, envmaps)
 //   #include "stats/sphere_chi2.h"
 //   stats::SphereChi2Config cfg;            // 40 θ × 80 φ cells over the whole sphere, N = 1e6
 //   cfg.seed = 17;                          // a fixed seed per test
-//   auto r = stats::chi2_sphere_test(
-//       [&](Vec2 u, float u_extra) -> std::optional<Vec3> {   // nullopt = lost sample
-//           auto s = bsdf.sample(wo, u_extra, u);
+//   const auto r = stats::chi2_sphere_test(
+//       [&](Vec2 u, float u_extra) -> std::optional<Vec3> {  // nullopt = a lost sample
+//           const auto s = bsdf.sample(wo, u_extra, u);
 //           return s ? std::optional<Vec3>(s->wi) : std::nullopt; },
 //       [&](Vec3 wi) { return bsdf.pdf(wo, wi); },          // per solid angle, whole sphere
 //       cfg);
 //   EXPECT_GT(r.p_value, kAlpha) << r.message;             // kAlpha = sidak_alpha(0.01, k)
 //   EXPECT_EQ(r.non_unit, 0) << r.message;
 // and separately that the pdf integrates to 1 (or to 1 − the lost fraction):
-//   EXPECT_NEAR(stats::pdf_integral_sphere(pdf), 1.0, 1e-3);
-// Notes:
-// - Samples the routine rejects (nullopt) go to a "lost" cell whose expected count is
-//   N·(1 − ∫pdf): a pdf that integrates to less than 1 must be matched by that many lost draws.
-// - Narrow lobes and small cones must be resolved by the grid: align the grid with the lobe
-//   (cfg.frame = Frame(axis)) and restrict it to θ ≤ cfg.theta_max (directions beyond go to an
-//   "outside" cell). A lobe much narrower than a cell is tested only coarsely.
-// - Besides the θ×φ grid, the harness runs the θ marginal and the φ marginal (rings and
-//   sectors): smooth shape errors hide in the noise of thousands of cells but stand out in the
-//   40 rings. The returned p_value combines the three (Šidák over 3), so it counts as one test.
+//   EXPECT_NEAR(stats::pdf_integral_sphere(pdf, cfg), 1.0, 1e-3);
+// Then check that `sample` returns eval() and pdf() at the direction it drew, and that f·cos/pdf
+// (or Li·cos/pdf) is unbiased against a closed form with stats::within_z.
+//
+// ## How the sphere harness works, and its knobs
+// - Cells: θ × φ around the pole cfg.frame.n, θ ∈ [0, cfg.theta_max] binned in θ (default) or in
+//   cos θ; directions beyond theta_max go to one "outside" cell, samples the routine rejects
+//   (nullopt) to a "lost" cell whose expected count is N·(1 − ∫pdf). A pdf that integrates to
+//   less than 1 must be matched by that many lost draws.
+// - Three tests on one histogram: the θ×φ grid, its θ marginal (rings) and its φ marginal
+//   (sectors), each with the outside and lost cells. Smooth shape errors drown in the noise of
+//   3200 cells but stand out in 40 rings; localized errors need the grid. r.p_value is their
+//   Šidák combination and counts as ONE test for the file's k.
+// - Expected counts are integrated adaptively (quadrature.h) to 2 % of each cell's √E, robust to
+//   steps (support boundaries, horizon cut-offs) and integrable singularities (a sphere light's
+//   silhouette when sampled by area). r.message reports the integration error estimate and the
+//   cells that stopped at the region budget (pdfs noisy at float resolution).
+// - Resolve what you test. A lobe much narrower than a cell is tested only coarsely: align the
+//   grid with the lobe (cfg.frame = Frame(axis)) and restrict it to the cap that holds all but
+//   ~1e-6 of it (cfg.theta_max); for cones and sphere lights use θmax·1.05. The marginals then
+//   resolve the lobe's shape (the warp tests catch a 5 % error in a Phong exponent of 1000).
+// - Float rounding is real and the test sees it. With N = 1e6 the lost cell detects a pdf
+//   normalization error of ~3e-5. Float directions quantize cos θ near the pole by 6e-8, and a
+//   cosⁿ lobe amplifies the 6e-8 norm error of a float unit vector n-fold (1.2e-4 at n = 2000).
+//   Where such an error is inherent, forgive it explicitly with cfg.normalization_slack (a
+//   fitted scale within ±slack, one nuisance parameter) and say why; where it is a defect of the
+//   code (an avoidable cancellation, say), fix the code rather than loosen the test.
 // - Keep N·(cells) balanced: with 3200 cells and N = 1e6 the average cell holds ~300 samples.
+//   A harness call costs ~0.1–0.3 s in Release for N = 1e6.
+// - LUMIS_STATS_VERBOSE=1 prints a one-line summary of every harness call, passing or not.
 #pragma once
 
 #include <algorithm>
@@ -59,6 +84,8 @@
 #include <vector>
 
 namespace lumis::stats {
+
+inline constexpr double kPiD = 3.14159265358979323846;
 
 // Set LUMIS_STATS_VERBOSE=1 to have every harness print a one-line summary to stderr (passing
 // tests included), e.g. to see how far from the threshold a sampler's p-values are.

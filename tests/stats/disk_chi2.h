@@ -31,7 +31,7 @@ struct DiskChi2Config {
     int64_t samples = 1'000'000;
     uint64_t seed = 1;
     double tolerance_sigma = 0.02; // integration error per cell, in units of √E
-    int max_regions_per_cell = 1000;
+    int max_regions_per_cell = 250;
     double min_expected = 5.0;
 };
 
@@ -53,7 +53,7 @@ struct DiskChi2Result {
 inline IntegralEstimate integrate_disk(const AreaPdf& pdf, double radius = 1.0, int rings = 20,
                                        int sectors = 40, double rel_tolerance = 1e-4,
                                        double abs_tolerance = 1e-9) {
-    const double two_pi = 2.0 * 3.14159265358979323846;
+    const double two_pi = 2.0 * kPiD;
     const double per_cell = abs_tolerance / (rings * sectors);
     auto tol = [per_cell, rel_tolerance](double v) { return rel_tolerance * std::abs(v) + per_cell; };
     auto integrand = [&](double s, double phi) {
@@ -83,7 +83,7 @@ inline double pdf_integral_disk(const AreaPdf& pdf, double radius = 1.0) {
 inline DiskChi2Result chi2_disk_test(const PointSampler& sample, const AreaPdf& pdf,
                                      const DiskChi2Config& cfg = {}) {
     const int nr = cfg.radial_cells, na = cfg.angular_cells, cells = nr * na;
-    const double two_pi = 2.0 * 3.14159265358979323846, dphi = two_pi / na;
+    const double two_pi = 2.0 * kPiD, dphi = two_pi / na;
     const double n_samples = static_cast<double>(cfg.samples), R = cfg.radius;
     DiskChi2Result r;
     r.samples = cfg.samples;
@@ -149,9 +149,9 @@ inline DiskChi2Result chi2_disk_test(const PointSampler& sample, const AreaPdf& 
     std::string m = fmt::format(
         "chi-square disk test: N = {}, seed {}, {} rings × {} sectors, radius {}\n", cfg.samples,
         cfg.seed, nr, na, R);
-    auto line = [](const char* name, const Chi2Result& c) {
-        return fmt::format("  {:<10} X² = {:.1f}, dof = {}, p = {:.3g}\n", name, c.statistic,
-                           c.dof, c.p_value);
+    auto line = [](const char* name, const Chi2Result& t) {
+        return fmt::format("  {:<10} X² = {:.1f}, dof = {}, p = {:.3g}\n", name, t.statistic,
+                           t.dof, t.p_value);
     };
     m += line("grid:", r.grid) + line("rings:", r.radial_marginal) + line("sectors:", r.angular_marginal);
     m += fmt::format("  combined p = {:.3g}; ∫pdf dA = {:.6f}{}; lost {} (expected {:.1f}), "

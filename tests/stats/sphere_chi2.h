@@ -26,8 +26,6 @@
 
 namespace lumis::stats {
 
-inline constexpr double kPiD = 3.14159265358979323846;
-
 // How the θ range [0, theta_max] is cut: equal steps of θ, or of cos θ (equal solid angle).
 enum class ThetaBins { theta, cos_theta };
 
@@ -45,7 +43,10 @@ struct SphereChi2Config : SphereGrid {
     // Allowed integration error of a cell's expected count, in units of its √E (and of 0.1
     // counts for empty cells). 0.02 inflates X² by well under 0.1 % of its dof.
     double tolerance_sigma = 0.02;
-    int max_regions_per_cell = 1000;
+    // Region budget per cell. Cells that reach it are those whose pdf is noisy at float
+    // resolution (the silhouette of a sphere light sampled by area, cosⁿ lobes with n in the
+    // thousands): more regions only chase the rounding. They are counted in capped_cells.
+    int max_regions_per_cell = 250;
     double min_expected = 5.0;
     int report_cells = 10; // cells listed in the failure message
     // Relative error of the pdf's normalization to forgive (default: none). The lost cell makes
@@ -73,6 +74,7 @@ struct SphereChi2Result {
     double normalization_scale = 1; // the c applied within cfg.normalization_slack
     double integration_error = 0; // estimated error of all expected counts, in counts
     bool pdf_finite = true;       // false if pdf returned NaN/∞ at an integration node
+    int capped_cells = 0;         // cells whose integration stopped at max_regions_per_cell
     int64_t samples = 0;
     int64_t lost = 0;      // sampler returned nullopt (or a NaN direction: see `invalid`)
     int64_t invalid = 0;   // directions with a NaN/∞ component, or zero length (counted as lost)
@@ -134,7 +136,7 @@ inline double deg(double rad) { return rad * 180.0 / kPiD; }
 // cone with 1 − cos θmax = 1e-3 integrates to 1 ± 3e-5 whatever the quadrature does.
 inline IntegralEstimate integrate_sphere(const DirectionPdf& f, const SphereGrid& grid = {},
                                          double rel_tolerance = 1e-4, double abs_tolerance = 1e-9,
-                                         int max_regions_per_cell = 400) {
+                                         int max_regions_per_cell = 250) {
     const detail::ThetaMap map(grid.theta_bins, grid.theta_max);
     const int cells = grid.theta_cells * grid.phi_cells;
     const bool has_outside = grid.theta_max < kPiD;
@@ -247,6 +249,7 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
             integral += e.value;
             error += e.error;
             r.pdf_finite = r.pdf_finite && e.finite;
+            r.capped_cells += !e.converged;
         }
     double outside_integral = 0;
     if (has_outside) {
@@ -274,9 +277,9 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
                                            1.0 + cfg.normalization_slack);
         for (double& e : expected) e *= r.normalization_scale;
     }
-    const double c = r.normalization_scale;
-    r.expected_outside = n_samples * c * outside_integral;
-    r.expected_lost = n_samples * std::max(0.0, 1.0 - c * r.pdf_integral);
+    const double scale = r.normalization_scale;
+    r.expected_outside = n_samples * scale * outside_integral;
+    r.expected_lost = n_samples * std::max(0.0, 1.0 - scale * r.pdf_integral);
 
     // 3. The three Pearson tests (grid, θ rings, φ sectors), each with the outside and lost cells.
     std::vector<double> extra_o, extra_e;
@@ -312,14 +315,15 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
         cfg.samples, cfg.seed, nt, np, detail::deg(cfg.theta_max),
         cfg.theta_bins == ThetaBins::theta ? "θ" : "cos θ", cfg.frame.n.x, cfg.frame.n.y,
         cfg.frame.n.z);
-    auto line = [](const char* name, const Chi2Result& c) {
+    auto line = [](const char* name, const Chi2Result& t) {
         return fmt::format("  {:<10} X² = {:.1f}, dof = {}, p = {:.3g} ({} input cells pooled)\n",
-                           name, c.statistic, c.dof, c.p_value, c.pooled_from);
+                           name, t.statistic, t.dof, t.p_value, t.pooled_from);
     };
     m += line("grid:", r.grid) + line("θ rings:", r.theta_marginal) + line("φ sectors:", r.phi_marginal);
-    m += fmt::format("  combined p = {:.3g}; ∫pdf dω = {:.6f} (integration error ≲ {:.2g} counts{}{})\n",
-                     r.p_value, r.pdf_integral, r.integration_error,
-                     c != 1.0 ? fmt::format("; pdf scaled by {:.6f} within the slack", c) : "",
+    m += fmt::format("  combined p = {:.3g}; ∫pdf dω = {:.6f} (integration error ≲ {:.2g} counts, "
+                     "{} cells at the region cap{}{})\n",
+                     r.p_value, r.pdf_integral, r.integration_error, r.capped_cells,
+                     scale != 1.0 ? fmt::format("; pdf scaled by {:.6f} within the slack", scale) : "",
                      r.pdf_finite ? "" : "; PDF RETURNED NaN/∞");
     m += fmt::format("  lost: observed {}, expected {:.1f}; outside θmax: observed {}, expected {:.1f}; "
                      "invalid {}, non-unit {}\n",
@@ -332,10 +336,10 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
     std::sort(idx.begin(), idx.end(), [&](int a, int b) { return std::abs(z(a)) > std::abs(z(b)); });
     m += "  worst cells, z = (O − E)/√E:\n";
     for (int k = 0; k < std::min<int>(cfg.report_cells, int(idx.size())); ++k) {
-        const int c = idx[k], i = c / np, j = c % np;
+        const int cell = idx[k], i = cell / np, j = cell % np;
         m += fmt::format("    θ [{:.4g}°, {:.4g}°] φ [{:.4g}°, {:.4g}°]: O = {}, E = {:.1f}, z = {:+.2f}\n",
                          theta_edge(i), theta_edge(i + 1), detail::deg(j * dphi),
-                         detail::deg((j + 1) * dphi), observed[c], expected[c], z(c));
+                         detail::deg((j + 1) * dphi), observed[cell], expected[cell], z(cell));
     }
     int impossible = 0;
     double impossible_count = 0;

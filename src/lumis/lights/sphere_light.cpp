@@ -21,9 +21,17 @@ bool SphereLight::inside(Vec3 p) const {
     return length_squared(p - sphere_.center) <= sphere_.radius * sphere_.radius;
 }
 
-float SphereLight::cos_theta_max(Vec3 p) const {
-    const float sin2 = sqr(sphere_.radius) / length_squared(p - sphere_.center);
-    return safe_sqrt(1.0f - sin2);
+SphereLight::Cone SphereLight::cone(Vec3 p) const {
+    // sin²θmax = r²/d² is exact; 1 − cos θmax = sin²/(1 + cos) avoids the cancellation of
+    // 1 − sqrt(1 − sin²), which loses every digit for a far receiver (r/d = 1/200 leaves
+    // 1 − cos θmax = 1.25e-5, a few hundred float steps below 1).
+    Cone c;
+    c.axis = sphere_.center - p;
+    c.distance2 = length_squared(c.axis);
+    c.axis = c.axis / std::sqrt(c.distance2);
+    c.sin2_max = sqr(sphere_.radius) / c.distance2;
+    c.one_minus_cos_max = c.sin2_max / (1.0f + safe_sqrt(1.0f - c.sin2_max));
+    return c;
 }
 
 std::optional<LightSample> SphereLight::sample_li(const Receiver& ref, Vec2 u) const {
@@ -47,28 +55,29 @@ std::optional<LightSample> SphereLight::sample_by_area(const Receiver& ref, Vec2
 }
 
 std::optional<LightSample> SphereLight::sample_by_solid_angle(const Receiver& ref, Vec2 u) const {
-    const Vec3 to_center = sphere_.center - ref.p;
-    const float dc2 = length_squared(to_center);
-    const float dc = std::sqrt(dc2);
-    const float cos_max = safe_sqrt(1.0f - sqr(sphere_.radius) / dc2);
-    if (cos_max >= 1.0f) return sample_by_area(ref, u); // cone too thin for float: no better
-    const Vec3 local = sample_uniform_cone(u, cos_max);
-    const Vec3 wi = Frame(to_center / dc).to_world(local);
-    // Distance to the near side along wi, from the triangle (receiver, centre, hit point):
-    // t = dc cos θ − sqrt(r² − dc² sin²θ). At the cone's rim the root is 0 (the tangent point).
-    const float cos_t = local.z;
-    const float sin2 = std::max(0.0f, 1.0f - cos_t * cos_t);
-    const float dist = dc * cos_t - safe_sqrt(sqr(sphere_.radius) - dc2 * sin2);
-    return LightSample{wi, radiance_, uniform_cone_pdf(cos_max), dist, false};
+    const Cone c = cone(ref.p);
+    if (!(c.one_minus_cos_max > 0)) return sample_by_area(ref, u); // too far for float
+    const Vec3 local = sample_uniform_cone(u, c.one_minus_cos_max);
+    const Vec3 wi = Frame(c.axis).to_world(local);
+    // Distance to the near side along the float direction wi actually returned: with the
+    // centre at distance d, t = d (cos γ − sqrt(sin²θmax − sin²γ)), γ the angle between wi and
+    // the axis, sin²γ = |wi × axis|² (precise for small γ, unlike 1 − cos²γ). At the rim the
+    // root is 0: the tangent point.
+    const float cos_g = dot(wi, c.axis);
+    const float sin2_g = length_squared(cross(wi, c.axis));
+    const float dist = std::sqrt(c.distance2) * (cos_g - safe_sqrt(c.sin2_max - sin2_g));
+    return LightSample{wi, radiance_, uniform_cone_pdf(c.one_minus_cos_max), dist, false};
 }
 
 float SphereLight::pdf_li(const Receiver& ref, Vec3 wi) const {
     if (sampling_ == AreaSampling::solid_angle && !inside(ref.p)) {
-        // wi reaches the sphere exactly when it lies inside the subtended cone.
-        const float cos_max = cos_theta_max(ref.p);
-        if (cos_max < 1.0f) {
-            const float cos_w = dot(wi, normalize(sphere_.center - ref.p));
-            return cos_w >= cos_max ? uniform_cone_pdf(cos_max) : 0.0f;
+        const Cone c = cone(ref.p);
+        if (c.one_minus_cos_max > 0) {
+            // wi reaches the sphere exactly when it lies inside the subtended cone; the test
+            // |wi × axis|² ≤ sin²θmax keeps its precision for narrow cones, where cos does not.
+            const bool in_cone =
+                dot(wi, c.axis) > 0 && length_squared(cross(wi, c.axis)) <= c.sin2_max;
+            return in_cone ? uniform_cone_pdf(c.one_minus_cos_max) : 0.0f;
         }
     }
     // By area: the pdf of the first point the ray meets, if it faces the receiver.

@@ -33,8 +33,14 @@ class SphereLight final : public Light {
     std::optional<LightSample> sample_by_area(const Receiver& ref, Vec2 u) const;
     std::optional<LightSample> sample_by_solid_angle(const Receiver& ref, Vec2 u) const;
     bool inside(Vec3 p) const;
-    // cos θmax of the subtended cone seen from p (p outside the sphere).
-    float cos_theta_max(Vec3 p) const;
+    // The cone the sphere subtends from p (p outside the sphere).
+    struct Cone {
+        Vec3 axis;               // unit direction to the centre
+        float distance2;         // squared distance to the centre
+        float sin2_max;          // sin²θmax = r²/d²
+        float one_minus_cos_max; // 1 − cos θmax, computed without cancellation
+    };
+    Cone cone(Vec3 p) const;
 
     Sphere sphere_;
     Spectrum radiance_;

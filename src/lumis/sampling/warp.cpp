@@ -42,12 +42,14 @@ Vec3 sample_cosine_hemisphere(Vec2 u) {
     return {d.x, d.y, z};
 }
 
-Vec3 sample_uniform_cone(Vec2 u, float cos_theta_max) {
-    const float cos_theta = (1.0f - u.x) + u.x * cos_theta_max;
-    return spherical_direction(cos_theta, 2.0f * kPi * u.y);
+Vec3 sample_uniform_cone(Vec2 u, float one_minus_cos_max) {
+    const float h = u.x * one_minus_cos_max; // 1 − cos θ, uniform in [0, h_max]
+    const float sin_theta = safe_sqrt(h * (2.0f - h));
+    const float phi = 2.0f * kPi * u.y;
+    return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), 1.0f - h};
 }
 
-float uniform_cone_pdf(float cos_theta_max) { return 1.0f / (2.0f * kPi * (1.0f - cos_theta_max)); }
+float uniform_cone_pdf(float one_minus_cos_max) { return 1.0f / (2.0f * kPi * one_minus_cos_max); }
 
 Vec3 sample_power_cosine(Vec2 u, float exponent) {
     // The cdf of cos θ under p ∝ cosⁿθ sin θ is cos^(n+1) θ; invert it: cos θ = u^(1/(n+1)).

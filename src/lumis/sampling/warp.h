@@ -30,9 +30,11 @@ inline float cosine_hemisphere_pdf(float cos_theta) {
 }
 
 // Uniform direction in the cone of half-angle θmax around +z: cos θ uniform in [cos θmax, 1].
-// pdf = 1 / (2π (1 − cos θmax)).
-Vec3 sample_uniform_cone(Vec2 u, float cos_theta_max);
-float uniform_cone_pdf(float cos_theta_max);
+// pdf = 1 / (2π (1 − cos θmax)). The cone is given by h_max = 1 − cos θmax, not by cos θmax:
+// for a narrow cone cos θmax is within a few float steps of 1 (spacing 6e-8) while h_max is
+// exact, so the warp draws h = u·h_max and takes sin θ = sqrt(h (2 − h)) without cancellation.
+Vec3 sample_uniform_cone(Vec2 u, float one_minus_cos_max);
+float uniform_cone_pdf(float one_minus_cos_max);
 
 // Power-cosine lobe around +z, p(ω) ∝ cosⁿθ: cos θ = u1^(1/(n+1)).
 // pdf = (n+1)/(2π) cosⁿθ (Lafortune & Willems 1994).
