@@ -26,10 +26,11 @@ SphereLight::Cone SphereLight::cone(Vec3 p) const {
     // 1 − sqrt(1 − sin²), which loses every digit for a far receiver (r/d = 1/200 leaves
     // 1 − cos θmax = 1.25e-5, a few hundred float steps below 1).
     Cone c;
-    c.axis = sphere_.center - p;
-    c.distance2 = length_squared(c.axis);
-    c.axis = c.axis / std::sqrt(c.distance2);
-    c.sin2_max = sqr(sphere_.radius) / c.distance2;
+    const Vec3 to_center = sphere_.center - p;
+    c.distance2 = length_squared(to_center);
+    const float inv_distance = 1.0f / std::sqrt(c.distance2);
+    c.axis = to_center * inv_distance;
+    c.sin2_max = sqr(sphere_.radius * inv_distance);
     c.one_minus_cos_max = c.sin2_max / (1.0f + safe_sqrt(1.0f - c.sin2_max));
     return c;
 }

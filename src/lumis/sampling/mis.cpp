@@ -41,10 +41,10 @@ float weight(Heuristic h, float p_self, float p_other) {
     case Heuristic::balance:
         return p_self / (p_self + p_other);
     case Heuristic::power: {
-        // Divide through by the larger pdf so the squares cannot overflow.
-        const float m = std::max(p_self, p_other);
-        const float a = p_self / m, b = p_other / m;
-        return (a * a) / (a * a + b * b);
+        // p_s² / (p_s² + p_o²) = 1 / (1 + r²) with r = p_o / p_s: no square can overflow, and
+        // a huge r gives 0 as it should.
+        const float r = p_other / p_self;
+        return 1.0f / (1.0f + r * r);
     }
     case Heuristic::maximum:
         if (p_self == p_other) return 0.5f;
