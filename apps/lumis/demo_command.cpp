@@ -54,14 +54,12 @@ int run_demo(DemoArgs a) {
         if (!s.quiet) fmt::print(stderr, "{}: {}\n", v.label, integrator.describe());
         const RenderStats stats =
             render(*scene, integrator, *make_sampler(s), film, render_options(s));
-        std::vector<NamedLayer> layers = {{"variance", film.variance_of_mean()}};
-        for (auto& l : film.technique_layers()) layers.push_back(std::move(l));
         const std::string base = a.output_dir + "/" + v.file;
-        write_image(base + ".exr", film.mean(), layers);
+        write_film(base + ".exr", film);
         write_image(base + ".png", film.mean(), {}, a.exposure);
         if (!s.quiet)
             fmt::print(stderr, "  wrote {}.exr and .png ({:.2f} s, {:.2f} M rays/s)\n", base,
-                       stats.seconds, double(stats.rays) / std::max(stats.seconds, 1e-9) * 1e-6);
+                       stats.seconds, mega_rays_per_second(stats));
         if (stats.interrupted) return kExitInterrupted;
         done.push_back({v, film.mean(), film.technique_layers()});
     }
@@ -95,7 +93,7 @@ Run add_demo_command(CLI::App& app) {
     cmd->add_option("--output-dir", args->output_dir, "where the images go")->capture_default_str();
     cmd->add_option("--exposure", args->exposure, "exposure in stops for the PNGs")
         ->capture_default_str();
-    add_render_options(*cmd, args->setup);
+    add_render_options(*cmd, args->setup, StrategyOptions::left_out);
     return [cmd, args]() -> int { return *cmd ? run_demo(*args) : -1; };
 }
 

@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "commands.h"
-#include "lumis/image/image_io.h"
 #include "lumis/render/interrupt.h"
 #include "render_setup.h"
 
@@ -39,15 +38,13 @@ int run_render(const RenderArgs& a) {
     install_interrupt_handler();
     const RenderStats stats = render(*scene, integrator, *sampler, film, options);
 
-    std::vector<NamedLayer> layers = {{"variance", film.variance_of_mean()}};
-    for (auto& l : film.technique_layers()) layers.push_back(std::move(l));
-    write_image(a.output, film.mean(), layers, a.exposure);
+    write_film(a.output, film, a.exposure);
 
     if (!a.setup.quiet) {
         fmt::print(stderr, "{}: {}x{}, {} spp, {}\n", a.output, film.width(), film.height(),
                    options.spp, integrator.describe());
         fmt::print(stderr, "{:.2f} s, {:.2f} M rays/s{}\n", stats.seconds,
-                   double(stats.rays) / std::max(stats.seconds, 1e-9) * 1e-6,
+                   mega_rays_per_second(stats),
                    stats.interrupted ? ", interrupted: wrote the samples finished so far" : "");
         if (film.dropped_samples() > 0)
             fmt::print(stderr, "warning: {} samples were NaN or infinite and were dropped\n",

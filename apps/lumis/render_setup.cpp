@@ -5,24 +5,27 @@
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "lumis/image/image_io.h"
 #include "lumis/math/error.h"
 #include "lumis/render/progress.h"
 #include "lumis/samplers/independent.h"
 
 namespace lumis::cli {
 
-void add_render_options(CLI::App& cmd, RenderSetup& s) {
+void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy) {
     cmd.add_option("--spp", s.spp, "camera samples per pixel")->capture_default_str();
     cmd.add_option("--seed", s.seed, "random seed; the image depends only on it")
         ->capture_default_str();
     cmd.add_option("--threads", s.threads, "worker threads (0: all cores)")->capture_default_str();
     cmd.add_option("--resolution", s.resolution, "image size WxH (default: the scene's)");
     cmd.add_option("--integrator", s.integrator, "integrator: direct")->capture_default_str();
-    cmd.add_option("--strategy", s.strategy,
-                   "direct-lighting estimator: uniform|cosine|bsdf|light|mis")
-        ->capture_default_str();
-    cmd.add_option("--heuristic", s.heuristic, "MIS heuristic: balance|power|max|cutoff")
-        ->capture_default_str();
+    if (strategy == StrategyOptions::registered) {
+        cmd.add_option("--strategy", s.strategy,
+                       "direct-lighting estimator: uniform|cosine|bsdf|light|mis")
+            ->capture_default_str();
+        cmd.add_option("--heuristic", s.heuristic, "MIS heuristic: balance|power|max|cutoff")
+            ->capture_default_str();
+    }
     cmd.add_option("--light-samples", s.light_samples, "light samples per camera sample")
         ->capture_default_str();
     cmd.add_option("--bsdf-samples", s.bsdf_samples,
@@ -95,6 +98,16 @@ RenderOptions render_options(const RenderSetup& s) {
     o.threads = s.threads;
     o.progress = !s.quiet && stderr_is_terminal();
     return o;
+}
+
+void write_film(const std::string& path, const Film& film, float exposure) {
+    std::vector<NamedLayer> layers = {{"variance", film.variance_of_mean()}};
+    for (auto& l : film.technique_layers()) layers.push_back(std::move(l));
+    write_image(path, film.mean(), layers, exposure);
+}
+
+double mega_rays_per_second(const RenderStats& stats) {
+    return double(stats.rays) / std::max(stats.seconds, 1e-9) * 1e-6;
 }
 
 void check_output_path(const std::string& path) {

@@ -30,13 +30,23 @@ struct RenderSetup {
 };
 
 // Registers the sampling and scene options (everything but the scene argument and output).
-void add_render_options(CLI::App& cmd, RenderSetup& s);
+// The demo, which renders every strategy itself, leaves out --strategy and --heuristic.
+enum class StrategyOptions { registered, left_out };
+void add_render_options(CLI::App& cmd, RenderSetup& s,
+                        StrategyOptions strategy = StrategyOptions::registered);
 
 // Checks every option and builds the pieces; throws lumis::Error naming the bad option.
 std::unique_ptr<Scene> load_scene(const RenderSetup& s);
 DirectOptions direct_options(const RenderSetup& s);
 std::unique_ptr<Sampler> make_sampler(const RenderSetup& s);
 RenderOptions render_options(const RenderSetup& s);
+
+// Writes the film's mean to `path`; an EXR also gets the `variance` layer and the film's
+// technique layers.
+void write_film(const std::string& path, const Film& film, float exposure = 0);
+
+// Millions of rays per second of a finished render.
+double mega_rays_per_second(const RenderStats& stats);
 
 // Throws lumis::Error when `path` cannot be written (unknown extension, missing or read-only
 // directory), so a bad -o fails before a long render rather than after it.
