@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <exception>
+#include <new>
 #include <vector>
 
 #include "commands.h"
@@ -42,6 +43,9 @@ int main(int argc, char** argv) {
     } catch (const lumis::Error& e) {
         fmt::print(stderr, "lumis: error: {}\n", e.what());
         return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "lumis: error: out of memory (try a smaller --resolution)\n");
+        return 1;
     } catch (const std::exception& e) {
         fmt::print(stderr, "lumis: error: {}\n", e.what());
         return 1;

@@ -42,9 +42,9 @@ void parse_resolution(const std::string& text, int& w, int& h) {
     char x = 0;
     char extra = 0;
     if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-        w <= 0 || h <= 0 || w > 65536 || h > 65536)
-        throw Error(fmt::format("--resolution: expected WxH with positive sizes (e.g. 640x360), "
-                                "got '{}'",
+        w <= 0 || h <= 0 || w > 16384 || h > 16384)
+        throw Error(fmt::format("--resolution: expected WxH with sizes from 1 to 16384 (e.g. "
+                                "640x360), got '{}'",
                                 text));
 }
 } // namespace
@@ -92,7 +92,8 @@ std::unique_ptr<Sampler> make_sampler(const RenderSetup& s) {
 
 RenderOptions render_options(const RenderSetup& s) {
     if (s.spp <= 0) throw Error(fmt::format("--spp must be >= 1, got {}", s.spp));
-    if (s.threads < 0) throw Error(fmt::format("--threads must be >= 0, got {}", s.threads));
+    if (s.threads < 0 || s.threads > 1024)
+        throw Error(fmt::format("--threads must be in 0..1024, got {}", s.threads));
     RenderOptions o;
     o.spp = s.spp;
     o.threads = s.threads;
