@@ -60,12 +60,20 @@ TEST(BitmapFont, DrawnTextSpansItsMeasuredSize) {
     EXPECT_EQ(box.height(), text_height(2));
 }
 
+TEST(BitmapFont, DescendersHangBelowTheBaseline) {
+    Image8 x(5, 8), p(5, 8);
+    draw_text(x, 0, 0, "x", 1, 255, 255, 255);
+    draw_text(p, 0, 0, "p", 1, 255, 255, 255);
+    EXPECT_EQ(white_box(x, 0, 0, 5, 8).y1, 6); // x ends on the baseline, row 6
+    EXPECT_EQ(white_box(p, 0, 0, 5, 8).y1, 7); // the tail of p reaches row 7
+}
+
 TEST(BitmapFont, EveryPrintableGlyphIsDistinctAndVisible) {
     std::vector<std::vector<uint8_t>> seen;
     for (char c = 33; c <= 126; ++c) {
-        Image8 image(5, 7);
+        Image8 image(5, 8); // 7 rows and one for the descenders of g, p, q
         draw_text(image, 0, 0, std::string(1, c), 1, 255, 255, 255);
-        EXPECT_GT(white_box(image, 0, 0, 5, 7).count, 0) << c;
+        EXPECT_GT(white_box(image, 0, 0, 5, 8).count, 0) << c;
         EXPECT_EQ(std::count(seen.begin(), seen.end(), image.rgb), 0) << c << " repeats a glyph";
         seen.push_back(image.rgb);
     }

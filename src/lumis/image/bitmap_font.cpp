@@ -10,8 +10,9 @@ constexpr int first_glyph = 32, last_glyph = 126;
 
 // One glyph per printable ASCII character, 7 rows from top to bottom. Each row is a 5-bit mask
 // whose highest bit (0b10000) is the leftmost column, so the binary literals read like the
-// picture. The lower-case g, p and q sit one row higher than the other letters so that their
-// tails fit inside the 7 rows.
+// picture. The lower-case g, p and q are drawn one row higher than the other letters so that
+// their tails fit inside the 7 rows; draw_text lowers them one row, so their tails hang below
+// the baseline as descenders should.
 constexpr uint8_t glyphs[last_glyph - first_glyph + 1][glyph_height] = {
     {0b00000, 0b00000, 0b00000, 0b00000, 0b00000, 0b00000, 0b00000}, //  32 space
     {0b00100, 0b00100, 0b00100, 0b00100, 0b00100, 0b00000, 0b00100}, //  33 !
@@ -142,10 +143,12 @@ void draw_text(Image8& image, int x, int y, const std::string& text, int scale, 
     for (size_t i = 0; i < text.size(); ++i) {
         const uint8_t* rows = glyph_rows(text[i]);
         const int gx = x + int(i) * glyph_advance * scale;
+        const char c = text[i];
+        const int gy = y + ((c == 'g' || c == 'p' || c == 'q') ? scale : 0); // descenders
         for (int row = 0; row < glyph_height; ++row)
             for (int col = 0; col < glyph_width; ++col)
                 if (rows[row] & (1u << (glyph_width - 1 - col)))
-                    fill_block(image, gx + col * scale, y + row * scale, scale, r, g, b);
+                    fill_block(image, gx + col * scale, gy + row * scale, scale, r, g, b);
     }
 }
 
