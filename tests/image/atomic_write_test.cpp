@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <stdlib.h>
 
 #include "lumis/math/error.h"
@@ -15,25 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class AtomicWriteTest : public testing::Test {
+class AtomicWriteTest : public testing_support::TempDirTest {
   protected:
-    void SetUp() override {
-        std::string pattern = testing::TempDir() + "lumis-atomic-XXXXXX";
-        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
     std::vector<std::string> listing() const {
         std::vector<std::string> names;
         for (const auto& entry : fs::directory_iterator(dir_))
             names.push_back(entry.path().filename().string());
         return names;
     }
-
-    fs::path dir_;
 };
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }

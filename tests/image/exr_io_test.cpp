@@ -9,6 +9,8 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <stdlib.h>
 
 #include "lumis/math/error.h"
@@ -18,19 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ExrIoTest : public testing::Test {
-  protected:
-    void SetUp() override {
-        std::string pattern = testing::TempDir() + "lumis-exr-XXXXXX";
-        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
-    fs::path dir_;
-};
+class ExrIoTest : public testing_support::TempDirTest {};
 
 // Values a half float could not hold: tiny, huge, and with more than 11 bits of mantissa.
 Image test_image(int w, int h, float offset) {

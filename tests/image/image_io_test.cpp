@@ -3,6 +3,8 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <stdlib.h>
 
 #include "lumis/image/exr_io.h"
@@ -14,19 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ImageIoTest : public testing::Test {
-  protected:
-    void SetUp() override {
-        std::string pattern = testing::TempDir() + "lumis-imageio-XXXXXX";
-        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
-    fs::path dir_;
-};
+class ImageIoTest : public testing_support::TempDirTest {};
 
 Image small_image() {
     Image image(3, 2);

@@ -7,6 +7,8 @@
 #include <iterator>
 
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <stdlib.h>
 
 #include "lumis/math/error.h"
@@ -16,23 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class PfmIoTest : public testing::Test {
+class PfmIoTest : public testing_support::TempDirTest {
   protected:
-    void SetUp() override {
-        std::string pattern = testing::TempDir() + "lumis-pfm-XXXXXX";
-        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
     std::string write_bytes(const std::string& name, const std::string& bytes) const {
         std::ofstream(file(name), std::ios::binary) << bytes;
         return file(name);
     }
-
-    fs::path dir_;
 };
 
 std::string read_bytes(const std::string& path) {

@@ -7,6 +7,8 @@
 #include <limits>
 
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <png.h>
 #include <stdlib.h>
 
@@ -18,19 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class PngIoTest : public testing::Test {
-  protected:
-    void SetUp() override {
-        std::string pattern = testing::TempDir() + "lumis-png-XXXXXX";
-        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
-    fs::path dir_;
-};
+class PngIoTest : public testing_support::TempDirTest {};
 
 TEST(Tonemap, SrgbCodesOfKnownValues) {
     EXPECT_EQ(linear_to_srgb8(0.0f), 0);
