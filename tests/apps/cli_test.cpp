@@ -18,7 +18,11 @@
 #include "lumis/image/exr_io.h"
 #include "lumis/image/image_io.h"
 #include "lumis/image/metrics.h"
+#include "lumis/image/png_io.h"
 #include "lumis/image/tonemap.h"
+#include "lumis/render/renderer.h"
+#include "lumis/samplers/independent.h"
+#include "lumis/scene/builtin_scenes.h"
 
 namespace lumis {
 namespace {
@@ -255,6 +259,27 @@ TEST_F(CliTest, UpperCaseExtensionIsAccepted) {
     expect_plausible_render(read_image(file("a.EXR")), 64, 40);
 }
 
+TEST_F(CliTest, PngExposureScalesTheRadianceBeforeTheCurve) {
+    render("a.exr", {"--seed", "4"});
+    render("a.png", {"--seed", "4", "--exposure", "1.5"});
+    render("b.png", {"--seed", "4", "--exposure", "-1"});
+    const Image exr = read_image(file("a.exr"));
+    const Image8 brighter = read_png8(file("a.png")), darker = read_png8(file("b.png"));
+    ASSERT_EQ(brighter.width, exr.width());
+    ASSERT_EQ(darker.height, exr.height());
+    int mismatches = 0, changed = 0;
+    for (int y = 0; y < exr.height(); ++y)
+        for (int x = 0; x < exr.width(); ++x)
+            for (int c = 0; c < 3; ++c) {
+                const float v = exr.at(x, y)[c];
+                mismatches += brighter.at(x, y)[c] != linear_to_srgb8(v * exposure_factor(1.5f));
+                mismatches += darker.at(x, y)[c] != linear_to_srgb8(v * exposure_factor(-1.0f));
+                changed += brighter.at(x, y)[c] != linear_to_srgb8(v);
+            }
+    EXPECT_EQ(mismatches, 0);
+    EXPECT_GT(changed, 64 * 40 / 4) << "the exposure should change most lit pixels";
+}
+
 // ------------------------------------------------------------------------------------------
 // Determinism: the image depends only on the seed.
 
@@ -373,6 +398,85 @@ TEST_F(CliTest, TechniqueLayersSumToTheImage) {
     }
 }
 
+// Every sampling option reaches the render: the CLI's image, variance layer and technique
+// layers are bit-identical to a render through the library with the same options (the image
+// depends only on the options and the seed, see render/renderer.h).
+struct LibraryRenderCase {
+    const char* name;
+    std::vector<std::string> args;
+    DirectOptions options;
+    AreaSampling light_sampling = AreaSampling::solid_angle;
+};
+
+void PrintTo(const LibraryRenderCase& c, std::ostream* os) { *os << c.name; }
+
+class CliLibraryRenderTest : public CliTest,
+                             public testing::WithParamInterface<LibraryRenderCase> {};
+
+DirectOptions direct(Strategy s, mis::Heuristic h, int nl, int nb) {
+    DirectOptions o;
+    o.strategy = s;
+    o.heuristic = h;
+    o.light_samples = nl;
+    o.bsdf_samples = nb;
+    return o;
+}
+
+TEST_P(CliLibraryRenderTest, ImageAndLayersMatchTheLibraryBitForBit) {
+    const LibraryRenderCase& c = GetParam();
+    const int w = 24, h = 16, spp = 3;
+    const uint64_t seed = 11;
+    std::vector<std::string> extra = {"--seed", std::to_string(seed), "--technique-layers"};
+    extra.insert(extra.end(), c.args.begin(), c.args.end());
+    render("cli.exr", extra, std::to_string(w) + "x" + std::to_string(h), std::to_string(spp));
+
+    SceneOptions so;
+    so.light_sampling = c.light_sampling;
+    auto scene = make_builtin_scene("veach-mis", so);
+    scene->set_camera(scene->camera().with_resolution(w, h));
+    Film film(w, h, technique_channel_names());
+    RenderOptions ro;
+    ro.spp = spp;
+    lumis::render(*scene, DirectIntegrator(c.options), IndependentSampler(seed), film, ro);
+
+    EXPECT_EQ(count_different_pixels(read_image(file("cli.exr")), film.mean()), 0);
+    std::vector<NamedLayer> expected = film.technique_layers();
+    expected.push_back({"variance", film.variance_of_mean()});
+    const std::vector<NamedLayer> layers = read_exr_layers(file("cli.exr"));
+    ASSERT_EQ(layers.size(), expected.size());
+    for (const NamedLayer& e : expected) {
+        const auto it = std::find_if(layers.begin(), layers.end(),
+                                     [&](const NamedLayer& l) { return l.name == e.name; });
+        ASSERT_NE(it, layers.end()) << e.name;
+        EXPECT_EQ(count_different_pixels(it->image, e.image), 0) << e.name;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Render, CliLibraryRenderTest,
+    testing::Values(
+        LibraryRenderCase{"Defaults", {}, direct(Strategy::mis, mis::Heuristic::power, 1, 1)},
+        LibraryRenderCase{"LightSamples",
+                          {"--strategy", "light", "--light-samples", "3"},
+                          direct(Strategy::light, mis::Heuristic::power, 3, 1)},
+        LibraryRenderCase{"BsdfSamples",
+                          {"--strategy", "bsdf", "--bsdf-samples", "2"},
+                          direct(Strategy::bsdf, mis::Heuristic::power, 1, 2)},
+        LibraryRenderCase{"BalanceWithCounts",
+                          {"--heuristic", "balance", "--light-samples", "2", "--bsdf-samples",
+                           "3"},
+                          direct(Strategy::mis, mis::Heuristic::balance, 2, 3)},
+        LibraryRenderCase{"MaxHeuristic",
+                          {"--heuristic", "max"},
+                          direct(Strategy::mis, mis::Heuristic::maximum, 1, 1)},
+        LibraryRenderCase{"LightSamplingByArea",
+                          {"--light-sampling", "area"},
+                          direct(Strategy::mis, mis::Heuristic::power, 1, 1),
+                          AreaSampling::area}),
+    [](const testing::TestParamInfo<LibraryRenderCase>& info) {
+        return std::string(info.param.name);
+    });
+
 TEST_F(CliTest, NoTechniqueLayersWithoutTheFlag) {
     render("a.exr");
     for (const NamedLayer& l : read_exr_layers(file("a.exr")))
@@ -424,6 +528,27 @@ TEST_F(CliTest, CompareTableAndJsonMatchTheMetrics) {
     EXPECT_DOUBLE_EQ(j["overall"]["mse"].get<double>(), m.overall.mse);
     EXPECT_DOUBLE_EQ(j["overall"]["rel_mse"].get<double>(), m.overall.rel_mse);
     EXPECT_DOUBLE_EQ(j["overall"]["mae"].get<double>(), m.overall.mae);
+}
+
+TEST_F(CliTest, CompareDownsamplesBothImagesFirst) {
+    // A 4x2 ramp against black: 2x2 blocks average to 2.5 and 4.5, so MSE = (2.5² + 4.5²)/2.
+    Image a(4, 2), b(4, 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) a.at(x, y) = Spectrum(float(x + 4 * y));
+    write_image(file("a.exr"), a);
+    write_image(file("b.exr"), b);
+    const ProcessResult r =
+        lumis({"compare", file("a.exr"), file("b.exr"), "--downsample", "2", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["width"].get<int>(), 2);
+    EXPECT_EQ(j["height"].get<int>(), 1);
+    EXPECT_DOUBLE_EQ(j["overall"]["mse"].get<double>(), (2.5 * 2.5 + 4.5 * 4.5) / 2);
+    EXPECT_DOUBLE_EQ(j["overall"]["mae"].get<double>(), (2.5 + 4.5) / 2);
+    // Without downsampling: every pixel, MSE = mean of (x + 4y)².
+    const ProcessResult full = lumis({"compare", file("a.exr"), file("b.exr"), "--json"});
+    ASSERT_EQ(full.exit_code, 0) << describe(full);
+    EXPECT_DOUBLE_EQ(nlohmann::json::parse(full.out)["overall"]["mse"].get<double>(), 140.0 / 8);
 }
 
 TEST_F(CliTest, CompareAnImageWithItselfIsZero) {

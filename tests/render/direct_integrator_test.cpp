@@ -11,10 +11,13 @@
 
 #include <cmath>
 
+#include "lumis/bsdfs/lambert.h"
+#include "lumis/lights/sphere_light.h"
 #include "lumis/math/error.h"
 #include "lumis/render/direct_integrator.h"
 #include "lumis/samplers/independent.h"
 #include "lumis/scene/builtin_scenes.h"
+#include "stats/estimate.h"
 
 namespace lumis {
 namespace {
@@ -129,6 +132,144 @@ TEST(DirectIntegrator, TechniquesSumToTheValue) {
         nonzero += s.value.g > 0;
     }
     EXPECT_GT(nonzero, 1000);
+}
+
+// A camera ray that hits an emitter directly sees its radiance L exactly once, in the emitted
+// channel, whatever the strategy: the sphere light of kSetup (L = 4, a pure emitter without a
+// BSDF), seen from below. From inside the sphere the ray meets its back, which emits nothing.
+TEST(DirectIntegrator, CameraRaySeesTheLightsRadianceOnce) {
+    const auto scene = make_sphere_over_plane_scene({}, kSetup);
+    for (Strategy s :
+         {Strategy::uniform, Strategy::cosine, Strategy::bsdf, Strategy::light, Strategy::mis}) {
+        const DirectIntegrator integrator(options(s, mis::Heuristic::power, 2, 2));
+        IndependentSampler sampler(17);
+        sampler.start_pixel_sample({0, 0}, 0);
+        TraceContext ctx;
+        const SampleValue outside = integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, 1}}, sampler, ctx);
+        EXPECT_EQ(outside.value, Spectrum(kSetup.radiance)) << strategy_name(s);
+        EXPECT_EQ(outside.techniques[kEmitted], Spectrum(kSetup.radiance)) << strategy_name(s);
+        EXPECT_TRUE(outside.techniques[kLightTechnique].is_black()) << strategy_name(s);
+        EXPECT_TRUE(outside.techniques[kBsdfTechnique].is_black()) << strategy_name(s);
+        const SampleValue inside = integrator.li(*scene, Ray{{0, 0, 2.0f}, {0, 0, 1}}, sampler, ctx);
+        EXPECT_TRUE(inside.value.is_black()) << strategy_name(s);
+    }
+}
+
+// A Lambertian plane of albedo ρ at z = 0 (quad wound either way, so its geometric normal is
+// +z or −z) under sphere lights that lie wholly above its horizon. A sphere of radius r and
+// radiance L whose centre is at distance d in a direction at angle α from the normal gives the
+// irradiance E = π L (r/d)² cos α (the subtended cap is symmetric about its axis), so at the
+// origin L_r = ρ/π · ΣE = ρ Σ L (r/d)² cos α.
+struct TestLight {
+    Vec3 center;
+    float radius, radiance;
+};
+
+std::unique_ptr<Scene> plane_under_lights(const std::vector<TestLight>& lights, bool flip_plane,
+                                          AreaSampling sampling, const Transform& place = {}) {
+    auto scene = std::make_unique<Scene>(
+        PerspectiveCamera(Transform::look_at({0, 0, 0.2f}, {0, 0, 0}, {0, 1, 0}), 1.0f, 4, 4));
+    for (const TestLight& l : lights) {
+        const Sphere s{place.point(l.center), l.radius};
+        scene->add_sphere(s, nullptr, std::make_shared<SphereLight>(s, Spectrum(l.radiance), sampling));
+    }
+    const float e = 200;
+    const Vec3 a = place.point({-e, -e, 0}), b = place.point({e, -e, 0}),
+               c = place.point({e, e, 0}), d = place.point({-e, e, 0});
+    scene->add_mesh(flip_plane ? TriangleMesh::quad(a, d, c, b) : TriangleMesh::quad(a, b, c, d),
+                    std::make_shared<Lambert>(Spectrum(kSetup.albedo)));
+    scene->commit();
+    return scene;
+}
+
+double closed_form(const std::vector<TestLight>& lights) {
+    double sum = 0;
+    for (const TestLight& l : lights) {
+        const double d = length(l.center);
+        sum += l.radiance * (l.radius / d) * (l.radius / d) * (l.center.z / d);
+    }
+    return kSetup.albedo * sum;
+}
+
+// The mean of n estimates at the plane's origin, seen along its normal from 0.5 above.
+stats::MeanEstimate estimate_at_origin(const Scene& scene, const DirectOptions& opt, int n,
+                                       uint64_t seed, const Transform& place = {}) {
+    const DirectIntegrator integrator(opt);
+    IndependentSampler sampler(seed);
+    TraceContext ctx;
+    const Ray ray{place.point({0, 0, 0.5f}), normalize(place.vector({0, 0, -1}))};
+    return stats::mean_and_stderr(n, [&](int64_t i) {
+        sampler.start_pixel_sample({0, 0}, uint32_t(i));
+        return double(integrator.li(scene, ray, sampler, ctx).value.g);
+    });
+}
+
+TEST(DirectIntegrator, SurfacesAreTwoSided) {
+    const std::vector<TestLight> light = {{{0, 0, 2}, 1.0f, 4.0f}};
+    const double expected = closed_form(light);
+    ASSERT_NEAR(expected, kExpected, 1e-6);
+    uint64_t seed = 40;
+    for (bool flip : {false, true})
+        for (Strategy s : {Strategy::cosine, Strategy::light, Strategy::mis}) {
+            const auto scene = plane_under_lights(light, flip, AreaSampling::solid_angle);
+            const auto e = estimate_at_origin(*scene, options(s), 40000, ++seed);
+            EXPECT_TRUE(stats::within_z(e, expected))
+                << strategy_name(s) << (flip ? ", plane wound clockwise" : "");
+            EXPECT_LT(4 * e.standard_error, 0.05 * expected) << "too few samples to catch 5%";
+        }
+}
+
+// Two lights: light selection (probability 1/2 each, in the light technique's pdf and in the
+// BSDF technique's MIS weight) must be accounted for everywhere. The second light is off to the
+// side (α = 56°) so that the two cones do not overlap.
+TEST(DirectIntegrator, TwoLightsMatchTheClosedFormWithEveryTechnique) {
+    const std::vector<TestLight> lights = {{{0, 0, 2}, 1.0f, 4.0f}, {{3, 0, 2}, 1.0f, 4.0f}};
+    const double expected = closed_form(lights);
+    struct Config {
+        Strategy s;
+        mis::Heuristic h;
+        int nl, nb;
+        AreaSampling sampling;
+    };
+    const Config configs[] = {
+        {Strategy::light, mis::Heuristic::power, 1, 1, AreaSampling::solid_angle},
+        {Strategy::light, mis::Heuristic::power, 3, 1, AreaSampling::area},
+        {Strategy::bsdf, mis::Heuristic::power, 1, 1, AreaSampling::solid_angle},
+        {Strategy::mis, mis::Heuristic::balance, 1, 1, AreaSampling::solid_angle},
+        {Strategy::mis, mis::Heuristic::power, 2, 3, AreaSampling::solid_angle},
+        {Strategy::mis, mis::Heuristic::power, 1, 1, AreaSampling::area},
+    };
+    uint64_t seed = 60;
+    for (const Config& c : configs) {
+        const auto scene = plane_under_lights(lights, false, c.sampling);
+        const int n = c.s == Strategy::bsdf ? 200000 : 60000;
+        const auto e = estimate_at_origin(*scene, options(c.s, c.h, c.nl, c.nb), n, ++seed);
+        const std::string what = std::string(strategy_name(c.s)) + " " +
+                                 std::string(mis::heuristic_name(c.h)) + " nl=" +
+                                 std::to_string(c.nl) + " nb=" + std::to_string(c.nb) + " " +
+                                 area_sampling_name(c.sampling);
+        EXPECT_TRUE(stats::within_z(e, expected)) << what;
+        EXPECT_LT(4 * e.standard_error, 0.05 * expected) << what << ": too few samples";
+    }
+}
+
+// The same two-light scene moved and turned (a rigid motion that makes the plane's normal point
+// down, (0.3, 0.4, −0.866)): the radiance is the same, so every direction the integrator
+// handles must go through the shading frame (world ↔ local) the right way.
+TEST(DirectIntegrator, MovedAndTurnedSceneGivesTheSameRadiance) {
+    const std::vector<TestLight> lights = {{{0, 0, 2}, 1.0f, 4.0f}, {{3, 0, 2}, 1.0f, 4.0f}};
+    const double expected = closed_form(lights);
+    const Vec3 eye(1, -2, 0.5f);
+    const Transform place = Transform::look_at(eye, eye + Vec3(0.3f, 0.4f, -0.866f), {0, 0, 1});
+    ASSERT_LT(place.vector({0, 0, 1}).z, -0.8f);
+    uint64_t seed = 80;
+    for (Strategy s : {Strategy::cosine, Strategy::uniform, Strategy::bsdf, Strategy::light, Strategy::mis}) {
+        const auto scene = plane_under_lights(lights, false, AreaSampling::solid_angle, place);
+        const int n = s == Strategy::light || s == Strategy::mis ? 60000 : 300000;
+        const auto e = estimate_at_origin(*scene, options(s), n, ++seed, place);
+        EXPECT_TRUE(stats::within_z(e, expected)) << strategy_name(s);
+        EXPECT_LT(4 * e.standard_error, 0.05 * expected) << strategy_name(s) << ": too few samples";
+    }
 }
 
 TEST(DirectIntegrator, BadOptionsAreErrors) {

@@ -58,5 +58,41 @@ TEST(Film, TechniqueLayersAreMeansOfTheirContributions) {
     EXPECT_FLOAT_EQ(film.mean().at(0, 0).r, 2.0f);
 }
 
+TEST(Film, OneSampleHasZeroVarianceOfTheMean) {
+    // Fewer than two samples: no variance estimate (s² needs n − 1 ≥ 1), reported as 0.
+    Film film(2, 1);
+    film.add({0, 0}, SampleValue{Spectrum(5.0f), {}});
+    const Image var = film.variance_of_mean();
+    EXPECT_EQ(var.at(0, 0), Spectrum(0.0f));
+    EXPECT_EQ(var.at(1, 0), Spectrum(0.0f));
+    EXPECT_EQ(film.mean().at(0, 0), Spectrum(5.0f));
+}
+
+TEST(Film, EachPixelKeepsItsOwnSamplesAtItsCoordinates) {
+    // A non-square film: pixel (x, y) gets x + 1 samples of value 10 y + x (and technique value
+    // 100 + 10 y + x), so a transposed or shifted index shows up in the image and the counts.
+    const int w = 4, h = 3;
+    Film film(w, h, {"t"});
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int k = 0; k <= x; ++k) {
+                const float v = float(10 * y + x);
+                film.add({x, y}, SampleValue{Spectrum(v, v + 0.5f, -v), {Spectrum(100 + v)}});
+            }
+    const Image mean = film.mean();
+    const auto layers = film.technique_layers();
+    ASSERT_EQ(mean.width(), w);
+    ASSERT_EQ(mean.height(), h);
+    ASSERT_EQ(layers.size(), 1u);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float v = float(10 * y + x);
+            EXPECT_EQ(film.samples({x, y}), uint64_t(x + 1)) << x << "," << y;
+            EXPECT_EQ(mean.at(x, y), Spectrum(v, v + 0.5f, -v)) << x << "," << y;
+            EXPECT_FLOAT_EQ(layers[0].image.at(x, y).g, 100 + v) << x << "," << y;
+        }
+    EXPECT_EQ(film.total_samples(), uint64_t(3 * (1 + 2 + 3 + 4)));
+}
+
 } // namespace
 } // namespace lumis

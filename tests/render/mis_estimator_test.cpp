@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "lumis/bsdfs/lambert.h"
+#include "lumis/lights/sphere_light.h"
 #include "lumis/math/frame.h"
 #include "lumis/render/direct_integrator.h"
 #include "lumis/scene/builtin_scenes.h"
@@ -84,6 +85,70 @@ TEST(MisEstimator, TechniqueContributionsMatchTheFormula) {
             EXPECT_NEAR(v.techniques[kBsdfTechnique].g, expected_bsdf, 1e-4f * expected_bsdf)
                 << mis::heuristic_name(h) << " " << nl << "+" << nb;
             EXPECT_EQ(v.techniques[kEmitted].g, 0.0f);
+        }
+    }
+}
+
+// With K = 2 lights the light technique picks one with probability 1/K, so its pdf is
+// p_l = pdf_li / K, both in its own estimator and in the BSDF technique's weight:
+//   light: w_l f L |cos| / (n_l p_l),   w_l = weight(h, n_l p_l, n_b p_b),   p_l = pdf_k / 2
+//   bsdf:  w_b f L |cos| / (n_b p_b),   w_b = weight(h, n_b p_b, n_l p_l),   p_l = pdf_hit / 2
+// The fixed sampler's light choice 0.5 selects the second light (index ⌊0.5·2⌋ = 1); the
+// cosine-sampled direction goes up into the first one.
+TEST(MisEstimator, TwoLightContributionsIncludeTheSelectionProbability) {
+    const float albedo = 0.5f;
+    auto scene = std::make_unique<Scene>(
+        PerspectiveCamera(Transform::look_at({0, 0, 0.2f}, {0, 0, 0}, {0, 1, 0}), 1.0f, 4, 4));
+    const Sphere above{{0, 0, 2}, 1.0f}, aside{{3, 0, 2}, 1.0f};
+    const auto light_above =
+        std::make_shared<SphereLight>(above, Spectrum(4.0f), AreaSampling::solid_angle);
+    const auto light_aside =
+        std::make_shared<SphereLight>(aside, Spectrum(6.0f), AreaSampling::solid_angle);
+    scene->add_sphere(above, nullptr, light_above);
+    scene->add_sphere(aside, nullptr, light_aside);
+    scene->add_mesh(TriangleMesh::quad({-100, -100, 0}, {100, -100, 0}, {100, 100, 0},
+                                       {-100, 100, 0}),
+                    std::make_shared<Lambert>(Spectrum(albedo)));
+    scene->commit();
+    ASSERT_EQ(scene->lights().size(), 2u);
+
+    const Receiver ref{{0, 0, 0}, {0, 0, 1}};
+    const Vec2 light_u(0.3f, 0.7f), dir_u(0.52f, 0.47f);
+    const auto ls = light_aside->sample_li(ref, light_u);
+    ASSERT_TRUE(ls.has_value());
+    const auto bs = Lambert(Spectrum(albedo)).sample({0, 0, 1}, 0.5f, dir_u);
+    ASSERT_TRUE(bs.has_value());
+    const float pl_at_b = light_above->pdf_li(ref, bs->wi);
+    ASSERT_GT(pl_at_b, 0) << "the BSDF direction must hit the light above";
+    ASSERT_EQ(light_aside->pdf_li(ref, bs->wi), 0.0f);
+
+    for (const auto h : {mis::Heuristic::balance, mis::Heuristic::power}) {
+        for (const auto& counts : {std::pair{1, 1}, std::pair{2, 3}}) {
+            DirectOptions opt;
+            opt.strategy = Strategy::mis;
+            opt.heuristic = h;
+            opt.light_samples = counts.first;
+            opt.bsdf_samples = counts.second;
+            const DirectIntegrator integrator(opt);
+            FixedSampler sampler(light_u, dir_u);
+            sampler.light_samples = counts.first;
+            sampler.start_pixel_sample({0, 0}, 0);
+            TraceContext ctx;
+            const SampleValue v =
+                integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, -1}}, sampler, ctx);
+            const float nl = float(counts.first), nb = float(counts.second);
+
+            const float cos_l = ls->wi.z;
+            const float p_light = ls->pdf / 2;
+            const float wl = mis::weight(h, nl * p_light, nb * cos_l * kInvPi);
+            const float expected_light = wl * albedo * kInvPi * 6.0f * cos_l / p_light;
+            EXPECT_NEAR(v.techniques[kLightTechnique].g, expected_light, 1e-4f * expected_light)
+                << mis::heuristic_name(h) << " " << nl << "+" << nb;
+
+            const float wb = mis::weight(h, nb * bs->pdf, nl * pl_at_b / 2);
+            const float expected_bsdf = wb * albedo * kInvPi * 4.0f * bs->wi.z / bs->pdf;
+            EXPECT_NEAR(v.techniques[kBsdfTechnique].g, expected_bsdf, 1e-4f * expected_bsdf)
+                << mis::heuristic_name(h) << " " << nl << "+" << nb;
         }
     }
 }

@@ -97,5 +97,46 @@ TEST(Renderer, MisBeatsBothTechniquesOnTheVeachScene) {
     EXPECT_LT(mis, light) << "bsdf " << bsdf << " light " << light << " mis " << mis;
 }
 
+// The contract of renderer.h, sample by sample: pixel (x, y), sample i draws from sampler
+// stream (seed, x, y, i), puts the camera sample at raster (x + u.x, y + u.y) with u =
+// get_pixel2d() (pixel (x, y) covers [x, x+1) × [y, y+1)), and the pixel's samples reach the
+// film in index order. Replaying that recipe by hand gives the renderer's film bit for bit, for
+// an image that is not a multiple of the tile size and a sample count split over several passes
+// (1 + 2 + 4 + 2 samples).
+TEST(Renderer, FilmIsTheDocumentedSampleRecipeBitForBit) {
+    const int w = 37, h = 19, spp = 9;
+    const uint64_t seed = 21;
+    auto scene = make_veach_mis_scene({});
+    scene->set_camera(scene->camera().with_resolution(w, h));
+    const DirectIntegrator integrator({});
+    Film film(w, h, technique_channel_names());
+    RenderOptions ro;
+    ro.spp = spp;
+    ro.threads = 2;
+    const RenderStats stats = render(*scene, integrator, IndependentSampler(seed), film, ro);
+    EXPECT_EQ(stats.camera_samples, uint64_t(w) * h * spp);
+
+    Film replay(w, h, technique_channel_names());
+    IndependentSampler sampler(seed);
+    TraceContext ctx;
+    const PerspectiveCamera& cam = scene->camera();
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int i = 0; i < spp; ++i) {
+                sampler.start_pixel_sample({x, y}, uint32_t(i));
+                const Vec2 u = sampler.get_pixel2d();
+                const Ray ray = cam.generate_ray({float(x) + u.x, float(y) + u.y});
+                replay.add({x, y}, integrator.li(*scene, ray, sampler, ctx));
+            }
+    EXPECT_TRUE(identical(film.mean(), replay.mean()));
+    EXPECT_TRUE(identical(film.variance_of_mean(), replay.variance_of_mean()));
+    const auto a = film.technique_layers(), b = replay.technique_layers();
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t t = 0; t < a.size(); ++t) EXPECT_TRUE(identical(a[t].image, b[t].image)) << t;
+    EXPECT_EQ(stats.rays, ctx.rays);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) ASSERT_EQ(film.samples({x, y}), uint64_t(spp)) << x << "," << y;
+}
+
 } // namespace
 } // namespace lumis

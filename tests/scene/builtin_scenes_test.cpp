@@ -2,6 +2,8 @@
 // with the list of valid names.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lumis/lights/sphere_light.h"
 #include "lumis/math/error.h"
 #include "lumis/scene/builtin_scenes.h"
@@ -53,6 +55,119 @@ TEST(BuiltinScenes, CameraSeesThePlatesInTheLowerMiddle) {
     ASSERT_TRUE(hit.has_value());
     EXPECT_NE(hit->bsdf, nullptr);
     EXPECT_EQ(hit->light, nullptr);
+}
+
+// The classic layout light by light (pbrt-v3-scenes veach-mis): the four row lights, small to
+// large from left to right, and the fill light up and to the right.
+TEST(BuiltinScenes, VeachLightsHaveTheClassicPositionsSizesAndRadiance) {
+    const auto scene = make_veach_mis_scene({});
+    const struct {
+        Vec3 center;
+        float radius, radiance;
+    } expected[5] = {{{-3.75f, 0, 0}, 0.03333f, 901.803f},
+                     {{-1.25f, 0, 0}, 0.1f, 100.0f},
+                     {{1.25f, 0, 0}, 0.3f, 11.1111f},
+                     {{3.75f, 0, 0}, 0.9f, 1.23457f},
+                     {{10, 10, 4}, 0.5f, 800.0f}};
+    ASSERT_EQ(scene->lights().size(), 5u);
+    for (int i = 0; i < 5; ++i) {
+        const auto& l = dynamic_cast<const SphereLight&>(*scene->lights()[i]);
+        EXPECT_EQ(l.sphere().center, expected[i].center) << "light " << i;
+        EXPECT_FLOAT_EQ(l.sphere().radius, expected[i].radius) << "light " << i;
+        EXPECT_EQ(l.radiance(), Spectrum(expected[i].radiance)) << "light " << i;
+        EXPECT_EQ(l.sampling(), AreaSampling::solid_angle) << "light " << i;
+    }
+    // The scene option reaches every light.
+    SceneOptions by_area;
+    by_area.light_sampling = AreaSampling::area;
+    const auto area_scene = make_veach_mis_scene(by_area);
+    for (const auto& l : area_scene->lights())
+        EXPECT_EQ(dynamic_cast<const SphereLight&>(*l).sampling(), AreaSampling::area);
+}
+
+// Looking at each plate's middle (x = 0, halfway between its edges) from the camera: the plate
+// is a diffuse base (0.07, 0.09, 0.13) plus a Phong lobe ρs = 0.25. At wo = wi = normal the Phong
+// lobe is at its peak ρs (n+2)/(2π), which gives the exponent n: 80000, 5000, 800, 200 from the
+// back plate to the front one. 60° away from the mirror direction only the base is left.
+TEST(BuiltinScenes, VeachPlatesGoFromSharpAtTheBackToRoughAtTheFront) {
+    const auto scene = make_veach_mis_scene({});
+    const float edges[4][4] = {{-2.70651f, 0.25609f, -2.08375f, -0.526323f},
+                               {-3.28825f, 1.36972f, -2.83856f, 0.476536f},
+                               {-3.73096f, 2.70046f, -3.43378f, 1.74564f},
+                               {-3.99615f, 4.0667f, -3.82069f, 3.08221f}};
+    const float exponents[4] = {80000, 5000, 800, 200};
+    const Vec3 eye(0, 2, 15);
+    const Vec3 normal(0, 0, 1), off_mirror(std::sin(1.0472f), 0, std::cos(1.0472f));
+    for (int i = 0; i < 4; ++i) {
+        const Vec3 middle(0, 0.5f * (edges[i][0] + edges[i][2]), 0.5f * (edges[i][1] + edges[i][3]));
+        const auto hit = scene->intersect(Ray{eye, normalize(middle - eye)});
+        ASSERT_TRUE(hit.has_value()) << "plate " << i;
+        ASSERT_NEAR(distance(hit->p, middle), 0, 1e-3f) << "plate " << i << " is hidden";
+        ASSERT_NE(hit->bsdf, nullptr);
+        const Spectrum peak = hit->bsdf->eval(normal, normal);
+        const double n = (peak.g - 0.09 / kPi) * 2 * kPi / 0.25 - 2;
+        EXPECT_NEAR(n, exponents[i], 1e-3 * exponents[i]) << "plate " << i;
+        const Spectrum base = hit->bsdf->eval(normal, off_mirror);
+        EXPECT_NEAR(base.r, 0.07f / kPi, 1e-6f) << "plate " << i;
+        EXPECT_NEAR(base.g, 0.09f / kPi, 1e-6f) << "plate " << i;
+        EXPECT_NEAR(base.b, 0.13f / kPi, 1e-6f) << "plate " << i;
+    }
+    // Floor and back wall: grey Lambert 0.4.
+    for (const Vec3 target : {Vec3(0, -4.14615f, 8), Vec3(-6, 6, -2)}) {
+        const auto hit = scene->intersect(Ray{eye, normalize(target - eye)});
+        ASSERT_TRUE(hit.has_value());
+        ASSERT_NEAR(distance(hit->p, target), 0, 1e-3f);
+        EXPECT_NEAR(hit->bsdf->eval(normal, off_mirror).g, 0.4f / kPi, 1e-6f);
+    }
+}
+
+// The camera: at (0, 2, 15) looking at (0, −2, 2.5), 28° across the image height (the smaller
+// axis of 768×512): the top and bottom edge centres are 14° off the view direction.
+TEST(BuiltinScenes, VeachCameraHasTwentyEightDegreesAcrossTheHeight) {
+    const auto scene = make_veach_mis_scene({});
+    const auto& cam = scene->camera();
+    EXPECT_FLOAT_EQ(cam.fov_degrees(), 28.0f);
+    const Vec3 view = normalize(Vec3(0, -4, -12.5f));
+    const Ray centre = cam.generate_ray({384, 256});
+    EXPECT_NEAR(distance(centre.o, Vec3(0, 2, 15)), 0, 1e-5f);
+    EXPECT_NEAR(dot(centre.d, view), 1, 1e-6f);
+    const float half = 14 * kPi / 180;
+    EXPECT_NEAR(std::acos(dot(cam.generate_ray({384, 0}).d, view)), half, 1e-4f);
+    EXPECT_NEAR(std::acos(dot(cam.generate_ray({384, 512}).d, view)), half, 1e-4f);
+    EXPECT_GT(cam.generate_ray({384, 0}).d.y, centre.d.y); // the image top looks up
+    EXPECT_NEAR(std::acos(dot(cam.generate_ray({0, 256}).d, view)), std::atan(1.5f * std::tan(half)),
+                1e-4f);
+}
+
+// Every parameter of the closed-form scene is used: the light's centre, radius and radiance, the
+// plane's albedo, and the camera straight above the origin looking down.
+TEST(BuiltinScenes, SphereOverPlaneUsesEveryParameter) {
+    const SphereOverPlane p{0.8f, 0.25f, 3.0f, 10.0f};
+    SceneOptions options;
+    options.light_sampling = AreaSampling::area;
+    const auto scene = make_sphere_over_plane_scene(options, p);
+    ASSERT_EQ(scene->lights().size(), 1u);
+    const auto& light = dynamic_cast<const SphereLight&>(*scene->lights()[0]);
+    EXPECT_EQ(light.sphere().center, Vec3(0, 0, 3.0f));
+    EXPECT_FLOAT_EQ(light.sphere().radius, 0.25f);
+    EXPECT_EQ(light.radiance(), Spectrum(10.0f));
+    EXPECT_EQ(light.sampling(), AreaSampling::area);
+
+    const auto& cam = scene->camera();
+    const Ray centre = cam.generate_ray({0.5f * cam.width(), 0.5f * cam.height()});
+    EXPECT_NEAR(centre.d.z, -1, 1e-6f);
+    const auto hit = scene->intersect(centre);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_NEAR(length(hit->p), 0, 1e-5f);
+    ASSERT_NE(hit->bsdf, nullptr);
+    EXPECT_EQ(hit->light, nullptr);
+    const Vec3 n(0, 0, 1), wi = normalize(Vec3(0.3f, -0.2f, 0.9f));
+    EXPECT_NEAR(hit->bsdf->eval(n, wi).g, 0.8f / kPi, 1e-6f);
+    // The emitter is seen from below.
+    const auto up = scene->intersect(Ray{{0, 0, 0.1f}, {0, 0, 1}});
+    ASSERT_TRUE(up.has_value());
+    EXPECT_EQ(up->light, &light);
+    EXPECT_NEAR(up->t, 3.0f - 0.25f - 0.1f, 1e-5f);
 }
 
 TEST(BuiltinScenes, UnknownNameListsTheValidOnes) {
