@@ -145,12 +145,14 @@ TEST(DirectIntegrator, CameraRaySeesTheLightsRadianceOnce) {
         IndependentSampler sampler(17);
         sampler.start_pixel_sample({0, 0}, 0);
         TraceContext ctx;
-        const SampleValue outside = integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, 1}}, sampler, ctx);
+        const SampleValue outside =
+            integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, 1}}, sampler, ctx);
         EXPECT_EQ(outside.value, Spectrum(kSetup.radiance)) << strategy_name(s);
         EXPECT_EQ(outside.techniques[kEmitted], Spectrum(kSetup.radiance)) << strategy_name(s);
         EXPECT_TRUE(outside.techniques[kLightTechnique].is_black()) << strategy_name(s);
         EXPECT_TRUE(outside.techniques[kBsdfTechnique].is_black()) << strategy_name(s);
-        const SampleValue inside = integrator.li(*scene, Ray{{0, 0, 2.0f}, {0, 0, 1}}, sampler, ctx);
+        const SampleValue inside =
+            integrator.li(*scene, Ray{{0, 0, 2.0f}, {0, 0, 1}}, sampler, ctx);
         EXPECT_TRUE(inside.value.is_black()) << strategy_name(s);
     }
 }
@@ -171,7 +173,8 @@ std::unique_ptr<Scene> plane_under_lights(const std::vector<TestLight>& lights, 
         PerspectiveCamera(Transform::look_at({0, 0, 0.2f}, {0, 0, 0}, {0, 1, 0}), 1.0f, 4, 4));
     for (const TestLight& l : lights) {
         const Sphere s{place.point(l.center), l.radius};
-        scene->add_sphere(s, nullptr, std::make_shared<SphereLight>(s, Spectrum(l.radiance), sampling));
+        scene->add_sphere(s, nullptr,
+                          std::make_shared<SphereLight>(s, Spectrum(l.radiance), sampling));
     }
     const float e = 200;
     const Vec3 a = place.point({-e, -e, 0}), b = place.point({e, -e, 0}),
@@ -245,9 +248,9 @@ TEST(DirectIntegrator, TwoLightsMatchTheClosedFormWithEveryTechnique) {
         const int n = c.s == Strategy::bsdf ? 200000 : 60000;
         const auto e = estimate_at_origin(*scene, options(c.s, c.h, c.nl, c.nb), n, ++seed);
         const std::string what = std::string(strategy_name(c.s)) + " " +
-                                 std::string(mis::heuristic_name(c.h)) + " nl=" +
-                                 std::to_string(c.nl) + " nb=" + std::to_string(c.nb) + " " +
-                                 area_sampling_name(c.sampling);
+                                 std::string(mis::heuristic_name(c.h)) +
+                                 " nl=" + std::to_string(c.nl) + " nb=" + std::to_string(c.nb) +
+                                 " " + area_sampling_name(c.sampling);
         EXPECT_TRUE(stats::within_z(e, expected)) << what;
         EXPECT_LT(4 * e.standard_error, 0.05 * expected) << what << ": too few samples";
     }
@@ -263,7 +266,8 @@ TEST(DirectIntegrator, MovedAndTurnedSceneGivesTheSameRadiance) {
     const Transform place = Transform::look_at(eye, eye + Vec3(0.3f, 0.4f, -0.866f), {0, 0, 1});
     ASSERT_LT(place.vector({0, 0, 1}).z, -0.8f);
     uint64_t seed = 80;
-    for (Strategy s : {Strategy::cosine, Strategy::uniform, Strategy::bsdf, Strategy::light, Strategy::mis}) {
+    for (Strategy s :
+         {Strategy::cosine, Strategy::uniform, Strategy::bsdf, Strategy::light, Strategy::mis}) {
         const auto scene = plane_under_lights(lights, false, AreaSampling::solid_angle, place);
         const int n = s == Strategy::light || s == Strategy::mis ? 60000 : 300000;
         const auto e = estimate_at_origin(*scene, options(s), n, ++seed, place);

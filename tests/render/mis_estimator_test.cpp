@@ -106,9 +106,9 @@ TEST(MisEstimator, TwoLightContributionsIncludeTheSelectionProbability) {
         std::make_shared<SphereLight>(aside, Spectrum(6.0f), AreaSampling::solid_angle);
     scene->add_sphere(above, nullptr, light_above);
     scene->add_sphere(aside, nullptr, light_aside);
-    scene->add_mesh(TriangleMesh::quad({-100, -100, 0}, {100, -100, 0}, {100, 100, 0},
-                                       {-100, 100, 0}),
-                    std::make_shared<Lambert>(Spectrum(albedo)));
+    scene->add_mesh(
+        TriangleMesh::quad({-100, -100, 0}, {100, -100, 0}, {100, 100, 0}, {-100, 100, 0}),
+        std::make_shared<Lambert>(Spectrum(albedo)));
     scene->commit();
     ASSERT_EQ(scene->lights().size(), 2u);
 

@@ -99,7 +99,8 @@ TEST(BuiltinScenes, VeachPlatesGoFromSharpAtTheBackToRoughAtTheFront) {
     const Vec3 eye(0, 2, 15);
     const Vec3 normal(0, 0, 1), off_mirror(std::sin(1.0472f), 0, std::cos(1.0472f));
     for (int i = 0; i < 4; ++i) {
-        const Vec3 middle(0, 0.5f * (edges[i][0] + edges[i][2]), 0.5f * (edges[i][1] + edges[i][3]));
+        const Vec3 middle(0, 0.5f * (edges[i][0] + edges[i][2]),
+                          0.5f * (edges[i][1] + edges[i][3]));
         const auto hit = scene->intersect(Ray{eye, normalize(middle - eye)});
         ASSERT_TRUE(hit.has_value()) << "plate " << i;
         ASSERT_NEAR(distance(hit->p, middle), 0, 1e-3f) << "plate " << i << " is hidden";
@@ -135,8 +136,8 @@ TEST(BuiltinScenes, VeachCameraHasTwentyEightDegreesAcrossTheHeight) {
     EXPECT_NEAR(std::acos(dot(cam.generate_ray({384, 0}).d, view)), half, 1e-4f);
     EXPECT_NEAR(std::acos(dot(cam.generate_ray({384, 512}).d, view)), half, 1e-4f);
     EXPECT_GT(cam.generate_ray({384, 0}).d.y, centre.d.y); // the image top looks up
-    EXPECT_NEAR(std::acos(dot(cam.generate_ray({0, 256}).d, view)), std::atan(1.5f * std::tan(half)),
-                1e-4f);
+    EXPECT_NEAR(std::acos(dot(cam.generate_ray({0, 256}).d, view)),
+                std::atan(1.5f * std::tan(half)), 1e-4f);
 }
 
 // Every parameter of the closed-form scene is used: the light's centre, radius and radiance, the
