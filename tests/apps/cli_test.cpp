@@ -12,6 +12,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <nlohmann/json.hpp>
 
 #include "apps/process.h"
@@ -45,20 +47,8 @@ bool starts_with(const std::string& s, const std::string& prefix) {
     return s.rfind(prefix, 0) == 0;
 }
 
-class CliTest : public testing::Test {
+class CliTest : public testing_support::TempDirTest {
   protected:
-    void SetUp() override {
-        std::string pattern = testing::TempDir() + "lumis-cli-XXXXXX";
-        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-
-    std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
     // Runs lumis with the temp dir as its working directory, so a stray relative output lands
     // there (and is seen) instead of in the build tree.
     ProcessResult lumis(const std::vector<std::string>& args, ProcessOptions options = {}) const {
@@ -83,8 +73,6 @@ class CliTest : public testing::Test {
         std::sort(names.begin(), names.end());
         return names;
     }
-
-    fs::path dir_;
 };
 
 // Finite, non-negative radiance of the expected size with a non-zero mean.
