@@ -37,6 +37,23 @@ class FixedSampler final : public Sampler {
     int count2d_ = 0;
 };
 
+// One MIS camera sample straight down at the origin, with n_light = counts.first and
+// n_bsdf = counts.second, drawing the fixed numbers light_u and dir_u.
+SampleValue mis_sample(const Scene& scene, mis::Heuristic h, std::pair<int, int> counts,
+                       Vec2 light_u, Vec2 dir_u) {
+    DirectOptions opt;
+    opt.strategy = Strategy::mis;
+    opt.heuristic = h;
+    opt.light_samples = counts.first;
+    opt.bsdf_samples = counts.second;
+    const DirectIntegrator integrator(opt);
+    FixedSampler sampler(light_u, dir_u);
+    sampler.light_samples = counts.first;
+    sampler.start_pixel_sample({0, 0}, 0);
+    TraceContext ctx;
+    return integrator.li(scene, Ray{{0, 0, 0.5f}, {0, 0, -1}}, sampler, ctx);
+}
+
 TEST(MisEstimator, TechniqueContributionsMatchTheFormula) {
     const SphereOverPlane setup{0.5f, 1.0f, 2.0f, 4.0f};
     const auto scene = make_sphere_over_plane_scene({}, setup);
@@ -53,18 +70,7 @@ TEST(MisEstimator, TechniqueContributionsMatchTheFormula) {
 
     for (const auto h : {mis::Heuristic::balance, mis::Heuristic::power}) {
         for (const auto& counts : {std::pair{1, 1}, std::pair{2, 3}, std::pair{3, 1}}) {
-            DirectOptions opt;
-            opt.strategy = Strategy::mis;
-            opt.heuristic = h;
-            opt.light_samples = counts.first;
-            opt.bsdf_samples = counts.second;
-            const DirectIntegrator integrator(opt);
-            FixedSampler sampler(light_u, dir_u);
-            sampler.light_samples = counts.first;
-            sampler.start_pixel_sample({0, 0}, 0);
-            TraceContext ctx;
-            const SampleValue v =
-                integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, -1}}, sampler, ctx);
+            const SampleValue v = mis_sample(*scene, h, counts, light_u, dir_u);
 
             const float nl = float(counts.first), nb = float(counts.second);
             // Light technique: every light sample is the same direction.
@@ -124,18 +130,7 @@ TEST(MisEstimator, TwoLightContributionsIncludeTheSelectionProbability) {
 
     for (const auto h : {mis::Heuristic::balance, mis::Heuristic::power}) {
         for (const auto& counts : {std::pair{1, 1}, std::pair{2, 3}}) {
-            DirectOptions opt;
-            opt.strategy = Strategy::mis;
-            opt.heuristic = h;
-            opt.light_samples = counts.first;
-            opt.bsdf_samples = counts.second;
-            const DirectIntegrator integrator(opt);
-            FixedSampler sampler(light_u, dir_u);
-            sampler.light_samples = counts.first;
-            sampler.start_pixel_sample({0, 0}, 0);
-            TraceContext ctx;
-            const SampleValue v =
-                integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, -1}}, sampler, ctx);
+            const SampleValue v = mis_sample(*scene, h, counts, light_u, dir_u);
             const float nl = float(counts.first), nb = float(counts.second);
 
             const float cos_l = ls->wi.z;
