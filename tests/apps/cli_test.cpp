@@ -401,15 +401,6 @@ void PrintTo(const LibraryRenderCase& c, std::ostream* os) { *os << c.name; }
 class CliLibraryRenderTest : public CliTest,
                              public testing::WithParamInterface<LibraryRenderCase> {};
 
-DirectOptions direct(Strategy s, mis::Heuristic h, int nl, int nb) {
-    DirectOptions o;
-    o.strategy = s;
-    o.heuristic = h;
-    o.light_samples = nl;
-    o.bsdf_samples = nb;
-    return o;
-}
-
 TEST_P(CliLibraryRenderTest, ImageAndLayersMatchTheLibraryBitForBit) {
     const LibraryRenderCase& c = GetParam();
     const int w = 24, h = 16, spp = 3;
@@ -443,22 +434,23 @@ TEST_P(CliLibraryRenderTest, ImageAndLayersMatchTheLibraryBitForBit) {
 INSTANTIATE_TEST_SUITE_P(
     Render, CliLibraryRenderTest,
     testing::Values(
-        LibraryRenderCase{"Defaults", {}, direct(Strategy::mis, mis::Heuristic::power, 1, 1)},
+        LibraryRenderCase{
+            "Defaults", {}, DirectOptions{Strategy::mis, mis::Heuristic::power, 1, 1}},
         LibraryRenderCase{"LightSamples",
                           {"--strategy", "light", "--light-samples", "3"},
-                          direct(Strategy::light, mis::Heuristic::power, 3, 1)},
+                          DirectOptions{Strategy::light, mis::Heuristic::power, 3, 1}},
         LibraryRenderCase{"BsdfSamples",
                           {"--strategy", "bsdf", "--bsdf-samples", "2"},
-                          direct(Strategy::bsdf, mis::Heuristic::power, 1, 2)},
+                          DirectOptions{Strategy::bsdf, mis::Heuristic::power, 1, 2}},
         LibraryRenderCase{"BalanceWithCounts",
                           {"--heuristic", "balance", "--light-samples", "2", "--bsdf-samples", "3"},
-                          direct(Strategy::mis, mis::Heuristic::balance, 2, 3)},
+                          DirectOptions{Strategy::mis, mis::Heuristic::balance, 2, 3}},
         LibraryRenderCase{"MaxHeuristic",
                           {"--heuristic", "max"},
-                          direct(Strategy::mis, mis::Heuristic::maximum, 1, 1)},
+                          DirectOptions{Strategy::mis, mis::Heuristic::maximum, 1, 1}},
         LibraryRenderCase{"LightSamplingByArea",
                           {"--light-sampling", "area"},
-                          direct(Strategy::mis, mis::Heuristic::power, 1, 1),
+                          DirectOptions{Strategy::mis, mis::Heuristic::power, 1, 1},
                           AreaSampling::area}),
     [](const testing::TestParamInfo<LibraryRenderCase>& info) {
         return std::string(info.param.name);

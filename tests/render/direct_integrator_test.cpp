@@ -51,16 +51,6 @@ Estimate estimate(const DirectOptions& opt, AreaSampling sampling, int n, uint64
     return {mean, std::sqrt(var / n), var};
 }
 
-DirectOptions options(Strategy s, mis::Heuristic h = mis::Heuristic::power, int nl = 1,
-                      int nb = 1) {
-    DirectOptions o;
-    o.strategy = s;
-    o.heuristic = h;
-    o.light_samples = nl;
-    o.bsdf_samples = nb;
-    return o;
-}
-
 void expect_unbiased(const Estimate& e, const std::string& what) {
     EXPECT_LT(std::abs(e.mean - kExpected), 4.0 * e.stderr_)
         << what << ": mean " << e.mean << " expected " << kExpected << " stderr " << e.stderr_;
@@ -69,12 +59,14 @@ void expect_unbiased(const Estimate& e, const std::string& what) {
 }
 
 TEST(DirectIntegrator, EveryBaseStrategyIsUnbiased) {
-    expect_unbiased(estimate(options(Strategy::uniform), AreaSampling::area, 400000, 1), "uniform");
-    expect_unbiased(estimate(options(Strategy::cosine), AreaSampling::area, 200000, 2), "cosine");
-    expect_unbiased(estimate(options(Strategy::bsdf), AreaSampling::area, 200000, 3), "bsdf");
-    expect_unbiased(estimate(options(Strategy::light), AreaSampling::area, 100000, 4),
+    expect_unbiased(estimate(DirectOptions{Strategy::uniform}, AreaSampling::area, 400000, 1),
+                    "uniform");
+    expect_unbiased(estimate(DirectOptions{Strategy::cosine}, AreaSampling::area, 200000, 2),
+                    "cosine");
+    expect_unbiased(estimate(DirectOptions{Strategy::bsdf}, AreaSampling::area, 200000, 3), "bsdf");
+    expect_unbiased(estimate(DirectOptions{Strategy::light}, AreaSampling::area, 100000, 4),
                     "light by area");
-    expect_unbiased(estimate(options(Strategy::light), AreaSampling::solid_angle, 100000, 5),
+    expect_unbiased(estimate(DirectOptions{Strategy::light}, AreaSampling::solid_angle, 100000, 5),
                     "light by solid angle");
 }
 
@@ -87,7 +79,7 @@ TEST(DirectIntegrator, MisIsUnbiasedForEveryHeuristicAndSampleCount) {
         for (auto c : counts)
             for (auto sampling : {AreaSampling::area, AreaSampling::solid_angle}) {
                 const auto e =
-                    estimate(options(Strategy::mis, h, c[0], c[1]), sampling, 60000, ++seed);
+                    estimate(DirectOptions{Strategy::mis, h, c[0], c[1]}, sampling, 60000, ++seed);
                 expect_unbiased(e, std::string("mis ") + std::string(mis::heuristic_name(h)) +
                                        " nl=" + std::to_string(c[0]) + " nb=" +
                                        std::to_string(c[1]) + " " + area_sampling_name(sampling));
@@ -95,10 +87,11 @@ TEST(DirectIntegrator, MisIsUnbiasedForEveryHeuristicAndSampleCount) {
 }
 
 TEST(DirectIntegrator, VarianceRanksAsTheorySays) {
-    const auto uniform = estimate(options(Strategy::uniform), AreaSampling::area, 200000, 7);
-    const auto cosine = estimate(options(Strategy::cosine), AreaSampling::area, 200000, 8);
-    const auto area = estimate(options(Strategy::light), AreaSampling::area, 100000, 9);
-    const auto cone = estimate(options(Strategy::light), AreaSampling::solid_angle, 100000, 10);
+    const auto uniform = estimate(DirectOptions{Strategy::uniform}, AreaSampling::area, 200000, 7);
+    const auto cosine = estimate(DirectOptions{Strategy::cosine}, AreaSampling::area, 200000, 8);
+    const auto area = estimate(DirectOptions{Strategy::light}, AreaSampling::area, 100000, 9);
+    const auto cone =
+        estimate(DirectOptions{Strategy::light}, AreaSampling::solid_angle, 100000, 10);
     // A Lambertian receiver: cosine-weighted sampling cancels the cosine, uniform does not.
     EXPECT_GT(uniform.variance, 1.2 * cosine.variance);
     // Solid-angle sampling wastes no draws on the sphere's hidden half and has no 1/d² spread.
@@ -108,16 +101,16 @@ TEST(DirectIntegrator, VarianceRanksAsTheorySays) {
 }
 
 TEST(DirectIntegrator, MisWithCountsIsAtLeastAsGoodAsTheWorseTechnique) {
-    const auto bsdf = estimate(options(Strategy::bsdf), AreaSampling::area, 100000, 11);
-    const auto light = estimate(options(Strategy::light), AreaSampling::area, 100000, 12);
-    const auto mis =
-        estimate(options(Strategy::mis, mis::Heuristic::balance), AreaSampling::area, 100000, 13);
+    const auto bsdf = estimate(DirectOptions{Strategy::bsdf}, AreaSampling::area, 100000, 11);
+    const auto light = estimate(DirectOptions{Strategy::light}, AreaSampling::area, 100000, 12);
+    const auto mis = estimate(DirectOptions{Strategy::mis, mis::Heuristic::balance},
+                              AreaSampling::area, 100000, 13);
     EXPECT_LT(mis.variance, std::max(bsdf.variance, light.variance));
 }
 
 TEST(DirectIntegrator, TechniquesSumToTheValue) {
     const auto scene = make_veach_mis_scene({});
-    const DirectIntegrator integrator(options(Strategy::mis));
+    const DirectIntegrator integrator(DirectOptions{Strategy::mis});
     IndependentSampler sampler(3);
     TraceContext ctx;
     const auto& cam = scene->camera();
@@ -141,7 +134,7 @@ TEST(DirectIntegrator, CameraRaySeesTheLightsRadianceOnce) {
     const auto scene = make_sphere_over_plane_scene({}, kSetup);
     for (Strategy s :
          {Strategy::uniform, Strategy::cosine, Strategy::bsdf, Strategy::light, Strategy::mis}) {
-        const DirectIntegrator integrator(options(s, mis::Heuristic::power, 2, 2));
+        const DirectIntegrator integrator(DirectOptions{s, mis::Heuristic::power, 2, 2});
         IndependentSampler sampler(17);
         sampler.start_pixel_sample({0, 0}, 0);
         TraceContext ctx;
@@ -215,7 +208,7 @@ TEST(DirectIntegrator, SurfacesAreTwoSided) {
     for (bool flip : {false, true})
         for (Strategy s : {Strategy::cosine, Strategy::light, Strategy::mis}) {
             const auto scene = plane_under_lights(light, flip, AreaSampling::solid_angle);
-            const auto e = estimate_at_origin(*scene, options(s), 40000, ++seed);
+            const auto e = estimate_at_origin(*scene, DirectOptions{s}, 40000, ++seed);
             EXPECT_TRUE(stats::within_z(e, expected))
                 << strategy_name(s) << (flip ? ", plane wound clockwise" : "");
             EXPECT_LT(4 * e.standard_error, 0.05 * expected) << "too few samples to catch 5%";
@@ -246,7 +239,7 @@ TEST(DirectIntegrator, TwoLightsMatchTheClosedFormWithEveryTechnique) {
     for (const Config& c : configs) {
         const auto scene = plane_under_lights(lights, false, c.sampling);
         const int n = c.s == Strategy::bsdf ? 200000 : 60000;
-        const auto e = estimate_at_origin(*scene, options(c.s, c.h, c.nl, c.nb), n, ++seed);
+        const auto e = estimate_at_origin(*scene, DirectOptions{c.s, c.h, c.nl, c.nb}, n, ++seed);
         const std::string what = std::string(strategy_name(c.s)) + " " +
                                  std::string(mis::heuristic_name(c.h)) +
                                  " nl=" + std::to_string(c.nl) + " nb=" + std::to_string(c.nb) +
@@ -270,16 +263,19 @@ TEST(DirectIntegrator, MovedAndTurnedSceneGivesTheSameRadiance) {
          {Strategy::cosine, Strategy::uniform, Strategy::bsdf, Strategy::light, Strategy::mis}) {
         const auto scene = plane_under_lights(lights, false, AreaSampling::solid_angle, place);
         const int n = s == Strategy::light || s == Strategy::mis ? 60000 : 300000;
-        const auto e = estimate_at_origin(*scene, options(s), n, ++seed, place);
+        const auto e = estimate_at_origin(*scene, DirectOptions{s}, n, ++seed, place);
         EXPECT_TRUE(stats::within_z(e, expected)) << strategy_name(s);
         EXPECT_LT(4 * e.standard_error, 0.05 * expected) << strategy_name(s) << ": too few samples";
     }
 }
 
 TEST(DirectIntegrator, BadOptionsAreErrors) {
-    EXPECT_THROW(DirectIntegrator{options(Strategy::light, mis::Heuristic::power, 0, 1)}, Error);
-    EXPECT_THROW(DirectIntegrator{options(Strategy::bsdf, mis::Heuristic::power, 1, 0)}, Error);
-    EXPECT_THROW(DirectIntegrator{options(Strategy::mis, mis::Heuristic::power, 0, 0)}, Error);
+    EXPECT_THROW((DirectIntegrator{DirectOptions{Strategy::light, mis::Heuristic::power, 0, 1}}),
+                 Error);
+    EXPECT_THROW((DirectIntegrator{DirectOptions{Strategy::bsdf, mis::Heuristic::power, 1, 0}}),
+                 Error);
+    EXPECT_THROW((DirectIntegrator{DirectOptions{Strategy::mis, mis::Heuristic::power, 0, 0}}),
+                 Error);
     EXPECT_THROW(strategy_from_name("mist"), Error);
 }
 

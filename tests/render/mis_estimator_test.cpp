@@ -41,12 +41,7 @@ class FixedSampler final : public Sampler {
 // n_bsdf = counts.second, drawing the fixed numbers light_u and dir_u.
 SampleValue mis_sample(const Scene& scene, mis::Heuristic h, std::pair<int, int> counts,
                        Vec2 light_u, Vec2 dir_u) {
-    DirectOptions opt;
-    opt.strategy = Strategy::mis;
-    opt.heuristic = h;
-    opt.light_samples = counts.first;
-    opt.bsdf_samples = counts.second;
-    const DirectIntegrator integrator(opt);
+    const DirectIntegrator integrator(DirectOptions{Strategy::mis, h, counts.first, counts.second});
     FixedSampler sampler(light_u, dir_u);
     sampler.light_samples = counts.first;
     sampler.start_pixel_sample({0, 0}, 0);
