@@ -56,12 +56,13 @@ int run_demo(DemoArgs a) {
             render(*scene, integrator, *make_sampler(s), film, render_options(s));
         const std::string base = a.output_dir + "/" + v.file;
         write_film(base + ".exr", film);
-        write_image(base + ".png", film.mean(), {}, a.exposure);
+        Image mean = film.mean();
+        write_image(base + ".png", mean, {}, a.exposure);
         if (!s.quiet)
             fmt::print(stderr, "  wrote {}.exr and .png ({:.2f} s, {:.2f} M rays/s)\n", base,
                        stats.seconds, mega_rays_per_second(stats));
         if (stats.interrupted) return kExitInterrupted;
-        done.push_back({v, film.mean(), film.technique_layers()});
+        done.push_back({v, std::move(mean), film.technique_layers()});
     }
 
     // Row 1: the strategies. Row 2: for each MIS variant, its two techniques' contributions.

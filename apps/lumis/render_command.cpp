@@ -12,11 +12,9 @@ namespace lumis::cli {
 
 namespace {
 
-constexpr const char* kDefaultOutput = "out/render.exr";
-
 struct RenderArgs {
     RenderSetup setup;
-    std::string output = kDefaultOutput;
+    std::string output = "out/render.exr";
     float exposure = 0;
     bool technique_layers = false;
 };

@@ -17,10 +17,6 @@ SphereLight::SphereLight(Sphere sphere, Spectrum radiance, AreaSampling sampling
         throw Error(fmt::format("sphere light radius must be > 0, got {}", sphere.radius));
 }
 
-bool SphereLight::inside(Vec3 p) const {
-    return length_squared(p - sphere_.center) <= sphere_.radius * sphere_.radius;
-}
-
 SphereLight::Cone SphereLight::cone(Vec3 p) const {
     // sin²θmax = r²/d² is exact; 1 − cos θmax = sin²/(1 + cos) avoids the cancellation of
     // 1 − sqrt(1 − sin²), which loses every digit for a far receiver (r/d = 1/200 leaves
@@ -36,8 +32,10 @@ SphereLight::Cone SphereLight::cone(Vec3 p) const {
 }
 
 std::optional<LightSample> SphereLight::sample_li(const Receiver& ref, Vec2 u) const {
-    if (sampling_ == AreaSampling::solid_angle && !inside(ref.p))
-        return sample_by_solid_angle(ref, u);
+    if (sampling_ == AreaSampling::solid_angle) {
+        const Cone c = cone(ref.p);
+        if (c.usable()) return sample_in_cone(c, u);
+    }
     return sample_by_area(ref, u);
 }
 
@@ -55,9 +53,7 @@ std::optional<LightSample> SphereLight::sample_by_area(const Receiver& ref, Vec2
     return LightSample{wi, radiance_, pdf, d, false};
 }
 
-std::optional<LightSample> SphereLight::sample_by_solid_angle(const Receiver& ref, Vec2 u) const {
-    const Cone c = cone(ref.p);
-    if (!(c.one_minus_cos_max > 0)) return sample_by_area(ref, u); // too far for float
+LightSample SphereLight::sample_in_cone(const Cone& c, Vec2 u) const {
     const Vec3 local = sample_uniform_cone(u, c.one_minus_cos_max);
     const Vec3 wi = Frame(c.axis).to_world(local);
     // Distance to the near side along the float direction wi actually returned: with the
@@ -71,9 +67,9 @@ std::optional<LightSample> SphereLight::sample_by_solid_angle(const Receiver& re
 }
 
 float SphereLight::pdf_li(const Receiver& ref, Vec3 wi) const {
-    if (sampling_ == AreaSampling::solid_angle && !inside(ref.p)) {
+    if (sampling_ == AreaSampling::solid_angle) {
         const Cone c = cone(ref.p);
-        if (c.one_minus_cos_max > 0) {
+        if (c.usable()) {
             // wi reaches the sphere exactly when it lies inside the subtended cone; the test
             // |wi × axis|² ≤ sin²θmax keeps its precision for narrow cones, where cos does not.
             const bool in_cone =

@@ -31,16 +31,17 @@ class SphereLight final : public Light {
 
   private:
     std::optional<LightSample> sample_by_area(const Receiver& ref, Vec2 u) const;
-    std::optional<LightSample> sample_by_solid_angle(const Receiver& ref, Vec2 u) const;
-    bool inside(Vec3 p) const;
-    // The cone the sphere subtends from p (p outside the sphere).
+    // The cone the sphere subtends from p.
     struct Cone {
         Vec3 axis;               // unit direction to the centre
         float distance2;         // squared distance to the centre
-        float sin2_max;          // sin²θmax = r²/d²
+        float sin2_max;          // sin²θmax = r²/d² (≥ 1: p is inside the sphere)
         float one_minus_cos_max; // 1 − cos θmax, computed without cancellation
+        // p is outside and the cone is wide enough for float; otherwise sample by area.
+        bool usable() const { return sin2_max < 1 && one_minus_cos_max > 0; }
     };
     Cone cone(Vec3 p) const;
+    LightSample sample_in_cone(const Cone& c, Vec2 u) const;
 
     Sphere sphere_;
     Spectrum radiance_;
