@@ -16,10 +16,10 @@ PerspectiveCamera::PerspectiveCamera(const Transform& camera_to_world, float fov
             fmt::format("camera field of view must be in (0, 180) degrees, got {}", fov_degrees));
     if (width <= 0 || height <= 0)
         throw Error(fmt::format("image resolution must be positive, got {}x{}", width, height));
-    tan_half_ = std::tan(0.5f * fov_degrees * kPi / 180.0f);
+    const float tan_half = std::tan(0.5f * fov_degrees * kPi / 180.0f);
     // The smaller axis spans [−tan, tan] on the z = 1 plane; pixels are square.
     origin_ = camera_to_world_.point(Vec3(0, 0, 0));
-    const float pixel = 2.0f * tan_half_ / float(std::min(width, height));
+    const float pixel = 2.0f * tan_half / float(std::min(width, height));
     step_x_ = camera_to_world_.vector(Vec3(pixel, 0, 0));
     step_y_ = camera_to_world_.vector(Vec3(0, -pixel, 0));
     corner_ = camera_to_world_.vector(

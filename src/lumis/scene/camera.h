@@ -30,7 +30,6 @@ class PerspectiveCamera {
     Vec3 origin_, step_x_, step_y_, corner_;
     float fov_;
     int width_, height_;
-    float tan_half_; // tan(fov/2): the half-extent of the smaller axis on the z = 1 plane
 };
 
 } // namespace lumis
