@@ -45,8 +45,8 @@ struct Case {
     std::string name;
     std::shared_ptr<const Bsdf> bsdf;
     float theta_o_deg, phi_o_deg;
-    float phong_exponent = 0; // 0: no Phong lobe to align the grid with
-    double closed_form_albedo_normal = 0; // albedo at θo = 0, an upper bound at every θo
+    float phong_exponent = 0;                // 0: no Phong lobe to align the grid with
+    double closed_form_albedo_normal = 0;    // albedo at θo = 0, an upper bound at every θo
     bool albedo_exact_at_all_angles = false; // Lambert: ρ at every θo
 };
 
@@ -74,8 +74,8 @@ std::vector<Case> all_cases() {
             cases.push_back({fmt::format("phong{}_t{}_p{}", n, t, phi), phong, t, phi, n, 0.8});
         }
     }
-    const auto mixture = std::make_shared<MixtureBsdf>(std::make_shared<Lambert>(Spectrum(0.3f)),
-                                                       std::make_shared<Phong>(Spectrum(0.5f), 20.0f));
+    const auto mixture = std::make_shared<MixtureBsdf>(
+        std::make_shared<Lambert>(Spectrum(0.3f)), std::make_shared<Phong>(Spectrum(0.5f), 20.0f));
     for (float t : kThetaO) {
         const float phi = phi_for();
         cases.push_back({fmt::format("mixture_t{}_p{}", t, phi), mixture, t, phi, 0, 0.3 + 0.5});
@@ -158,7 +158,8 @@ TEST_P(BsdfCase, SampleAgreesWithEvalAndPdf) {
         const Spectrum f = bsdf.eval(wo, s->wi);
         const float p = bsdf.pdf(wo, s->wi);
         ASSERT_NEAR(s->pdf, p, 1e-5f * p) << "sample " << k;
-        for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(s->f[ch], f[ch], 1e-5f * f[ch]) << "sample " << k;
+        for (int ch = 0; ch < 3; ++ch)
+            ASSERT_NEAR(s->f[ch], f[ch], 1e-5f * f[ch]) << "sample " << k;
         weight.add(double(s->f.r) * s->wi.z / s->pdf);
     }
     // The albedo by quadrature (in the lobe-aligned grid for narrow lobes).
@@ -224,7 +225,8 @@ TEST_P(BsdfCase, Reciprocity) {
         const Vec3 a = sample_cosine_hemisphere({rng.next_float(), rng.next_float()});
         const Vec3 b = sample_cosine_hemisphere({rng.next_float(), rng.next_float()});
         const Spectrum fab = bsdf.eval(a, b), fba = bsdf.eval(b, a);
-        for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(fab[ch], fba[ch], 1e-6f * std::max(fab[ch], 1e-20f));
+        for (int ch = 0; ch < 3; ++ch)
+            ASSERT_NEAR(fab[ch], fba[ch], 1e-6f * std::max(fab[ch], 1e-20f));
     }
 }
 
@@ -250,9 +252,11 @@ TEST(Lambert, WeightIsExactlyTheAlbedo) {
 TEST(Bsdfs, NothingBelowTheHorizon) {
     const Lambert l(Spectrum(0.5f));
     const Phong p(Spectrum(0.8f), 10);
-    const MixtureBsdf m(std::make_shared<Lambert>(Spectrum(0.3f)), std::make_shared<Phong>(Spectrum(0.5f), 20.0f));
+    const MixtureBsdf m(std::make_shared<Lambert>(Spectrum(0.3f)),
+                        std::make_shared<Phong>(Spectrum(0.5f), 20.0f));
     const Vec3 up = direction_deg(30, 40), down = direction_deg(120, 40);
-    for (const Bsdf* b : {static_cast<const Bsdf*>(&l), static_cast<const Bsdf*>(&p), static_cast<const Bsdf*>(&m)}) {
+    for (const Bsdf* b : {static_cast<const Bsdf*>(&l), static_cast<const Bsdf*>(&p),
+                          static_cast<const Bsdf*>(&m)}) {
         EXPECT_TRUE(b->eval(up, down).is_black()) << b->describe();
         EXPECT_TRUE(b->eval(down, up).is_black()) << b->describe();
         EXPECT_EQ(b->pdf(up, down), 0.0f) << b->describe();
@@ -284,7 +288,8 @@ TEST(Phong, InvalidExponentThrows) {
 }
 
 TEST(Mixture, LobeProbabilityFollowsTheAlbedoEstimates) {
-    const MixtureBsdf m(std::make_shared<Lambert>(Spectrum(0.3f)), std::make_shared<Phong>(Spectrum(0.5f), 20.0f));
+    const MixtureBsdf m(std::make_shared<Lambert>(Spectrum(0.3f)),
+                        std::make_shared<Phong>(Spectrum(0.5f), 20.0f));
     EXPECT_NEAR(m.probability_a(), 0.3f / 0.8f, 1e-7f);
     EXPECT_NEAR(m.albedo_estimate(), 0.8f, 1e-7f);
     EXPECT_THROW(MixtureBsdf(nullptr, std::make_shared<Lambert>(Spectrum(0.3f))), Error);

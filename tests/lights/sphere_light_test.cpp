@@ -54,8 +54,9 @@ struct Case {
 
 std::vector<Case> all_cases() {
     const double distances[] = {1.5, 3, 20, 200};
-    const Vec3 offsets[] = {normalize(Vec3(0.3f, -0.8f, 0.5f)), normalize(Vec3(-0.6f, 0.2f, -0.77f)),
-                            normalize(Vec3(0.1f, 0.95f, -0.3f)), normalize(Vec3(0.7f, 0.7f, 0.14f))};
+    const Vec3 offsets[] = {
+        normalize(Vec3(0.3f, -0.8f, 0.5f)), normalize(Vec3(-0.6f, 0.2f, -0.77f)),
+        normalize(Vec3(0.1f, 0.95f, -0.3f)), normalize(Vec3(0.7f, 0.7f, 0.14f))};
     std::vector<Case> cases;
     for (AreaSampling m : {AreaSampling::area, AreaSampling::solid_angle})
         for (int i = 0; i < 4; ++i) cases.push_back({m, distances[i], offsets[(i + int(m)) % 4]});
@@ -93,7 +94,8 @@ class SphereLightCase : public ::testing::TestWithParam<int> {
 std::string case_name(const ::testing::TestParamInfo<int>& info) {
     const Case c = all_cases()[info.param];
     return fmt::format("{}_d{}r", c.mode == AreaSampling::area ? "area" : "solid_angle",
-                       int(c.d_over_r * 10) % 10 ? fmt::format("{}_5", int(c.d_over_r)) : fmt::format("{}", int(c.d_over_r)));
+                       int(c.d_over_r * 10) % 10 ? fmt::format("{}_5", int(c.d_over_r))
+                                                 : fmt::format("{}", int(c.d_over_r)));
 }
 
 TEST_P(SphereLightCase, Chi2SampleMatchesPdf) {
@@ -116,13 +118,15 @@ TEST_P(SphereLightCase, Chi2SampleMatchesPdf) {
 TEST_P(SphereLightCase, PdfIntegratesToTheVisibleFraction) {
     const SphereLight l = light();
     const Receiver ref = receiver();
-    const double integral = stats::pdf_integral_sphere([&](Vec3 wi) { return l.pdf_li(ref, wi); }, grid());
+    const double integral =
+        stats::pdf_integral_sphere([&](Vec3 wi) { return l.pdf_li(ref, wi); }, grid());
     EXPECT_NEAR(integral, expected_integral(), 1e-3 * expected_integral()) << l.describe();
     // And the draws that give light are that fraction of all draws.
     Pcg32 rng(mix_bits(500 + GetParam()), 1);
     const int n = 100000;
     int kept = 0;
-    for (int k = 0; k < n; ++k) kept += bool(l.sample_li(ref, {rng.next_float(), rng.next_float()}));
+    for (int k = 0; k < n; ++k)
+        kept += bool(l.sample_li(ref, {rng.next_float(), rng.next_float()}));
     const double f = double(kept) / n, se = std::sqrt(std::max(f * (1 - f), 1.0 / n) / n);
     EXPECT_TRUE(stats::within_z(f, se, expected_integral())) << "fraction of draws that give light";
 }
@@ -153,20 +157,22 @@ TEST_P(SphereLightCase, SampleAgreesWithPdfLiAndGeometry) {
         ASSERT_FALSE(s->delta);
         ASSERT_EQ(s->li, kRadiance);
         ASSERT_NEAR(length(s->wi), 1.0f, 1e-6f);
-        const auto t = kSphere.intersect(Ray{ref.p, s->wi, 0.0f, std::numeric_limits<float>::infinity()});
+        const auto t =
+            kSphere.intersect(Ray{ref.p, s->wi, 0.0f, std::numeric_limits<float>::infinity()});
         const float p = l.pdf_li(ref, s->wi);
         if (!t || p == 0) {
             // Only at the rim, within float resolution of it.
             ++rim;
-            ASSERT_LT(std::abs(dot(s->wi, axis) - cos_max), 1e-6f) << "sample " << k << " is not at the rim";
+            ASSERT_LT(std::abs(dot(s->wi, axis) - cos_max), 1e-6f)
+                << "sample " << k << " is not at the rim";
             continue;
         }
         const Vec3 y = ref.p + s->wi * *t;
         ASSERT_GT(-dot(kSphere.normal_at(y), s->wi), 0.0f) << "the sampled point faces away";
         // cos θ_y of the sampled point itself, from its pdf = dist² / (cos θ_y · area).
-        const double cos_y = c().mode == AreaSampling::area
-                                 ? double(s->distance) * s->distance / (double(s->pdf) * kSphere.area())
-                                 : -dot(kSphere.normal_at(y), s->wi);
+        const double cos_y = c().mode == AreaSampling::area ? double(s->distance) * s->distance /
+                                                                  (double(s->pdf) * kSphere.area())
+                                                            : -dot(kSphere.normal_at(y), s->wi);
         const double cy = std::clamp(cos_y, 1e-6, 1.0);
         const double pdf_tol = 1e-5 + 8 * ((D * eps / r) / (cy * cy) + (P * eps / r) / cy);
         ASSERT_NEAR(s->pdf / p, 1.0, c().mode == AreaSampling::solid_angle ? 1e-6 : pdf_tol)
@@ -225,12 +231,14 @@ TEST_P(SphereLightIrradiance, BothTechniquesMatchTheClosedForm) {
     EXPECT_LT(4 * solid.standard_error(), 0.05 * exact);
     // Unbiased: within 4 standard errors, plus a float floor of 2e-5·E (the solid-angle
     // estimate at d/r = 200 has almost no variance).
-    EXPECT_TRUE(stats::within_z(area.mean(), area.standard_error(), exact, 4.0, 2e-5 * exact)) << "by area";
+    EXPECT_TRUE(stats::within_z(area.mean(), area.standard_error(), exact, 4.0, 2e-5 * exact))
+        << "by area";
     EXPECT_TRUE(stats::within_z(solid.mean(), solid.standard_error(), exact, 4.0, 2e-5 * exact))
         << "by solid angle";
 }
 
-INSTANTIATE_TEST_SUITE_P(SphereLight, SphereLightIrradiance, ::testing::Values(1.5, 3.0, 20.0, 200.0));
+INSTANTIATE_TEST_SUITE_P(SphereLight, SphereLightIrradiance,
+                         ::testing::Values(1.5, 3.0, 20.0, 200.0));
 
 TEST(SphereLight, EmitsOutwardOnly) {
     const SphereLight l(kSphere, kRadiance, AreaSampling::area);

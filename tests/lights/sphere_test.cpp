@@ -23,7 +23,8 @@ Ray ray(Vec3 o, Vec3 d, float t_min = 0.0f, float t_max = std::numeric_limits<fl
 std::optional<long double> reference_t(const Sphere& s, const Ray& r) {
     const long double ox = (long double)r.o.x - s.center.x, oy = (long double)r.o.y - s.center.y,
                       oz = (long double)r.o.z - s.center.z;
-    const long double a = (long double)r.d.x * r.d.x + (long double)r.d.y * r.d.y + (long double)r.d.z * r.d.z;
+    const long double a =
+        (long double)r.d.x * r.d.x + (long double)r.d.y * r.d.y + (long double)r.d.z * r.d.z;
     const long double b = ox * r.d.x + oy * r.d.y + oz * r.d.z; // half of the usual b
     const long double tc = -b / a;
     const long double px = ox + tc * r.d.x, py = oy + tc * r.d.y, pz = oz + tc * r.d.z;
@@ -66,11 +67,11 @@ TEST(Sphere, HitFromInsideReturnsTheExit) {
 
 TEST(Sphere, Misses) {
     const Sphere s{{0, 0, 0}, 1};
-    EXPECT_FALSE(s.intersect(ray({0, 2, -5}, {0, 0, 1})));              // passes beside
-    EXPECT_FALSE(s.intersect(ray({0, 0, -5}, {0, 0, -1})));             // points away
-    EXPECT_FALSE(s.intersect(ray({0, 0, 5}, {0, 0, 1})));               // sphere behind
-    EXPECT_FALSE(s.intersect(ray({0, 1.0001f, -5}, {0, 0, 1})));        // just beside
-    EXPECT_TRUE(s.intersect(ray({0, 0.9999f, -5}, {0, 0, 1})));         // just inside the rim
+    EXPECT_FALSE(s.intersect(ray({0, 2, -5}, {0, 0, 1})));       // passes beside
+    EXPECT_FALSE(s.intersect(ray({0, 0, -5}, {0, 0, -1})));      // points away
+    EXPECT_FALSE(s.intersect(ray({0, 0, 5}, {0, 0, 1})));        // sphere behind
+    EXPECT_FALSE(s.intersect(ray({0, 1.0001f, -5}, {0, 0, 1}))); // just beside
+    EXPECT_TRUE(s.intersect(ray({0, 0.9999f, -5}, {0, 0, 1})));  // just inside the rim
 }
 
 TEST(Sphere, RespectsTheOpenInterval) {
@@ -125,7 +126,8 @@ TEST(Sphere, FarRayIsAccurate) {
             const auto t_exit_ref = reference_t(s, beyond);
             ASSERT_EQ(bool(t_exit), bool(t_exit_ref)) << "r = " << r << ", k = " << k;
             if (t_exit) {
-                EXPECT_NEAR(*t_exit / double(*t_exit_ref), 1.0, 1e-6) << "r = " << r << ", k = " << k;
+                EXPECT_NEAR(*t_exit / double(*t_exit_ref), 1.0, 1e-6)
+                    << "r = " << r << ", k = " << k;
             }
         }
     }

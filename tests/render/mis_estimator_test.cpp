@@ -22,7 +22,7 @@ namespace {
 class FixedSampler final : public Sampler {
   public:
     FixedSampler(Vec2 light_u, Vec2 dir_u) : light_u_(light_u), dir_u_(dir_u) {}
-    void start_pixel_sample(PixelCoord, uint32_t) override { count2d_ = 0; }
+    void start_pixel_sample(PixelCoord, uint32_t, uint32_t = 0) override { count2d_ = 0; }
     float get1d() override { return 0.5f; }
     Vec2 get2d() override { return (count2d_++ < light_samples) ? light_u_ : dir_u_; }
     Vec2 get_pixel2d() override { return {0.5f, 0.5f}; }

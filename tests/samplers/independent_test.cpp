@@ -86,6 +86,24 @@ TEST(IndependentSampler, ClonesGiveTheSameValues) {
     EXPECT_NE(s.describe().find("9"), std::string::npos) << s.describe();
 }
 
+// Resuming a sample at dimension k gives the numbers it would have drawn from dimension k on,
+// whether the dimensions before were taken by get1d, get2d or get_pixel2d.
+TEST(IndependentSampler, ResumingAtADimensionContinuesTheSample) {
+    IndependentSampler s(5);
+    s.start_pixel_sample({7, 2}, 4);
+    const Vec2 pixel = s.get_pixel2d();
+    const std::vector<float> rest = draw(s, 40);
+    for (uint32_t k : {0u, 1u, 2u, 7u, 39u}) {
+        s.start_pixel_sample({7, 2}, 4, Sampler::kPixelDimensions + k);
+        EXPECT_EQ(draw(s, 40 - k), std::vector<float>(rest.begin() + k, rest.end())) << k;
+    }
+    s.start_pixel_sample({7, 2}, 4, 1);
+    EXPECT_EQ(s.get1d(), pixel.y);
+    // Another pixel or index resumed at the same dimension is another sequence.
+    s.start_pixel_sample({7, 2}, 5, Sampler::kPixelDimensions);
+    EXPECT_NE(draw(s, 8), std::vector<float>(rest.begin(), rest.begin() + 8));
+}
+
 TEST(IndependentSampler, DifferentPixelsIndicesAndSeedsDiffer) {
     // Every (pixel, index) of a 48 x 48 x 8 block gets its own sequence.
     std::set<std::vector<float>> seen;

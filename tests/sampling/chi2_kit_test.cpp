@@ -149,26 +149,26 @@ TEST(Sidak, AlphaAndCombination) {
 TEST(Quadrature, SmoothAndSingularIntegrands) {
     auto tight = [](double) { return 1e-9; };
     // ∫∫ x y² over [0,2]×[0,1] = 2 · 1/3.
-    const auto a = stats::integrate_adaptive([](double x, double y) { return x * y * y; }, 0, 2, 0,
-                                             1, tight);
+    const auto a =
+        stats::integrate_adaptive([](double x, double y) { return x * y * y; }, 0, 2, 0, 1, tight);
     EXPECT_NEAR(a.value, 2.0 / 3.0, 1e-12);
     // ∫∫ 1/√x over [0,1]² = 2: an integrable singularity on an edge, as at a sphere light's
     // silhouette when sampled by area.
-    const auto b = stats::integrate_adaptive([](double x, double) { return 1.0 / std::sqrt(x); },
-                                             0, 1, 0, 1, [](double) { return 1e-6; });
+    const auto b = stats::integrate_adaptive([](double x, double) { return 1.0 / std::sqrt(x); }, 0,
+                                             1, 0, 1, [](double) { return 1e-6; });
     EXPECT_NEAR(b.value, 2.0, 2e-6);
     EXPECT_TRUE(b.converged);
     // A step along a diagonal: ∫∫ [x + y < 1] = 1/2.
-    const auto c = stats::integrate_adaptive(
-        [](double x, double y) { return x + y < 1.0 ? 1.0 : 0.0; }, 0, 1, 0, 1,
-        [](double) { return 1e-5; }, 20000);
+    const auto c =
+        stats::integrate_adaptive([](double x, double y) { return x + y < 1.0 ? 1.0 : 0.0; }, 0, 1,
+                                  0, 1, [](double) { return 1e-5; }, 20000);
     EXPECT_NEAR(c.value, 0.5, 2e-5);
 }
 
 TEST(Quadrature, SphereIntegrals) {
     EXPECT_NEAR(stats::pdf_integral_sphere([](Vec3) { return kInv4Pi; }), 1.0, 1e-6);
-    EXPECT_NEAR(stats::pdf_integral_sphere([](Vec3 w) { return cosine_hemisphere_pdf(w.z); }),
-                1.0, 1e-6);
+    EXPECT_NEAR(stats::pdf_integral_sphere([](Vec3 w) { return cosine_hemisphere_pdf(w.z); }), 1.0,
+                1e-6);
     // A narrow lobe through a rotated, restricted grid.
     stats::SphereGrid g;
     g.frame = Frame(normalize(Vec3(0.3f, -0.5f, 0.8f)));
@@ -177,15 +177,16 @@ TEST(Quadrature, SphereIntegrals) {
     const double n = 2000;
     const Vec3 axis = g.frame.n;
     const auto lobe = [&](Vec3 w) {
-        const double c = (double(w.x) * axis.x + double(w.y) * axis.y + double(w.z) * axis.z) /
-                         std::sqrt(double(w.x) * w.x + double(w.y) * w.y + double(w.z) * w.z) /
-                         std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y + double(axis.z) * axis.z);
+        const double c =
+            (double(w.x) * axis.x + double(w.y) * axis.y + double(w.z) * axis.z) /
+            std::sqrt(double(w.x) * w.x + double(w.y) * w.y + double(w.z) * w.z) /
+            std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y + double(axis.z) * axis.z);
         return c > 0 ? float((n + 1) / (2 * stats::kPiD) * std::pow(c, n)) : 0.0f;
     };
     EXPECT_NEAR(stats::pdf_integral_sphere(lobe, g), 1.0, 1e-5);
     // The integral of |cos θ| over the sphere is 2π.
-    EXPECT_NEAR(stats::integrate_sphere([](Vec3 w) { return std::abs(w.z); }).value, 2 * stats::kPiD,
-                1e-6);
+    EXPECT_NEAR(stats::integrate_sphere([](Vec3 w) { return std::abs(w.z); }).value,
+                2 * stats::kPiD, 1e-6);
     EXPECT_NEAR(stats::pdf_integral_disk([](Vec2) { return kInvPi; }), 1.0, 1e-6);
 }
 
@@ -243,7 +244,8 @@ TEST(SphereHarness, RejectsALocalizedDefect) {
     };
     stats::SphereChi2Config cfg;
     cfg.seed = 104;
-    const auto r = stats::chi2_sphere_test(sampler, [](Vec3) { return kInv4Pi; }, cfg);
+    const auto r = stats::chi2_sphere_test(
+        sampler, [](Vec3) { return kInv4Pi; }, cfg);
     EXPECT_LT(r.grid.p_value, kReject) << r.message;
     EXPECT_GT(r.theta_marginal.p_value, 1e-3) << r.message;
 }
@@ -259,11 +261,13 @@ TEST(SphereHarness, LostSamplesMustMatchTheMissingProbability) { // accept test 
     cfg.seed = 105;
     cfg.theta_cells = 20;
     cfg.phi_cells = 40;
-    const auto ok = stats::chi2_sphere_test(lossy, [](Vec3) { return 0.9f * kInv4Pi; }, cfg);
+    const auto ok = stats::chi2_sphere_test(
+        lossy, [](Vec3) { return 0.9f * kInv4Pi; }, cfg);
     EXPECT_GT(ok.p_value, kAlpha) << ok.message;
     EXPECT_NEAR(ok.expected_lost, 0.1 * cfg.samples, 1.0);
     EXPECT_NEAR(double(ok.lost), 0.1 * cfg.samples, 4 * std::sqrt(0.09 * cfg.samples));
-    const auto bad = stats::chi2_sphere_test(lossy, [](Vec3) { return kInv4Pi; }, cfg);
+    const auto bad = stats::chi2_sphere_test(
+        lossy, [](Vec3) { return kInv4Pi; }, cfg);
     EXPECT_LT(bad.p_value, kReject) << bad.message;
 }
 
@@ -327,7 +331,8 @@ TEST(SphereHarness, PValuesAreCalibrated) {
     std::sort(grid_p.begin(), grid_p.end());
     double d = 0;
     for (int k = 0; k < runs; ++k)
-        d = std::max({d, std::abs(grid_p[k] - double(k) / runs), std::abs(grid_p[k] - double(k + 1) / runs)});
+        d = std::max({d, std::abs(grid_p[k] - double(k) / runs),
+                      std::abs(grid_p[k] - double(k + 1) / runs)});
     EXPECT_LT(d, 1.63 / std::sqrt(double(runs)));
     // The Šidák combination of three positively correlated tests is conservative, not liberal.
     EXPECT_LE(combined_below_5, 0.05 * runs + 4 * std::sqrt(0.05 * 0.95 * runs));
@@ -341,7 +346,8 @@ TEST(DiskHarness, AcceptsUniformAndRejectsWrongPdfs) { // accept test 4
     const auto concentric = [](Vec2 u) -> std::optional<Vec2> { return sample_concentric_disk(u); };
     stats::DiskChi2Config cfg;
     cfg.seed = 108;
-    const auto ok = stats::chi2_disk_test(concentric, [](Vec2) { return kInvPi; }, cfg);
+    const auto ok = stats::chi2_disk_test(
+        concentric, [](Vec2) { return kInvPi; }, cfg);
     EXPECT_GT(ok.p_value, kAlpha) << ok.message;
     // A 5 % shape error in r², still normalized: (1/π)(1 + 0.05 (r² − 1/2)).
     const auto wrong = [](Vec2 p) {
@@ -355,7 +361,8 @@ TEST(DiskHarness, AcceptsUniformAndRejectsWrongPdfs) { // accept test 4
         const float phi = 2 * kPi * u.y;
         return Vec2(u.x * std::cos(phi), u.x * std::sin(phi));
     };
-    const auto bad2 = stats::chi2_disk_test(naive, [](Vec2) { return kInvPi; }, cfg);
+    const auto bad2 = stats::chi2_disk_test(
+        naive, [](Vec2) { return kInvPi; }, cfg);
     EXPECT_LT(bad2.p_value, kReject) << bad2.message;
 }
 

@@ -15,7 +15,8 @@ namespace lumis {
 namespace {
 
 using mis::Heuristic;
-const Heuristic kAll[] = {Heuristic::balance, Heuristic::power, Heuristic::maximum, Heuristic::cutoff};
+const Heuristic kAll[] = {Heuristic::balance, Heuristic::power, Heuristic::maximum,
+                          Heuristic::cutoff};
 
 std::string name_of(Heuristic h) { return std::string(mis::heuristic_name(h)); }
 
@@ -43,20 +44,21 @@ TEST(Mis, WeightsOfTwoTechniquesSumToOne) {
                         ASSERT_GE(wa, 0.0f);
                         ASSERT_LE(wa, 1.0f);
                         ASSERT_NEAR(wa + wb, 1.0f, 1e-6f)
-                            << name_of(h) << ": w(" << a << ", " << b << ") = " << wa
-                            << ", w(" << b << ", " << a << ") = " << wb;
+                            << name_of(h) << ": w(" << a << ", " << b << ") = " << wa << ", w(" << b
+                            << ", " << a << ") = " << wb;
                     }
 }
 
 TEST(Mis, EqualPdfsSplitEvenly) {
     for (Heuristic h : kAll)
-        for (float p : {1e-8f, 1.0f, 3.7f, 1e8f}) EXPECT_FLOAT_EQ(mis::weight(h, p, p), 0.5f) << name_of(h);
+        for (float p : {1e-8f, 1.0f, 3.7f, 1e8f})
+            EXPECT_FLOAT_EQ(mis::weight(h, p, p), 0.5f) << name_of(h);
 }
 
 TEST(Mis, SpecificValues) {
     EXPECT_FLOAT_EQ(mis::weight(Heuristic::balance, 1, 3), 0.25f);
     EXPECT_FLOAT_EQ(mis::weight(Heuristic::balance, 3, 1), 0.75f);
-    EXPECT_FLOAT_EQ(mis::weight(Heuristic::power, 1, 3), 0.1f);  // 1 / (1 + 9)
+    EXPECT_FLOAT_EQ(mis::weight(Heuristic::power, 1, 3), 0.1f); // 1 / (1 + 9)
     EXPECT_FLOAT_EQ(mis::weight(Heuristic::power, 3, 1), 0.9f);
     EXPECT_EQ(mis::weight(Heuristic::maximum, 1, 3), 0.0f);
     EXPECT_EQ(mis::weight(Heuristic::maximum, 3, 1), 1.0f);

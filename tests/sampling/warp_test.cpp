@@ -28,7 +28,8 @@ std::vector<Vec2> u_grid(int n = 257) {
     const float last = 0x1.fffffep-1f;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j)
-            us.emplace_back(i == n - 1 ? last : float(i) / (n - 1), j == n - 1 ? last : float(j) / (n - 1));
+            us.emplace_back(i == n - 1 ? last : float(i) / (n - 1),
+                            j == n - 1 ? last : float(j) / (n - 1));
     return us;
 }
 
@@ -86,14 +87,18 @@ class UniformCone : public ::testing::TestWithParam<float> {};
 
 TEST_P(UniformCone, Chi2AndIntegral) {
     const float cos_max = GetParam();
-    const auto pdf = [cos_max](Vec3 w) { return w.z >= cos_max ? uniform_cone_pdf(1.0f - cos_max) : 0.0f; };
+    const auto pdf = [cos_max](Vec3 w) {
+        return w.z >= cos_max ? uniform_cone_pdf(1.0f - cos_max) : 0.0f;
+    };
     stats::SphereChi2Config cfg = config(20 + uint64_t(std::lround(1000 * (cos_max + 1))));
     cfg.theta_max = std::min(stats::kPiD, 1.05 * std::acos(double(cos_max)));
     // 1e-4: float directions quantize z near the pole by 6e-8, 3e-5 of the narrow cone's
     // 1 − cos θmax = 1e-3 (see integrate_sphere).
     EXPECT_NEAR(stats::pdf_integral_sphere(pdf, cfg), 1.0, 1e-4);
     const auto r = stats::chi2_sphere_test(
-        [cos_max](Vec2 u, float) -> std::optional<Vec3> { return sample_uniform_cone(u, 1.0f - cos_max); },
+        [cos_max](Vec2 u, float) -> std::optional<Vec3> {
+            return sample_uniform_cone(u, 1.0f - cos_max);
+        },
         pdf, cfg);
     EXPECT_GT(r.p_value, kAlpha) << r.message;
     EXPECT_EQ(r.outside, 0) << r.message;
@@ -152,7 +157,9 @@ TEST(Warp, PowerCosinePdfSpecialCases) {
 // The concentric disk, in the area measure.
 
 TEST(Warp, ConcentricDiskChi2) {
-    const auto pdf = [](Vec2 p) { return p.x * p.x + p.y * p.y <= 1.0f ? concentric_disk_pdf() : 0.0f; };
+    const auto pdf = [](Vec2 p) {
+        return p.x * p.x + p.y * p.y <= 1.0f ? concentric_disk_pdf() : 0.0f;
+    };
     EXPECT_NEAR(stats::pdf_integral_disk(pdf), 1.0, 1e-5);
     stats::DiskChi2Config cfg;
     cfg.seed = 60;
@@ -191,8 +198,10 @@ TEST(Warp, DirectionsAreUnitAndInTheirDomain) {
         check("uniform hemisphere", sample_uniform_hemisphere(u), u, 0.0f);
         check("uniform sphere", sample_uniform_sphere(u), u, -1.0f);
         check("cosine hemisphere", sample_cosine_hemisphere(u), u, 0.0f);
-        for (float c : {-0.5f, 0.5f, 0.999f}) check("cone", sample_uniform_cone(u, 1.0f - c), u, c - 1e-6f);
-        for (float n : {1.0f, 10.0f, 100.0f, 1000.0f}) check("power cosine", sample_power_cosine(u, n), u, 0.0f);
+        for (float c : {-0.5f, 0.5f, 0.999f})
+            check("cone", sample_uniform_cone(u, 1.0f - c), u, c - 1e-6f);
+        for (float n : {1.0f, 10.0f, 100.0f, 1000.0f})
+            check("power cosine", sample_power_cosine(u, n), u, 0.0f);
     }
 }
 

@@ -217,8 +217,8 @@ inline Chi2Result pearson_chi2(std::span<const double> observed, std::span<const
             cells[last_pool].e += pool.e;
             cells[last_pool].members += pool.members;
         } else if (!cells.empty()) {
-            auto smallest = std::min_element(cells.begin(), cells.end(),
-                                             [](const Cell& a, const Cell& b) { return a.e < b.e; });
+            auto smallest = std::min_element(
+                cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.e < b.e; });
             smallest->o += pool.o;
             smallest->e += pool.e;
             smallest->members += pool.members;

@@ -55,7 +55,9 @@ inline IntegralEstimate integrate_disk(const AreaPdf& pdf, double radius = 1.0, 
                                        double abs_tolerance = 1e-9) {
     const double two_pi = 2.0 * kPiD;
     const double per_cell = abs_tolerance / (rings * sectors);
-    auto tol = [per_cell, rel_tolerance](double v) { return rel_tolerance * std::abs(v) + per_cell; };
+    auto tol = [per_cell, rel_tolerance](double v) {
+        return rel_tolerance * std::abs(v) + per_cell;
+    };
     auto integrand = [&](double s, double phi) {
         const double r = radius * std::sqrt(s);
         const Vec2 p(static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)));
@@ -118,7 +120,8 @@ inline DiskChi2Result chi2_disk_test(const PointSampler& sample, const AreaPdf& 
     std::vector<double> expected(cells, 0.0);
     auto integrand = [&](double s, double phi) {
         const double rad = R * std::sqrt(s);
-        const Vec2 p(static_cast<float>(rad * std::cos(phi)), static_cast<float>(rad * std::sin(phi)));
+        const Vec2 p(static_cast<float>(rad * std::cos(phi)),
+                     static_cast<float>(rad * std::sin(phi)));
         return double(pdf(p)) * 0.5 * R * R;
     };
     const double tau = cfg.tolerance_sigma;
@@ -128,9 +131,9 @@ inline DiskChi2Result chi2_disk_test(const PointSampler& sample, const AreaPdf& 
     bool finite = true;
     for (int i = 0; i < nr; ++i)
         for (int j = 0; j < na; ++j) {
-            const IntegralEstimate e = integrate_adaptive(
-                integrand, double(i) / nr, double(i + 1) / nr, j * dphi, (j + 1) * dphi, cell_tol,
-                cfg.max_regions_per_cell);
+            const IntegralEstimate e =
+                integrate_adaptive(integrand, double(i) / nr, double(i + 1) / nr, j * dphi,
+                                   (j + 1) * dphi, cell_tol, cfg.max_regions_per_cell);
             expected[i * na + j] = n_samples * e.value;
             r.pdf_integral += e.value;
             finite = finite && e.finite;
@@ -146,14 +149,15 @@ inline DiskChi2Result chi2_disk_test(const PointSampler& sample, const AreaPdf& 
     r.dof = g.grid.dof;
     r.p_value = finite ? g.p_value : 0.0;
 
-    std::string m = fmt::format(
-        "chi-square disk test: N = {}, seed {}, {} rings × {} sectors, radius {}\n", cfg.samples,
-        cfg.seed, nr, na, R);
+    std::string m =
+        fmt::format("chi-square disk test: N = {}, seed {}, {} rings × {} sectors, radius {}\n",
+                    cfg.samples, cfg.seed, nr, na, R);
     auto line = [](const char* name, const Chi2Result& t) {
-        return fmt::format("  {:<10} X² = {:.1f}, dof = {}, p = {:.3g}\n", name, t.statistic,
-                           t.dof, t.p_value);
+        return fmt::format("  {:<10} X² = {:.1f}, dof = {}, p = {:.3g}\n", name, t.statistic, t.dof,
+                           t.p_value);
     };
-    m += line("grid:", r.grid) + line("rings:", r.radial_marginal) + line("sectors:", r.angular_marginal);
+    m += line("grid:", r.grid) + line("rings:", r.radial_marginal) +
+         line("sectors:", r.angular_marginal);
     m += fmt::format("  combined p = {:.3g}; ∫pdf dA = {:.6f}{}; lost {} (expected {:.1f}), "
                      "outside the disk {}, invalid {}\n",
                      r.p_value, r.pdf_integral, finite ? "" : " (PDF RETURNED NaN/∞)", r.lost,
@@ -171,7 +175,9 @@ inline DiskChi2Result chi2_disk_test(const PointSampler& sample, const AreaPdf& 
     m += "\n";
     r.message = std::move(m);
     if (verbose())
-        fmt::print(stderr, "[stats] disk seed {}: p = {:.3g} (grid {:.3g}, rings {:.3g}, sectors {:.3g}), ∫pdf = {:.6f}\n",
+        fmt::print(stderr,
+                   "[stats] disk seed {}: p = {:.3g} (grid {:.3g}, rings {:.3g}, sectors {:.3g}), "
+                   "∫pdf = {:.6f}\n",
                    cfg.seed, r.p_value, r.grid.p_value, r.radial_marginal.p_value,
                    r.angular_marginal.p_value, r.pdf_integral);
     return r;

@@ -25,19 +25,19 @@ namespace lumis::stats {
 
 struct IntegralEstimate {
     double value = 0;
-    double error = 0;     // estimated absolute error, summed over the leaf regions
-    int regions = 0;      // leaf regions used
+    double error = 0; // estimated absolute error, summed over the leaf regions
+    int regions = 0;  // leaf regions used
     bool converged = true;
-    bool finite = true;   // false if the integrand returned NaN or ±∞ at a Gauss node
+    bool finite = true; // false if the integrand returned NaN or ±∞ at a Gauss node
 };
 
 namespace detail {
 
 // 4-point Gauss–Legendre and 5-point Gauss–Lobatto on [−1, 1], both exact to degree 7.
-inline constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563,
-                                      0.3399810435848563, 0.8611363115940526};
-inline constexpr double kGaussW[4] = {0.3478548451374538, 0.6521451548625461,
-                                      0.6521451548625461, 0.3478548451374538};
+inline constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                      0.8611363115940526};
+inline constexpr double kGaussW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                      0.3478548451374538};
 inline constexpr double kLobattoX[5] = {-1.0, -0.6546536707079771, 0.0, 0.6546536707079771, 1.0};
 inline constexpr double kLobattoW[5] = {0.1, 0.5444444444444444, 0.7111111111111111,
                                         0.5444444444444444, 0.1};

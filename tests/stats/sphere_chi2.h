@@ -68,20 +68,20 @@ struct SphereChi2Result {
     // The full θ×φ grid (+ outside + lost), the θ marginal (rings + outside + lost) and the φ
     // marginal (sectors + outside + lost).
     Chi2Result grid, theta_marginal, phi_marginal;
-    double statistic = 0; // grid.statistic
-    int dof = 0;          // grid.dof
-    double pdf_integral = 0;      // ∫ pdf dω over the whole sphere (grid + outside)
+    double statistic = 0;           // grid.statistic
+    int dof = 0;                    // grid.dof
+    double pdf_integral = 0;        // ∫ pdf dω over the whole sphere (grid + outside)
     double normalization_scale = 1; // the c applied within cfg.normalization_slack
-    double integration_error = 0; // estimated error of all expected counts, in counts
-    bool pdf_finite = true;       // false if pdf returned NaN/∞ at an integration node
-    int capped_cells = 0;         // cells whose integration stopped at max_regions_per_cell
+    double integration_error = 0;   // estimated error of all expected counts, in counts
+    bool pdf_finite = true;         // false if pdf returned NaN/∞ at an integration node
+    int capped_cells = 0;           // cells whose integration stopped at max_regions_per_cell
     int64_t samples = 0;
-    int64_t lost = 0;      // sampler returned nullopt (or a NaN direction: see `invalid`)
-    int64_t invalid = 0;   // directions with a NaN/∞ component, or zero length (counted as lost)
-    int64_t non_unit = 0;  // directions whose length differs from 1 by more than 1e-4
-    int64_t outside = 0;   // samples with θ > theta_max
+    int64_t lost = 0;     // sampler returned nullopt (or a NaN direction: see `invalid`)
+    int64_t invalid = 0;  // directions with a NaN/∞ component, or zero length (counted as lost)
+    int64_t non_unit = 0; // directions whose length differs from 1 by more than 1e-4
+    int64_t outside = 0;  // samples with θ > theta_max
     double expected_lost = 0, expected_outside = 0;
-    std::string message;   // a summary and the worst cells, for `<< r.message`
+    std::string message; // a summary and the worst cells, for `<< r.message`
 };
 
 namespace detail {
@@ -101,7 +101,8 @@ struct ThetaMap {
     double theta_max;
     double one_minus_cos_max; // 1 − cos θmax, without cancellation
     ThetaMap(ThetaBins b, double tmax)
-        : bins(b), theta_max(tmax), one_minus_cos_max(2.0 * std::sin(0.5 * tmax) * std::sin(0.5 * tmax)) {}
+        : bins(b), theta_max(tmax),
+          one_minus_cos_max(2.0 * std::sin(0.5 * tmax) * std::sin(0.5 * tmax)) {}
     double s_of_theta(double theta) const {
         if (bins == ThetaBins::theta) return theta / theta_max;
         const double h = std::sin(0.5 * theta);
@@ -142,7 +143,9 @@ inline IntegralEstimate integrate_sphere(const DirectionPdf& f, const SphereGrid
     const bool has_outside = grid.theta_max < kPiD;
     const int out_theta = 16, out_phi = 32;
     const double per_cell = abs_tolerance / (cells + (has_outside ? out_theta * out_phi : 0));
-    auto tol = [per_cell, rel_tolerance](double v) { return rel_tolerance * std::abs(v) + per_cell; };
+    auto tol = [per_cell, rel_tolerance](double v) {
+        return rel_tolerance * std::abs(v) + per_cell;
+    };
     IntegralEstimate total;
     auto add = [&](const IntegralEstimate& e) {
         total.value += e.value;
@@ -216,7 +219,8 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
         if (std::abs(std::sqrt(len2) - 1.0) > 1e-4) ++r.non_unit;
         // atan2 in float: its relative precision (1e-7 of θ) is ample for binning, even for
         // cones of a few milliradians, and it halves the cost of the loop.
-        const double theta = std::atan2(static_cast<float>(std::sqrt(x * x + y * y)), static_cast<float>(z));
+        const double theta =
+            std::atan2(static_cast<float>(std::sqrt(x * x + y * y)), static_cast<float>(z));
         if (has_outside && theta > cfg.theta_max) {
             ++r.outside;
             continue;
@@ -319,27 +323,32 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
         return fmt::format("  {:<10} X² = {:.1f}, dof = {}, p = {:.3g} ({} input cells pooled)\n",
                            name, t.statistic, t.dof, t.p_value, t.pooled_from);
     };
-    m += line("grid:", r.grid) + line("θ rings:", r.theta_marginal) + line("φ sectors:", r.phi_marginal);
+    m += line("grid:", r.grid) + line("θ rings:", r.theta_marginal) +
+         line("φ sectors:", r.phi_marginal);
     m += fmt::format("  combined p = {:.3g}; ∫pdf dω = {:.6f} (integration error ≲ {:.2g} counts, "
                      "{} cells at the region cap{}{})\n",
                      r.p_value, r.pdf_integral, r.integration_error, r.capped_cells,
-                     scale != 1.0 ? fmt::format("; pdf scaled by {:.6f} within the slack", scale) : "",
+                     scale != 1.0 ? fmt::format("; pdf scaled by {:.6f} within the slack", scale)
+                                  : "",
                      r.pdf_finite ? "" : "; PDF RETURNED NaN/∞");
-    m += fmt::format("  lost: observed {}, expected {:.1f}; outside θmax: observed {}, expected {:.1f}; "
-                     "invalid {}, non-unit {}\n",
-                     r.lost, r.expected_lost, r.outside, r.expected_outside, r.invalid, r.non_unit);
+    m += fmt::format(
+        "  lost: observed {}, expected {:.1f}; outside θmax: observed {}, expected {:.1f}; "
+        "invalid {}, non-unit {}\n",
+        r.lost, r.expected_lost, r.outside, r.expected_outside, r.invalid, r.non_unit);
     // Worst cells by |z| among the cells that stand alone, and samples where the pdf is ~zero.
     std::vector<int> idx;
     for (int k = 0; k < cells; ++k)
         if (expected[k] >= cfg.min_expected) idx.push_back(k);
     auto z = [&](int k) { return (observed[k] - expected[k]) / std::sqrt(expected[k]); };
-    std::sort(idx.begin(), idx.end(), [&](int a, int b) { return std::abs(z(a)) > std::abs(z(b)); });
+    std::sort(idx.begin(), idx.end(),
+              [&](int a, int b) { return std::abs(z(a)) > std::abs(z(b)); });
     m += "  worst cells, z = (O − E)/√E:\n";
     for (int k = 0; k < std::min<int>(cfg.report_cells, int(idx.size())); ++k) {
         const int cell = idx[k], i = cell / np, j = cell % np;
-        m += fmt::format("    θ [{:.4g}°, {:.4g}°] φ [{:.4g}°, {:.4g}°]: O = {}, E = {:.1f}, z = {:+.2f}\n",
-                         theta_edge(i), theta_edge(i + 1), detail::deg(j * dphi),
-                         detail::deg((j + 1) * dphi), observed[cell], expected[cell], z(cell));
+        m += fmt::format(
+            "    θ [{:.4g}°, {:.4g}°] φ [{:.4g}°, {:.4g}°]: O = {}, E = {:.1f}, z = {:+.2f}\n",
+            theta_edge(i), theta_edge(i + 1), detail::deg(j * dphi), detail::deg((j + 1) * dphi),
+            observed[cell], expected[cell], z(cell));
     }
     int impossible = 0;
     double impossible_count = 0;
@@ -360,7 +369,9 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
     m += "\n";
     r.message = std::move(m);
     if (verbose())
-        fmt::print(stderr, "[stats] sphere seed {}: p = {:.3g} (grid {:.3g}, θ {:.3g}, φ {:.3g}), ∫pdf = {:.6f}, lost {}/{:.1f}\n",
+        fmt::print(stderr,
+                   "[stats] sphere seed {}: p = {:.3g} (grid {:.3g}, θ {:.3g}, φ {:.3g}), ∫pdf = "
+                   "{:.6f}, lost {}/{:.1f}\n",
                    cfg.seed, r.p_value, r.grid.p_value, r.theta_marginal.p_value,
                    r.phi_marginal.p_value, r.pdf_integral, r.lost, r.expected_lost);
     return r;

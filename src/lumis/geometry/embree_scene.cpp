@@ -1,5 +1,7 @@
 #include "lumis/geometry/embree_scene.h"
 
+#include <algorithm>
+#include <array>
 #include <memory>
 #include <string>
 
@@ -156,11 +158,9 @@ RTCRay to_embree_ray(const Ray& ray) {
     return r;
 }
 
-std::optional<GeometryHit> EmbreeScene::intersect(const Ray& ray) const {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit rh = to_embree_rayhit(ray);
-    rtcIntersect1(scene_, &ctx, &rh);
+namespace {
+
+std::optional<GeometryHit> from_embree(const RTCRayHit& rh) {
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     GeometryHit h;
     h.t = rh.ray.tfar;
@@ -168,6 +168,33 @@ std::optional<GeometryHit> EmbreeScene::intersect(const Ray& ray) const {
     h.primitive_id = rh.hit.primID;
     h.ng = normalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
     return h;
+}
+
+} // namespace
+
+std::optional<GeometryHit> EmbreeScene::intersect(const Ray& ray) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh = to_embree_rayhit(ray);
+    rtcIntersect1(scene_, &ctx, &rh);
+    return from_embree(rh);
+}
+
+void EmbreeScene::intersect_coherent(std::span<const Ray> rays,
+                                     std::span<std::optional<GeometryHit>> hits) const {
+    if (hits.size() != rays.size()) throw Error("intersect_coherent: one hit slot per ray");
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    // A tile's worth of rays at a time, converted on the stack (20 KB): no allocation.
+    constexpr size_t kChunk = 256;
+    std::array<RTCRayHit, kChunk> batch;
+    for (size_t start = 0; start < rays.size(); start += kChunk) {
+        const size_t n = std::min(kChunk, rays.size() - start);
+        for (size_t i = 0; i < n; ++i) batch[i] = to_embree_rayhit(rays[start + i]);
+        rtcIntersect1M(scene_, &ctx, batch.data(), unsigned(n), sizeof(RTCRayHit));
+        for (size_t i = 0; i < n; ++i) hits[start + i] = from_embree(batch[i]);
+    }
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "lumis/geometry/sphere.h"
@@ -37,6 +38,11 @@ class EmbreeScene {
 
     std::optional<GeometryHit> intersect(const Ray& ray) const;
     bool occluded(const Ray& ray) const;
+    // Closest hits of a batch of coherent rays (similar origins and directions, such as the
+    // camera rays of one tile). Embree traces them as one stream with the coherent flag, which
+    // traverses the BVH in SIMD packets: several times faster per ray than one by one.
+    void intersect_coherent(std::span<const Ray> rays,
+                            std::span<std::optional<GeometryHit>> hits) const;
 
     RTCScene handle() const { return scene_; }
 

@@ -66,8 +66,7 @@ Ray spawn_shadow_ray(Vec3 p, Vec3 n, Vec3 wi, float distance) {
 }
 
 const Ray& trace_logged(const Ray& ray, bool shadow, TraceContext& ctx) {
-    ++ctx.rays;
-    if (ctx.log) ctx.log->push_back({ray, shadow});
+    ctx.record(ray, shadow);
     return ray;
 }
 
@@ -95,8 +94,14 @@ std::string DirectIntegrator::describe() const {
 
 SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
                                  TraceContext& ctx) const {
+    return li(scene, camera_ray, scene.intersect(trace_logged(camera_ray, false, ctx)), sampler,
+              ctx);
+}
+
+SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray,
+                                 const std::optional<SurfaceHit>& hit, Sampler& sampler,
+                                 TraceContext& ctx) const {
     SampleValue out;
-    const auto hit = scene.intersect(trace_logged(camera_ray, false, ctx));
     if (!hit) return out;
 
     const Vec3 wo_world = -camera_ray.d;

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,12 +60,23 @@ struct TracedRay {
 struct TraceContext {
     uint64_t rays = 0;
     std::vector<TracedRay>* log = nullptr;
+
+    void record(const Ray& ray, bool shadow) {
+        ++rays;
+        if (log) log->push_back({ray, shadow});
+    }
 };
 
 class DirectIntegrator {
   public:
     explicit DirectIntegrator(DirectOptions options);
 
+    // The radiance arriving along camera_ray, whose first hit `hit` the caller has traced (the
+    // renderer traces a tile's camera rays together). The sampler stands at the first
+    // integrator dimension, Sampler::kPixelDimensions.
+    SampleValue li(const Scene& scene, const Ray& camera_ray, const std::optional<SurfaceHit>& hit,
+                   Sampler& sampler, TraceContext& ctx) const;
+    // The same, tracing the camera ray itself: the estimator for one ray, on its own.
     SampleValue li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
                    TraceContext& ctx) const;
     const DirectOptions& options() const { return opt_; }

@@ -47,8 +47,8 @@ void Progress::draw(bool final) {
         std::fprintf(stderr, "\r\033[K[%s] %3.0f%% %.1fs", bar.c_str(), frac * 100, elapsed);
     } else {
         const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-        std::fprintf(stderr, "\r\033[K[%s] %3.0f%% %.1fs elapsed, ETA %.1fs", bar.c_str(), frac * 100,
-                     elapsed, eta);
+        std::fprintf(stderr, "\r\033[K[%s] %3.0f%% %.1fs elapsed, ETA %.1fs", bar.c_str(),
+                     frac * 100, elapsed, eta);
     }
     std::fflush(stderr);
 }

@@ -45,15 +45,41 @@ std::vector<int> make_passes(int spp) {
 struct ThreadState {
     std::unique_ptr<Sampler> sampler;
     TraceContext trace;
+    // One sample index of a tile: its pixels, camera rays and their first hits.
+    std::vector<PixelCoord> pixels;
+    std::vector<Ray> rays;
+    std::vector<std::optional<SurfaceHit>> hits;
 };
+
+// Sample `index` of every pixel of a tile. The camera rays are drawn first and traced together
+// (they are coherent, so Embree traverses them in packets); then each sample resumes at the
+// integrator's first dimension. A pixel still receives its samples in index order.
+void render_tile_sample(const Scene& scene, const DirectIntegrator& integrator, const Tile& tile,
+                        uint32_t index, Film& film, ThreadState& ts) {
+    ts.pixels.clear();
+    ts.rays.clear();
+    for (int y = tile.y0; y < tile.y1; ++y)
+        for (int x = tile.x0; x < tile.x1; ++x) {
+            ts.sampler->start_pixel_sample({x, y}, index);
+            const Vec2 u = ts.sampler->get_pixel2d();
+            ts.pixels.push_back({x, y});
+            ts.rays.push_back(scene.camera().generate_ray({float(x) + u.x, float(y) + u.y}));
+            ts.trace.record(ts.rays.back(), false);
+        }
+    ts.hits.resize(ts.rays.size());
+    scene.intersect_coherent(ts.rays, ts.hits);
+    for (size_t k = 0; k < ts.pixels.size(); ++k) {
+        ts.sampler->start_pixel_sample(ts.pixels[k], index, Sampler::kPixelDimensions);
+        film.add(ts.pixels[k], integrator.li(scene, ts.rays[k], ts.hits[k], *ts.sampler, ts.trace));
+    }
+}
 
 } // namespace
 
 RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const Sampler& sampler,
                    Film& film, const RenderOptions& options) {
     if (options.spp <= 0) throw Error("samples per pixel must be >= 1");
-    const PerspectiveCamera& camera = scene.camera();
-    if (film.width() != camera.width() || film.height() != camera.height())
+    if (film.width() != scene.camera().width() || film.height() != scene.camera().height())
         throw Error("film and camera resolutions differ");
     const std::vector<Tile> tiles = make_tiles(film.width(), film.height());
     const std::vector<int> passes = make_passes(options.spp);
@@ -63,7 +89,7 @@ RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const
         options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(threads);
     tbb::enumerable_thread_specific<ThreadState> state([&] {
-        return ThreadState{sampler.clone(), {}};
+        return ThreadState{sampler.clone(), {}, {}, {}, {}};
     });
     Progress progress(uint64_t(film.width()) * film.height() * options.spp, options.progress);
     std::atomic<bool> stopped{false};
@@ -80,14 +106,8 @@ RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const
                 ThreadState& ts = state.local();
                 ts.trace.log = options.ray_log ? &(*options.ray_log)[t] : nullptr;
                 const Tile& tile = tiles[t];
-                for (int y = tile.y0; y < tile.y1; ++y)
-                    for (int x = tile.x0; x < tile.x1; ++x)
-                        for (int i = first_index; i < first_index + pass_spp; ++i) {
-                            ts.sampler->start_pixel_sample({x, y}, uint32_t(i));
-                            const Vec2 u = ts.sampler->get_pixel2d();
-                            const Ray ray = camera.generate_ray({float(x) + u.x, float(y) + u.y});
-                            film.add({x, y}, integrator.li(scene, ray, *ts.sampler, ts.trace));
-                        }
+                for (int i = first_index; i < first_index + pass_spp; ++i)
+                    render_tile_sample(scene, integrator, tile, uint32_t(i), film, ts);
                 progress.advance(uint64_t(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * pass_spp);
             });
         });

@@ -11,11 +11,13 @@ class IndependentSampler final : public Sampler {
   public:
     explicit IndependentSampler(uint64_t seed) : seed_(seed) {}
 
-    void start_pixel_sample(PixelCoord pixel, uint32_t index) override {
+    void start_pixel_sample(PixelCoord pixel, uint32_t index, uint32_t dimension = 0) override {
         // Hash → (state, stream): distinct pixels and indices get unrelated sequences, and the
-        // sequence is the same whichever thread asks.
+        // sequence is the same whichever thread asks. Dimension k is the stream's k-th number
+        // (get2d takes two), so resuming at a dimension is a jump ahead in the stream.
         const uint64_t h = hash_values(seed_, uint32_t(pixel.x), uint32_t(pixel.y), index);
         rng_.seed(mix_bits(h ^ 0x6a09e667f3bcc909ULL), h);
+        if (dimension > 0) rng_.advance(dimension);
     }
     float get1d() override { return rng_.next_float(); }
     Vec2 get2d() override {

@@ -1,11 +1,16 @@
 // Sampler: the source of every random number an estimator uses.
 //
 // A render asks for sample `index` of pixel `pixel` with start_pixel_sample(), then draws
-// dimensions in order: get_pixel2d() for the position inside the pixel, then get1d()/get2d() as
-// the integrator needs them (the order is written down once, in render/direct_integrator.h).
-// A value depends only on (seed, pixel, sample index, dimension) — never on the thread or the
-// tile order — so an image is bit-identical for any thread count and one pixel can be
-// re-rendered alone. Samplers are cheap to copy: each thread clones its own.
+// dimensions in order: get_pixel2d() for the position inside the pixel (dimensions 0 and 1),
+// then get1d()/get2d() as the integrator needs them (the order is written down once, in
+// render/direct_integrator.h). A value depends only on (seed, pixel, sample index, dimension) —
+// never on the thread or the tile order — so an image is bit-identical for any thread count and
+// one pixel can be re-rendered alone. Samplers are cheap to copy: each thread clones its own.
+//
+// start_pixel_sample(pixel, index, dimension) resumes a sample at a given dimension, as if the
+// dimensions before it had been drawn (pbrt-v4's StartPixelSample has the same third argument).
+// The renderer uses it to draw every camera position of a tile first, trace those rays together,
+// and then come back to each sample for the integrator's dimensions.
 #pragma once
 
 #include <cstdint>
@@ -24,12 +29,14 @@ class Sampler {
   public:
     virtual ~Sampler() = default;
 
-    virtual void start_pixel_sample(PixelCoord pixel, uint32_t index) = 0;
+    virtual void start_pixel_sample(PixelCoord pixel, uint32_t index, uint32_t dimension = 0) = 0;
     virtual float get1d() = 0;
     virtual Vec2 get2d() = 0;
     // The film position inside the pixel, in [0,1)^2. A separate call so that samplers with
     // structure (stratified, Sobol', …) can give the pixel its best-distributed dimensions.
     virtual Vec2 get_pixel2d() = 0;
+    // The number of dimensions get_pixel2d() takes: where the integrator's dimensions start.
+    static constexpr uint32_t kPixelDimensions = 2;
 
     virtual std::unique_ptr<Sampler> clone() const = 0;
     virtual std::string describe() const = 0;

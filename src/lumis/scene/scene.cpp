@@ -1,6 +1,11 @@
 #include "lumis/scene/scene.h"
 
+#include <algorithm>
+#include <array>
+
 #include <fmt/format.h>
+
+#include "lumis/math/error.h"
 
 namespace lumis {
 
@@ -19,11 +24,28 @@ void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Bsdf> bsdf,
     if (light) lights_.push_back(std::move(light));
 }
 
-std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
-    const auto g = embree_.intersect(ray);
+std::optional<SurfaceHit> Scene::surface_hit(const Ray& ray,
+                                             const std::optional<GeometryHit>& g) const {
     if (!g) return std::nullopt;
     const Primitive& prim = primitives_[g->geometry_id];
     return SurfaceHit{g->t, ray.at(g->t), g->ng, prim.bsdf.get(), prim.light};
+}
+
+std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
+    return surface_hit(ray, embree_.intersect(ray));
+}
+
+void Scene::intersect_coherent(std::span<const Ray> rays,
+                               std::span<std::optional<SurfaceHit>> hits) const {
+    if (hits.size() != rays.size()) throw Error("intersect_coherent: one hit slot per ray");
+    // Geometry hits become surface hits a tile's worth at a time, through a stack buffer.
+    constexpr size_t kChunk = 256;
+    std::array<std::optional<GeometryHit>, kChunk> g;
+    for (size_t start = 0; start < rays.size(); start += kChunk) {
+        const size_t n = std::min(kChunk, rays.size() - start);
+        embree_.intersect_coherent(rays.subspan(start, n), std::span(g).first(n));
+        for (size_t i = 0; i < n; ++i) hits[start + i] = surface_hit(rays[start + i], g[i]);
+    }
 }
 
 std::string Scene::describe() const {

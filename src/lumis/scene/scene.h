@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ class Scene {
     void commit() { embree_.commit(); }
 
     std::optional<SurfaceHit> intersect(const Ray& ray) const;
+    // The same for a batch of coherent rays, traced together (see EmbreeScene).
+    void intersect_coherent(std::span<const Ray> rays,
+                            std::span<std::optional<SurfaceHit>> hits) const;
     bool occluded(const Ray& ray) const { return embree_.occluded(ray); }
 
     const PerspectiveCamera& camera() const { return camera_; }
@@ -48,6 +52,8 @@ class Scene {
         const Light* light = nullptr;
     };
     void attach(unsigned geometry_id, std::shared_ptr<const Bsdf> bsdf, const Light* light);
+    std::optional<SurfaceHit> surface_hit(const Ray& ray,
+                                          const std::optional<GeometryHit>& g) const;
 
     PerspectiveCamera camera_;
     EmbreeScene embree_;
