@@ -171,6 +171,24 @@ TEST_P(BsdfCase, SampleAgreesWithEvalAndPdf) {
         << "f·cos/pdf against ∫ f cos dω";
 }
 
+// eval_pdf() is eval() and pdf() together, at sampled directions (where both are large) and at
+// uniform ones over the whole sphere (either side of the surface and outside the lobes).
+TEST_P(BsdfCase, EvalPdfIsEvalAndPdf) {
+    const Bsdf& bsdf = *c().bsdf;
+    const Vec3 wo = this->wo();
+    Pcg32 rng(mix_bits(91 + GetParam()), 3);
+    for (int k = 0; k < 4000; ++k) {
+        const Vec2 u(rng.next_float(), rng.next_float());
+        const auto s = bsdf.sample(wo, rng.next_float(), u);
+        const Vec3 wi = (k % 2 == 0 && s) ? s->wi : sample_uniform_sphere(u);
+        const BsdfEval e = bsdf.eval_pdf(wo, wi);
+        const Spectrum f = bsdf.eval(wo, wi);
+        const float p = bsdf.pdf(wo, wi);
+        ASSERT_NEAR(e.pdf, p, 1e-6f * p) << "direction " << k;
+        for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(e.f[ch], f[ch], 1e-6f * f[ch]) << k;
+    }
+}
+
 // (c) ∫ pdf = 1 − P(lost): P(lost) measured by sampling.
 TEST_P(BsdfCase, PdfIntegratesToTheKeptFraction) {
     const Bsdf& bsdf = *c().bsdf;

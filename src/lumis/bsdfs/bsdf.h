@@ -10,6 +10,9 @@
 //                              u_lobe picks a lobe in multi-lobe BSDFs; u warps within the lobe.
 //   pdf(wo, wi)                the density sample() draws with, per unit solid angle. For a delta
 //                              lobe it is a discrete probability and eval is zero.
+//   eval_pdf(wo, wi)           {eval, pdf} together, for MIS, which needs both at a light sample;
+//                              a lobe whose two share their costly part (Phong's cosⁿα)
+//                              computes it once (Mitsuba 3's BSDF::eval_pdf).
 //
 // sample() returns the full f and the full pdf (of all lobes together), never a single lobe's,
 // so f·|cos|/pdf is the right weight and MIS can use the same pdf that pdf() returns.
@@ -22,6 +25,11 @@
 #include "lumis/math/vec.h"
 
 namespace lumis {
+
+struct BsdfEval {
+    Spectrum f;
+    float pdf = 0;
+};
 
 struct BsdfSample {
     Vec3 wi;
@@ -36,6 +44,7 @@ class Bsdf {
     virtual Spectrum eval(Vec3 wo, Vec3 wi) const = 0;
     virtual std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const = 0;
     virtual float pdf(Vec3 wo, Vec3 wi) const = 0;
+    virtual BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const { return {eval(wo, wi), pdf(wo, wi)}; }
     // An upper bound of the directional albedo, for choosing among lobes.
     virtual float albedo_estimate() const = 0;
     virtual std::string describe() const = 0;

@@ -28,14 +28,20 @@ std::optional<BsdfSample> MixtureBsdf::sample(Vec3 wo, float u_lobe, Vec2 u) con
         return s;
     }
     // The sampled lobe already returned its own f and pdf; add the other lobe's.
-    s->f += other.eval(wo, s->wi);
-    s->pdf = q * s->pdf + (1.0f - q) * other.pdf(wo, s->wi);
+    const BsdfEval o = other.eval_pdf(wo, s->wi);
+    s->f += o.f;
+    s->pdf = q * s->pdf + (1.0f - q) * o.pdf;
     if (s->pdf <= 0) return std::nullopt;
     return s;
 }
 
 float MixtureBsdf::pdf(Vec3 wo, Vec3 wi) const {
     return q_ * a_->pdf(wo, wi) + (1.0f - q_) * b_->pdf(wo, wi);
+}
+
+BsdfEval MixtureBsdf::eval_pdf(Vec3 wo, Vec3 wi) const {
+    const BsdfEval a = a_->eval_pdf(wo, wi), b = b_->eval_pdf(wo, wi);
+    return {a.f + b.f, q_ * a.pdf + (1.0f - q_) * b.pdf};
 }
 
 float MixtureBsdf::albedo_estimate() const { return a_->albedo_estimate() + b_->albedo_estimate(); }

@@ -20,10 +20,13 @@ float Phong::cos_alpha(Vec3 wo, Vec3 wi) const {
     return std::max(0.0f, dot(mirror, wi));
 }
 
-Spectrum Phong::eval(Vec3 wo, Vec3 wi) const {
-    if (cos_theta(wo) <= 0 || cos_theta(wi) <= 0) return {};
-    // f = ρs (n+2)/(2π) cosⁿα = ρs (n+2)/(n+1) · p(wi), with p the lobe's sampling density.
-    return specular_ * ((n_ + 2.0f) / (n_ + 1.0f) * power_cosine_pdf(cos_alpha(wo, wi), n_));
+// f = ρs (n+2)/(2π) cosⁿα = ρs (n+2)/(n+1) · p(wi), with p the lobe's sampling density, so each
+// of eval, sample and eval_pdf evaluates cosⁿα once.
+Spectrum Phong::eval(Vec3 wo, Vec3 wi) const { return f_from_pdf(pdf(wo, wi)); }
+
+BsdfEval Phong::eval_pdf(Vec3 wo, Vec3 wi) const {
+    const float p = pdf(wo, wi);
+    return {f_from_pdf(p), p};
 }
 
 std::optional<BsdfSample> Phong::sample(Vec3 wo, float, Vec2 u) const {
@@ -34,7 +37,7 @@ std::optional<BsdfSample> Phong::sample(Vec3 wo, float, Vec2 u) const {
     if (cos_theta(wi) <= 0) return std::nullopt; // the lobe reaches below the horizon: lost
     const float p = pdf(wo, wi);
     if (p <= 0) return std::nullopt;
-    return BsdfSample{wi, eval(wo, wi), p, false};
+    return BsdfSample{wi, f_from_pdf(p), p, false};
 }
 
 float Phong::pdf(Vec3 wo, Vec3 wi) const {

@@ -19,6 +19,7 @@ class Phong final : public Bsdf {
     Spectrum eval(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
     float pdf(Vec3 wo, Vec3 wi) const override;
+    BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     float albedo_estimate() const override { return specular_.max_component(); }
     std::string describe() const override;
     float exponent() const { return n_; }
@@ -26,6 +27,8 @@ class Phong final : public Bsdf {
   private:
     // cos α between wi and the mirror direction of wo, clamped at 0 outside the lobe.
     float cos_alpha(Vec3 wo, Vec3 wi) const;
+    // f = ρs (n+2)/(n+1) · p: the value is the sampling density times a constant.
+    Spectrum f_from_pdf(float pdf) const { return specular_ * ((n_ + 2.0f) / (n_ + 1.0f) * pdf); }
     Spectrum specular_;
     float n_;
 };

@@ -141,17 +141,18 @@ Spectrum DirectIntegrator::sample_lights(const Scene& scene, const Shading& sh, 
         const auto ls = light.sample_li({sh.p, sh.n}, u);
         if (!ls || ls->pdf <= 0 || ls->li.is_black()) continue;
         const Vec3 wi = sh.frame.to_local(ls->wi);
-        const Spectrum f = sh.bsdf->eval(sh.wo, wi);
-        if (f.is_black()) continue;
+        // MIS weighs the sample by the BSDF technique's pdf too (a delta light has no rival).
+        const bool weighted = opt_.strategy == Strategy::mis && !ls->delta && opt_.bsdf_samples > 0;
+        const BsdfEval fp =
+            weighted ? sh.bsdf->eval_pdf(sh.wo, wi) : BsdfEval{sh.bsdf->eval(sh.wo, wi), 0.0f};
+        if (fp.f.is_black()) continue;
         const Ray shadow = spawn_shadow_ray(sh.p, sh.n, ls->wi, ls->distance);
         if (scene.occluded(trace_logged(shadow, true, ctx))) continue;
 
         const float p_light = ls->pdf / float(lights.size());
-        float w = 1.0f;
-        if (opt_.strategy == Strategy::mis && !ls->delta && opt_.bsdf_samples > 0)
-            w = mis::weight(opt_.heuristic, n * p_light,
-                            opt_.bsdf_samples * sh.bsdf->pdf(sh.wo, wi));
-        sum += f * ls->li * (w * abs_cos_theta(wi) / (float(n) * p_light));
+        const float w =
+            weighted ? mis::weight(opt_.heuristic, n * p_light, opt_.bsdf_samples * fp.pdf) : 1.0f;
+        sum += fp.f * ls->li * (w * abs_cos_theta(wi) / (float(n) * p_light));
     }
     return sum;
 }
