@@ -197,6 +197,21 @@ void EmbreeScene::intersect_coherent(std::span<const Ray> rays,
     }
 }
 
+void EmbreeScene::occluded_coherent(std::span<const Ray> rays, std::span<uint8_t> blocked) const {
+    if (blocked.size() != rays.size()) throw Error("occluded_coherent: one result per ray");
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    constexpr size_t kChunk = 256;
+    std::array<RTCRay, kChunk> batch;
+    for (size_t start = 0; start < rays.size(); start += kChunk) {
+        const size_t n = std::min(kChunk, rays.size() - start);
+        for (size_t i = 0; i < n; ++i) batch[i] = to_embree_ray(rays[start + i]);
+        rtcOccluded1M(scene_, &ctx, batch.data(), unsigned(n), sizeof(RTCRay));
+        for (size_t i = 0; i < n; ++i) blocked[start + i] = batch[i].tfar < 0;
+    }
+}
+
 bool EmbreeScene::occluded(const Ray& ray) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);

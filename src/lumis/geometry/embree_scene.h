@@ -43,6 +43,9 @@ class EmbreeScene {
     // traverses the BVH in SIMD packets: several times faster per ray than one by one.
     void intersect_coherent(std::span<const Ray> rays,
                             std::span<std::optional<GeometryHit>> hits) const;
+    // Occlusion of a batch of coherent rays (shadow rays toward one light from one tile):
+    // blocked[i] = 1 when something lies on ray i within (t_min, t_max).
+    void occluded_coherent(std::span<const Ray> rays, std::span<uint8_t> blocked) const;
 
     RTCScene handle() const { return scene_; }
 

@@ -23,8 +23,8 @@ SphereLight::Cone SphereLight::cone(Vec3 p) const {
     // 1 − cos θmax = 1.25e-5, a few hundred float steps below 1).
     Cone c;
     const Vec3 to_center = sphere_.center - p;
-    c.distance2 = length_squared(to_center);
-    const float inv_distance = 1.0f / std::sqrt(c.distance2);
+    c.distance = length(to_center);
+    const float inv_distance = 1.0f / c.distance;
     c.axis = to_center * inv_distance;
     c.sin2_max = sqr(sphere_.radius * inv_distance);
     c.one_minus_cos_max = c.sin2_max / (1.0f + safe_sqrt(1.0f - c.sin2_max));
@@ -62,7 +62,7 @@ LightSample SphereLight::sample_in_cone(const Cone& c, Vec2 u) const {
     // root is 0: the tangent point.
     const float cos_g = dot(wi, c.axis);
     const float sin2_g = length_squared(cross(wi, c.axis));
-    const float dist = std::sqrt(c.distance2) * (cos_g - safe_sqrt(c.sin2_max - sin2_g));
+    const float dist = c.distance * (cos_g - safe_sqrt(c.sin2_max - sin2_g));
     return LightSample{wi, radiance_, uniform_cone_pdf(c.one_minus_cos_max), dist, false};
 }
 

@@ -34,7 +34,7 @@ class SphereLight final : public Light {
     // The cone the sphere subtends from p.
     struct Cone {
         Vec3 axis;               // unit direction to the centre
-        float distance2;         // squared distance to the centre
+        float distance;          // distance to the centre
         float sin2_max;          // sin²θmax = r²/d² (≥ 1: p is inside the sphere)
         float one_minus_cos_max; // 1 − cos θmax, computed without cancellation
         // p is outside and the cone is wide enough for float; otherwise sample by area.

@@ -94,30 +94,31 @@ std::string DirectIntegrator::describe() const {
 
 SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
                                  TraceContext& ctx) const {
-    return li(scene, camera_ray, scene.intersect(trace_logged(camera_ray, false, ctx)), sampler,
-              ctx);
+    ShadowBatch shadows;
+    SampleValue v = li(scene, camera_ray, scene.intersect(trace_logged(camera_ray, false, ctx)),
+                       sampler, ctx, shadows, 0);
+    shadows.resolve(scene, std::span(&v, 1), ctx);
+    return v;
 }
 
 SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray,
                                  const std::optional<SurfaceHit>& hit, Sampler& sampler,
-                                 TraceContext& ctx) const {
+                                 TraceContext& ctx, ShadowBatch& shadows, uint32_t sample) const {
     SampleValue out;
     if (!hit) return out;
 
     const Vec3 wo_world = -camera_ray.d;
-    if (hit->light) out.techniques[kEmitted] = hit->light->le(hit->p, hit->ng, wo_world);
+    if (hit->light) out.add(kEmitted, hit->light->le(hit->p, hit->ng, wo_world));
 
     if (hit->bsdf) {
         const Vec3 n = dot(hit->ng, wo_world) >= 0 ? hit->ng : -hit->ng;
         const Frame frame(n);
         const Shading sh{hit->p, n, frame, frame.to_local(wo_world), hit->bsdf};
         if (opt_.strategy == Strategy::light || opt_.strategy == Strategy::mis)
-            out.techniques[kLightTechnique] = sample_lights(scene, sh, sampler, ctx);
+            sample_lights(scene, sh, sampler, shadows, sample);
         if (opt_.strategy != Strategy::light)
-            out.techniques[kBsdfTechnique] = sample_directions(scene, sh, sampler, ctx);
+            out.add(kBsdfTechnique, sample_directions(scene, sh, sampler, ctx));
     }
-    out.value =
-        out.techniques[kEmitted] + out.techniques[kLightTechnique] + out.techniques[kBsdfTechnique];
     return out;
 }
 
@@ -127,9 +128,8 @@ float DirectIntegrator::light_pdf(const Scene& scene, const Shading& sh, const L
     return light.pdf_li({sh.p, sh.n}, wi) / float(scene.lights().size());
 }
 
-Spectrum DirectIntegrator::sample_lights(const Scene& scene, const Shading& sh, Sampler& sampler,
-                                         TraceContext& ctx) const {
-    Spectrum sum;
+void DirectIntegrator::sample_lights(const Scene& scene, const Shading& sh, Sampler& sampler,
+                                     ShadowBatch& shadows, uint32_t sample) const {
     const auto& lights = scene.lights();
     const int n = opt_.light_samples;
     for (int i = 0; i < n; ++i) {
@@ -146,15 +146,15 @@ Spectrum DirectIntegrator::sample_lights(const Scene& scene, const Shading& sh, 
         const BsdfEval fp =
             weighted ? sh.bsdf->eval_pdf(sh.wo, wi) : BsdfEval{sh.bsdf->eval(sh.wo, wi), 0.0f};
         if (fp.f.is_black()) continue;
-        const Ray shadow = spawn_shadow_ray(sh.p, sh.n, ls->wi, ls->distance);
-        if (scene.occluded(trace_logged(shadow, true, ctx))) continue;
 
         const float p_light = ls->pdf / float(lights.size());
         const float w =
             weighted ? mis::weight(opt_.heuristic, n * p_light, opt_.bsdf_samples * fp.pdf) : 1.0f;
-        sum += fp.f * ls->li * (w * abs_cos_theta(wi) / (float(n) * p_light));
+        // The term counts if the shadow ray reaches the light: the batch decides.
+        shadows.add({spawn_shadow_ray(sh.p, sh.n, ls->wi, ls->distance),
+                     fp.f * ls->li * (w * abs_cos_theta(wi) / (float(n) * p_light)), sample,
+                     kLightTechnique, uint32_t(k)});
     }
-    return sum;
 }
 
 Spectrum DirectIntegrator::sample_directions(const Scene& scene, const Shading& sh,

@@ -29,6 +29,8 @@
 
 #include "lumis/math/ray.h"
 #include "lumis/render/film.h"
+#include "lumis/render/shadow_batch.h"
+#include "lumis/render/trace_context.h"
 #include "lumis/samplers/sampler.h"
 #include "lumis/sampling/mis.h"
 #include "lumis/scene/scene.h"
@@ -50,33 +52,18 @@ struct DirectOptions {
 enum TechniqueChannel { kEmitted = 0, kLightTechnique = 1, kBsdfTechnique = 2 };
 std::vector<std::string> technique_channel_names();
 
-// A ray traced by the integrator, for the raw-Embree benchmark to replay.
-struct TracedRay {
-    Ray ray;
-    bool shadow;
-};
-
-// Per-thread counters and the optional log of traced rays.
-struct TraceContext {
-    uint64_t rays = 0;
-    std::vector<TracedRay>* log = nullptr;
-
-    void record(const Ray& ray, bool shadow) {
-        ++rays;
-        if (log) log->push_back({ray, shadow});
-    }
-};
-
 class DirectIntegrator {
   public:
     explicit DirectIntegrator(DirectOptions options);
 
     // The radiance arriving along camera_ray, whose first hit `hit` the caller has traced (the
     // renderer traces a tile's camera rays together). The sampler stands at the first
-    // integrator dimension, Sampler::kPixelDimensions.
+    // integrator dimension, Sampler::kPixelDimensions. The light technique's terms are filed in
+    // `shadows` under index `sample` and count once the batch is resolved (shadow_batch.h).
     SampleValue li(const Scene& scene, const Ray& camera_ray, const std::optional<SurfaceHit>& hit,
-                   Sampler& sampler, TraceContext& ctx) const;
-    // The same, tracing the camera ray itself: the estimator for one ray, on its own.
+                   Sampler& sampler, TraceContext& ctx, ShadowBatch& shadows,
+                   uint32_t sample) const;
+    // The same for one ray on its own: it traces the camera ray and resolves the shadow rays.
     SampleValue li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
                    TraceContext& ctx) const;
     const DirectOptions& options() const { return opt_; }
@@ -84,8 +71,8 @@ class DirectIntegrator {
 
   private:
     struct Shading; // the frame and BSDF at the hit, see the .cpp
-    Spectrum sample_lights(const Scene& scene, const Shading& sh, Sampler& sampler,
-                           TraceContext& ctx) const;
+    void sample_lights(const Scene& scene, const Shading& sh, Sampler& sampler,
+                       ShadowBatch& shadows, uint32_t sample) const;
     Spectrum sample_directions(const Scene& scene, const Shading& sh, Sampler& sampler,
                                TraceContext& ctx) const;
     // The light technique's (selection × light) pdf of direction wi toward `light`.

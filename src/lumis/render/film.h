@@ -24,6 +24,12 @@ inline constexpr int kMaxTechniques = 3;
 struct SampleValue {
     Spectrum value;
     std::array<Spectrum, kMaxTechniques> techniques{};
+
+    // A technique's contribution counts in its channel and in the value.
+    void add(int technique, Spectrum c) {
+        techniques[technique] += c;
+        value += c;
+    }
 };
 
 class Film {

@@ -45,15 +45,19 @@ std::vector<int> make_passes(int spp) {
 struct ThreadState {
     std::unique_ptr<Sampler> sampler;
     TraceContext trace;
-    // One sample index of a tile: its pixels, camera rays and their first hits.
+    // One sample index of a tile: its pixels, camera rays, their first hits, the samples'
+    // values and their pending shadow rays.
     std::vector<PixelCoord> pixels;
     std::vector<Ray> rays;
     std::vector<std::optional<SurfaceHit>> hits;
+    std::vector<SampleValue> values;
+    ShadowBatch shadows;
 };
 
 // Sample `index` of every pixel of a tile. The camera rays are drawn first and traced together
 // (they are coherent, so Embree traverses them in packets); then each sample resumes at the
-// integrator's first dimension. A pixel still receives its samples in index order.
+// integrator's first dimension, and the tile's shadow rays are traced together at the end
+// (shadow_batch.h). A pixel still receives its samples in index order.
 void render_tile_sample(const Scene& scene, const DirectIntegrator& integrator, const Tile& tile,
                         uint32_t index, Film& film, ThreadState& ts) {
     ts.pixels.clear();
@@ -68,10 +72,14 @@ void render_tile_sample(const Scene& scene, const DirectIntegrator& integrator, 
         }
     ts.hits.resize(ts.rays.size());
     scene.intersect_coherent(ts.rays, ts.hits);
+    ts.values.resize(ts.rays.size());
     for (size_t k = 0; k < ts.pixels.size(); ++k) {
         ts.sampler->start_pixel_sample(ts.pixels[k], index, Sampler::kPixelDimensions);
-        film.add(ts.pixels[k], integrator.li(scene, ts.rays[k], ts.hits[k], *ts.sampler, ts.trace));
+        ts.values[k] = integrator.li(scene, ts.rays[k], ts.hits[k], *ts.sampler, ts.trace,
+                                     ts.shadows, uint32_t(k));
     }
+    ts.shadows.resolve(scene, ts.values, ts.trace);
+    for (size_t k = 0; k < ts.pixels.size(); ++k) film.add(ts.pixels[k], ts.values[k]);
 }
 
 } // namespace
@@ -88,9 +96,8 @@ RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const
     const int threads =
         options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(threads);
-    tbb::enumerable_thread_specific<ThreadState> state([&] {
-        return ThreadState{sampler.clone(), {}, {}, {}, {}};
-    });
+    tbb::enumerable_thread_specific<ThreadState> state(
+        [&] { return ThreadState{sampler.clone(), {}, {}, {}, {}, {}, {}}; });
     Progress progress(uint64_t(film.width()) * film.height() * options.spp, options.progress);
     std::atomic<bool> stopped{false};
 

@@ -39,6 +39,9 @@ class Scene {
     void intersect_coherent(std::span<const Ray> rays,
                             std::span<std::optional<SurfaceHit>> hits) const;
     bool occluded(const Ray& ray) const { return embree_.occluded(ray); }
+    void occluded_coherent(std::span<const Ray> rays, std::span<uint8_t> blocked) const {
+        embree_.occluded_coherent(rays, blocked);
+    }
 
     const PerspectiveCamera& camera() const { return camera_; }
     void set_camera(PerspectiveCamera c) { camera_ = std::move(c); }
