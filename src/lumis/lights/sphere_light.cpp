@@ -21,12 +21,13 @@ SphereLight::Cone SphereLight::cone(Vec3 p) const {
     // sin²θmax = r²/d² is exact; 1 − cos θmax = sin²/(1 + cos) avoids the cancellation of
     // 1 − sqrt(1 − sin²), which loses every digit for a far receiver (r/d = 1/200 leaves
     // 1 − cos θmax = 1.25e-5, a few hundred float steps below 1).
+    // sin² comes from d² directly, not through d, so it does not wait for the square root.
     Cone c;
     const Vec3 to_center = sphere_.center - p;
-    c.distance = length(to_center);
-    const float inv_distance = 1.0f / c.distance;
-    c.axis = to_center * inv_distance;
-    c.sin2_max = sqr(sphere_.radius * inv_distance);
+    const float distance2 = length_squared(to_center);
+    c.sin2_max = sqr(sphere_.radius) / distance2;
+    c.distance = std::sqrt(distance2);
+    c.axis = to_center / c.distance;
     c.one_minus_cos_max = c.sin2_max / (1.0f + safe_sqrt(1.0f - c.sin2_max));
     return c;
 }
