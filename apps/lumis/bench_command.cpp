@@ -2,6 +2,8 @@
 // It renders the scene (timed), records every ray the same render traces, replays those rays
 // through rtcIntersect1 / rtcOccluded1 alone (no shading, same threads, same tile order), and
 // prints both rates and their ratio; then it renders with one thread for the scaling figure.
+// A second replay traces the rays in the batches the renderer uses (coherent streams of camera
+// rays and of shadow rays), so that the time the renderer spends outside traversal shows too.
 // All figures come from one run, so they are comparable on a noisy machine.
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
@@ -9,6 +11,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <memory>
 
@@ -42,7 +46,7 @@ double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>&
             rtcInitIntersectContext(&ctx);
             unsigned sink = 0;
             for (const TracedRay& tr : log[t]) {
-                if (tr.shadow) {
+                if (tr.kind == RayKind::shadow) {
                     RTCRay ray = to_embree_ray(tr.ray);
                     rtcOccluded1(handle, &ctx, &ray);
                     sink += ray.tfar < 0;
@@ -54,6 +58,56 @@ double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>&
             }
             // Keep the queries from being optimised away.
             if (sink == 0xdeadbeefu) fmt::print(stderr, " ");
+        });
+    });
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Traces one tile's rays as the renderer batches them: each run of camera rays, and of shadow
+// rays, as a coherent stream of up to one tile's worth; BSDF rays one at a time.
+unsigned trace_tile_batched(RTCScene handle, const std::vector<TracedRay>& rays) {
+    RTCIntersectContext single, coherent;
+    rtcInitIntersectContext(&single);
+    rtcInitIntersectContext(&coherent);
+    coherent.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    constexpr size_t kChunk = 256;
+    std::array<RTCRayHit, kChunk> hits;
+    std::array<RTCRay, kChunk> shadows;
+    unsigned sink = 0;
+    for (size_t i = 0; i < rays.size();) {
+        const RayKind kind = rays[i].kind;
+        if (kind == RayKind::bsdf) {
+            RTCRayHit rh = to_embree_rayhit(rays[i++].ray);
+            rtcIntersect1(handle, &single, &rh);
+            sink += rh.hit.geomID;
+            continue;
+        }
+        size_t n = 0;
+        for (; i < rays.size() && rays[i].kind == kind && n < kChunk; ++i, ++n) {
+            if (kind == RayKind::camera)
+                hits[n] = to_embree_rayhit(rays[i].ray);
+            else
+                shadows[n] = to_embree_ray(rays[i].ray);
+        }
+        if (kind == RayKind::camera) {
+            rtcIntersect1M(handle, &coherent, hits.data(), unsigned(n), sizeof(RTCRayHit));
+            sink += hits[0].hit.geomID;
+        } else {
+            rtcOccluded1M(handle, &coherent, shadows.data(), unsigned(n), sizeof(RTCRay));
+            sink += shadows[0].tfar < 0;
+        }
+    }
+    return sink;
+}
+
+double replay_batched(const Scene& scene, const std::vector<std::vector<TracedRay>>& log,
+                      int threads) {
+    const RTCScene handle = scene.embree().handle();
+    tbb::task_arena arena(threads);
+    const auto start = std::chrono::steady_clock::now();
+    arena.execute([&] {
+        tbb::parallel_for(size_t(0), log.size(), [&](size_t t) {
+            if (trace_tile_batched(handle, log[t]) == 0xdeadbeefu) fmt::print(stderr, " ");
         });
     });
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -80,17 +134,22 @@ int run_bench(const BenchArgs& a) {
     // them alike; the best of each counts.
     RenderOptions single = options;
     single.threads = 1;
-    double render_seconds = 1e300, raw_seconds = 1e300, one_seconds = 1e300;
+    double render_seconds = 1e300, raw_seconds = 1e300, batched_seconds = 1e300,
+           one_seconds = 1e300;
     for (int r = 0; r < a.repeats; ++r) {
         render_seconds =
             std::min(render_seconds, timed_render(*scene, integrator, *sampler, options));
         raw_seconds = std::min(raw_seconds, replay_raw(*scene, log, threads));
+        batched_seconds = std::min(batched_seconds, replay_batched(*scene, log, threads));
         one_seconds = std::min(one_seconds, timed_render(*scene, integrator, *sampler, single));
     }
 
     const double rays = double(ray_count);
     const double render_rate = rays / render_seconds, raw_rate = rays / raw_seconds;
+    const double batched_rate = rays / batched_seconds;
     const double ratio = render_rate / raw_rate, scaling = one_seconds / render_seconds;
+    // The part of the render not spent in the traversal the renderer itself asks for.
+    const double outside = std::max(0.0, 1.0 - batched_seconds / render_seconds);
     if (a.json) {
         nlohmann::json j = {{"scene", s.scene},
                             {"spp", s.spp},
@@ -101,6 +160,9 @@ int run_bench(const BenchArgs& a) {
                             {"render_rays_per_second", render_rate},
                             {"raw_rays_per_second", raw_rate},
                             {"render_to_raw_ratio", ratio},
+                            {"batched_raw_seconds", batched_seconds},
+                            {"batched_raw_rays_per_second", batched_rate},
+                            {"render_time_outside_traversal", outside},
                             {"one_thread_seconds", one_seconds},
                             {"thread_scaling", scaling}};
         fmt::print("{}\n", j.dump(2));
@@ -114,6 +176,9 @@ int run_bench(const BenchArgs& a) {
     fmt::print("raw Embree ({} threads) {:>9.2f} Mrays/s  ({:.3f} s)\n", threads, raw_rate * 1e-6,
                raw_seconds);
     fmt::print("renderer / raw          {:>9.3f}   (target >= 0.6)\n", ratio);
+    fmt::print("raw, batched as rendered {:>8.2f} Mrays/s  ({:.3f} s)\n", batched_rate * 1e-6,
+               batched_seconds);
+    fmt::print("render time outside it  {:>9.0f} %   (shading, sampling, film)\n", 100 * outside);
     fmt::print("renderer, 1 thread      {:>9.2f} Mrays/s  ({:.3f} s)\n", rays / one_seconds * 1e-6,
                one_seconds);
     fmt::print("{} threads / 1 thread    {:>9.3f}x  (target >= 1.8 on 2 threads)\n", threads,

@@ -569,8 +569,8 @@ TEST_F(CliTest, BenchJsonHasPositiveRates) {
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     nlohmann::json j;
     ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << r.out;
-    for (const char* key :
-         {"render_rays_per_second", "raw_rays_per_second", "render_to_raw_ratio", "rays"}) {
+    for (const char* key : {"render_rays_per_second", "raw_rays_per_second", "render_to_raw_ratio",
+                            "rays", "batched_raw_rays_per_second", "thread_scaling"}) {
         ASSERT_TRUE(j.contains(key)) << key << "\n" << r.out;
         const double v = j[key].get<double>();
         EXPECT_TRUE(std::isfinite(v)) << key;
@@ -579,6 +579,9 @@ TEST_F(CliTest, BenchJsonHasPositiveRates) {
     EXPECT_NEAR(j["render_to_raw_ratio"].get<double>(),
                 j["render_rays_per_second"].get<double>() / j["raw_rays_per_second"].get<double>(),
                 1e-9 * j["render_to_raw_ratio"].get<double>());
+    const double outside = j["render_time_outside_traversal"].get<double>();
+    EXPECT_GE(outside, 0.0);
+    EXPECT_LT(outside, 1.0);
     EXPECT_TRUE(listing().empty()) << "bench wrote a file";
 }
 

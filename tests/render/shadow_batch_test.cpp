@@ -95,7 +95,7 @@ TEST(ShadowBatch, LogsItsRaysAndRejectsASampleOutsideTheBatch) {
     std::vector<SampleValue> samples(1);
     batch.resolve(*scene, samples, ctx);
     ASSERT_EQ(log.size(), 1u);
-    EXPECT_TRUE(log[0].shadow);
+    EXPECT_EQ(log[0].kind, RayKind::shadow);
     EXPECT_EQ(log[0].ray.o, up_to(1, 2).o);
 
     batch.add({up_to(1, 2), Spectrum(1.0f), 4, kLightTechnique, 0});

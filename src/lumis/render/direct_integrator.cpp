@@ -65,8 +65,8 @@ Ray spawn_shadow_ray(Vec3 p, Vec3 n, Vec3 wi, float distance) {
     return Ray{start.o, target - start.o, 0.0f, 1.0f - 1e-4f};
 }
 
-const Ray& trace_logged(const Ray& ray, bool shadow, TraceContext& ctx) {
-    ctx.record(ray, shadow);
+const Ray& trace_logged(const Ray& ray, RayKind kind, TraceContext& ctx) {
+    ctx.record(ray, kind);
     return ray;
 }
 
@@ -95,8 +95,9 @@ std::string DirectIntegrator::describe() const {
 SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
                                  TraceContext& ctx) const {
     ShadowBatch shadows;
-    SampleValue v = li(scene, camera_ray, scene.intersect(trace_logged(camera_ray, false, ctx)),
-                       sampler, ctx, shadows, 0);
+    SampleValue v =
+        li(scene, camera_ray, scene.intersect(trace_logged(camera_ray, RayKind::camera, ctx)),
+           sampler, ctx, shadows, 0);
     shadows.resolve(scene, std::span(&v, 1), ctx);
     return v;
 }
@@ -184,7 +185,7 @@ Spectrum DirectIntegrator::sample_directions(const Scene& scene, const Shading& 
 
         const Vec3 wi_world = sh.frame.to_world(wi);
         const Ray ray = spawn_ray(sh.p, sh.n, wi_world);
-        const auto hit = scene.intersect(trace_logged(ray, false, ctx));
+        const auto hit = scene.intersect(trace_logged(ray, RayKind::bsdf, ctx));
         if (!hit || !hit->light) continue;
         const Spectrum le = hit->light->le(hit->p, hit->ng, -wi_world);
         if (le.is_black()) continue;

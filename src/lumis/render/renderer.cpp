@@ -68,7 +68,7 @@ void render_tile_sample(const Scene& scene, const DirectIntegrator& integrator, 
             const Vec2 u = ts.sampler->get_pixel2d();
             ts.pixels.push_back({x, y});
             ts.rays.push_back(scene.camera().generate_ray({float(x) + u.x, float(y) + u.y}));
-            ts.trace.record(ts.rays.back(), false);
+            ts.trace.record(ts.rays.back(), RayKind::camera);
         }
     ts.hits.resize(ts.rays.size());
     scene.intersect_coherent(ts.rays, ts.hits);

@@ -29,7 +29,7 @@ void ShadowBatch::resolve(const Scene& scene, std::span<SampleValue> samples, Tr
     rays_.resize(n);
     for (size_t k = 0; k < n; ++k) {
         rays_[k] = tests_[order_[k]].ray;
-        ctx.record(rays_[k], true);
+        ctx.record(rays_[k], RayKind::shadow);
     }
     traced_blocked_.resize(n);
     scene.occluded_coherent(rays_, traced_blocked_);

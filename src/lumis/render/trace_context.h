@@ -9,18 +9,21 @@
 
 namespace lumis {
 
+// Camera and shadow rays are traced in coherent batches, BSDF rays one at a time.
+enum class RayKind : uint8_t { camera, bsdf, shadow };
+
 struct TracedRay {
     Ray ray;
-    bool shadow;
+    RayKind kind;
 };
 
 struct TraceContext {
     uint64_t rays = 0;
     std::vector<TracedRay>* log = nullptr;
 
-    void record(const Ray& ray, bool shadow) {
+    void record(const Ray& ray, RayKind kind) {
         ++rays;
-        if (log) log->push_back({ray, shadow});
+        if (log) log->push_back({ray, kind});
     }
 };
 
