@@ -26,7 +26,7 @@ namespace {
 struct BenchArgs {
     RenderSetup setup;
     bool json = false;
-    int repeats = 3;
+    int repeats = 5;
 };
 
 double timed_render(const Scene& scene, const DirectIntegrator& integrator, const Sampler& sampler,
@@ -63,38 +63,34 @@ double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>&
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Traces one tile's rays as the renderer batches them: each run of camera rays, and of shadow
-// rays, as a coherent stream of up to one tile's worth; BSDF rays one at a time.
+// Traces one tile's rays as the renderer batches them: each run of rays of one kind as one
+// stream of up to a tile's worth, coherent for camera and shadow rays, incoherent for BSDF rays.
 unsigned trace_tile_batched(RTCScene handle, const std::vector<TracedRay>& rays) {
-    RTCIntersectContext single, coherent;
-    rtcInitIntersectContext(&single);
+    RTCIntersectContext coherent, incoherent;
     rtcInitIntersectContext(&coherent);
+    rtcInitIntersectContext(&incoherent);
     coherent.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    incoherent.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     constexpr size_t kChunk = 256;
     std::array<RTCRayHit, kChunk> hits;
     std::array<RTCRay, kChunk> shadows;
     unsigned sink = 0;
     for (size_t i = 0; i < rays.size();) {
         const RayKind kind = rays[i].kind;
-        if (kind == RayKind::bsdf) {
-            RTCRayHit rh = to_embree_rayhit(rays[i++].ray);
-            rtcIntersect1(handle, &single, &rh);
-            sink += rh.hit.geomID;
-            continue;
-        }
         size_t n = 0;
         for (; i < rays.size() && rays[i].kind == kind && n < kChunk; ++i, ++n) {
-            if (kind == RayKind::camera)
-                hits[n] = to_embree_rayhit(rays[i].ray);
-            else
+            if (kind == RayKind::shadow)
                 shadows[n] = to_embree_ray(rays[i].ray);
+            else
+                hits[n] = to_embree_rayhit(rays[i].ray);
         }
-        if (kind == RayKind::camera) {
-            rtcIntersect1M(handle, &coherent, hits.data(), unsigned(n), sizeof(RTCRayHit));
-            sink += hits[0].hit.geomID;
-        } else {
+        if (kind == RayKind::shadow) {
             rtcOccluded1M(handle, &coherent, shadows.data(), unsigned(n), sizeof(RTCRay));
             sink += shadows[0].tfar < 0;
+        } else {
+            RTCIntersectContext* ctx = kind == RayKind::camera ? &coherent : &incoherent;
+            rtcIntersect1M(handle, ctx, hits.data(), unsigned(n), sizeof(RTCRayHit));
+            sink += hits[0].hit.geomID;
         }
     }
     return sink;

@@ -48,12 +48,18 @@ class EmbreeBatchTest : public ::testing::Test {
     EmbreeScene scene_;
 };
 
-TEST_F(EmbreeBatchTest, CoherentIntersectAgreesWithOneRayAtATime) {
-    for (const bool coherent : {true, false}) {
+// Each kind of ray batch, traced with each coherence hint.
+const std::vector<std::pair<bool, RayCoherence>> kBatchCases = {{true, RayCoherence::coherent},
+                                                                {true, RayCoherence::incoherent},
+                                                                {false, RayCoherence::coherent},
+                                                                {false, RayCoherence::incoherent}};
+
+TEST_F(EmbreeBatchTest, BatchIntersectAgreesWithOneRayAtATime) {
+    for (const auto& [coherent, hint] : kBatchCases) {
         // 600 rays: more than one internal chunk of 256, and a partial last chunk.
         const std::vector<Ray> rs = rays(600, coherent, coherent ? 3 : 4);
         std::vector<std::optional<GeometryHit>> hits(rs.size());
-        scene_.intersect_coherent(rs, hits);
+        scene_.intersect_batch(rs, hits, hint);
         int hit_count = 0;
         for (size_t i = 0; i < rs.size(); ++i) {
             const auto one = scene_.intersect(rs[i]);
@@ -70,11 +76,11 @@ TEST_F(EmbreeBatchTest, CoherentIntersectAgreesWithOneRayAtATime) {
     }
 }
 
-TEST_F(EmbreeBatchTest, CoherentOcclusionAgreesWithOneRayAtATime) {
-    for (const bool coherent : {true, false}) {
+TEST_F(EmbreeBatchTest, BatchOcclusionAgreesWithOneRayAtATime) {
+    for (const auto& [coherent, hint] : kBatchCases) {
         const std::vector<Ray> rs = rays(600, coherent, coherent ? 5 : 6);
         std::vector<uint8_t> blocked(rs.size(), 7);
-        scene_.occluded_coherent(rs, blocked);
+        scene_.occluded_batch(rs, blocked, hint);
         int blocked_count = 0;
         for (size_t i = 0; i < rs.size(); ++i) {
             ASSERT_EQ(bool(blocked[i]), scene_.occluded(rs[i])) << "ray " << i;
@@ -87,13 +93,13 @@ TEST_F(EmbreeBatchTest, CoherentOcclusionAgreesWithOneRayAtATime) {
 }
 
 TEST_F(EmbreeBatchTest, EmptyBatchesAndSizeMismatches) {
-    scene_.intersect_coherent({}, {});
-    scene_.occluded_coherent({}, {});
+    scene_.intersect_batch({}, {}, RayCoherence::coherent);
+    scene_.occluded_batch({}, {}, RayCoherence::incoherent);
     const std::vector<Ray> rs = rays(4, true, 1);
     std::vector<std::optional<GeometryHit>> hits(3);
     std::vector<uint8_t> blocked(5);
-    EXPECT_THROW(scene_.intersect_coherent(rs, hits), Error);
-    EXPECT_THROW(scene_.occluded_coherent(rs, blocked), Error);
+    EXPECT_THROW(scene_.intersect_batch(rs, hits, RayCoherence::coherent), Error);
+    EXPECT_THROW(scene_.occluded_batch(rs, blocked, RayCoherence::coherent), Error);
 }
 
 } // namespace

@@ -160,6 +160,14 @@ RTCRay to_embree_ray(const Ray& ray) {
 
 namespace {
 
+RTCIntersectContext stream_context(RayCoherence coherence) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = coherence == RayCoherence::coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
+                                                    : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    return ctx;
+}
+
 std::optional<GeometryHit> from_embree(const RTCRayHit& rh) {
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     GeometryHit h;
@@ -180,12 +188,11 @@ std::optional<GeometryHit> EmbreeScene::intersect(const Ray& ray) const {
     return from_embree(rh);
 }
 
-void EmbreeScene::intersect_coherent(std::span<const Ray> rays,
-                                     std::span<std::optional<GeometryHit>> hits) const {
-    if (hits.size() != rays.size()) throw Error("intersect_coherent: one hit slot per ray");
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+void EmbreeScene::intersect_batch(std::span<const Ray> rays,
+                                  std::span<std::optional<GeometryHit>> hits,
+                                  RayCoherence coherence) const {
+    if (hits.size() != rays.size()) throw Error("intersect_batch: one hit slot per ray");
+    RTCIntersectContext ctx = stream_context(coherence);
     // A tile's worth of rays at a time, converted on the stack (20 KB): no allocation.
     constexpr size_t kChunk = 256;
     std::array<RTCRayHit, kChunk> batch;
@@ -197,11 +204,10 @@ void EmbreeScene::intersect_coherent(std::span<const Ray> rays,
     }
 }
 
-void EmbreeScene::occluded_coherent(std::span<const Ray> rays, std::span<uint8_t> blocked) const {
-    if (blocked.size() != rays.size()) throw Error("occluded_coherent: one result per ray");
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+void EmbreeScene::occluded_batch(std::span<const Ray> rays, std::span<uint8_t> blocked,
+                                 RayCoherence coherence) const {
+    if (blocked.size() != rays.size()) throw Error("occluded_batch: one result per ray");
+    RTCIntersectContext ctx = stream_context(coherence);
     constexpr size_t kChunk = 256;
     std::array<RTCRay, kChunk> batch;
     for (size_t start = 0; start < rays.size(); start += kChunk) {

@@ -17,6 +17,9 @@
 
 namespace lumis {
 
+// How alike the rays of a batch are: Embree's hint for how to traverse them.
+enum class RayCoherence { coherent, incoherent };
+
 struct GeometryHit {
     float t = 0;
     unsigned geometry_id = 0;
@@ -38,14 +41,15 @@ class EmbreeScene {
 
     std::optional<GeometryHit> intersect(const Ray& ray) const;
     bool occluded(const Ray& ray) const;
-    // Closest hits of a batch of coherent rays (similar origins and directions, such as the
-    // camera rays of one tile). Embree traces them as one stream with the coherent flag, which
-    // traverses the BVH in SIMD packets: several times faster per ray than one by one.
-    void intersect_coherent(std::span<const Ray> rays,
-                            std::span<std::optional<GeometryHit>> hits) const;
-    // Occlusion of a batch of coherent rays (shadow rays toward one light from one tile):
+    // The same two queries for a batch of rays, traced as one Embree stream (rtcIntersect1M /
+    // rtcOccluded1M). Coherent rays (similar origins and directions: a tile's camera rays, its
+    // shadow rays toward one light) are traversed as SIMD packets, several times faster per ray
+    // than one by one; incoherent ones (BSDF rays) still gain from the stream's packets.
     // blocked[i] = 1 when something lies on ray i within (t_min, t_max).
-    void occluded_coherent(std::span<const Ray> rays, std::span<uint8_t> blocked) const;
+    void intersect_batch(std::span<const Ray> rays, std::span<std::optional<GeometryHit>> hits,
+                         RayCoherence coherence) const;
+    void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> blocked,
+                        RayCoherence coherence) const;
 
     RTCScene handle() const { return scene_; }
 

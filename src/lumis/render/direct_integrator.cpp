@@ -65,11 +65,6 @@ Ray spawn_shadow_ray(Vec3 p, Vec3 n, Vec3 wi, float distance) {
     return Ray{start.o, target - start.o, 0.0f, 1.0f - 1e-4f};
 }
 
-const Ray& trace_logged(const Ray& ray, RayKind kind, TraceContext& ctx) {
-    ctx.record(ray, kind);
-    return ray;
-}
-
 } // namespace
 
 DirectIntegrator::DirectIntegrator(DirectOptions options) : opt_(options) {
@@ -94,17 +89,22 @@ std::string DirectIntegrator::describe() const {
 
 SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
                                  TraceContext& ctx) const {
-    ShadowBatch shadows;
-    SampleValue v =
-        li(scene, camera_ray, scene.intersect(trace_logged(camera_ray, RayKind::camera, ctx)),
-           sampler, ctx, shadows, 0);
-    shadows.resolve(scene, std::span(&v, 1), ctx);
+    ctx.record(camera_ray, RayKind::camera);
+    Pending pending;
+    SampleValue v = shade(scene, camera_ray, scene.intersect(camera_ray), sampler, pending, 0);
+    resolve(scene, pending, std::span(&v, 1), ctx);
     return v;
 }
 
-SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray,
-                                 const std::optional<SurfaceHit>& hit, Sampler& sampler,
-                                 TraceContext& ctx, ShadowBatch& shadows, uint32_t sample) const {
+void DirectIntegrator::resolve(const Scene& scene, Pending& pending, std::span<SampleValue> samples,
+                               TraceContext& ctx) const {
+    pending.shadows.resolve(scene, samples, ctx);
+    resolve_bsdf_rays(scene, pending, samples, ctx);
+}
+
+SampleValue DirectIntegrator::shade(const Scene& scene, const Ray& camera_ray,
+                                    const std::optional<SurfaceHit>& hit, Sampler& sampler,
+                                    Pending& pending, uint32_t sample) const {
     SampleValue out;
     if (!hit) return out;
 
@@ -116,17 +116,17 @@ SampleValue DirectIntegrator::li(const Scene& scene, const Ray& camera_ray,
         const Frame frame(n);
         const Shading sh{hit->p, n, frame, frame.to_local(wo_world), hit->bsdf};
         if (opt_.strategy == Strategy::light || opt_.strategy == Strategy::mis)
-            sample_lights(scene, sh, sampler, shadows, sample);
+            sample_lights(scene, sh, sampler, pending.shadows, sample);
         if (opt_.strategy != Strategy::light)
-            out.add(kBsdfTechnique, sample_directions(scene, sh, sampler, ctx));
+            sample_directions(sh, sampler, pending.bsdf_rays, sample);
     }
     return out;
 }
 
-float DirectIntegrator::light_pdf(const Scene& scene, const Shading& sh, const Light& light,
+float DirectIntegrator::light_pdf(const Scene& scene, const Receiver& r, const Light& light,
                                   Vec3 wi) const {
     // Uniform light selection: each of the K lights is chosen with probability 1/K.
-    return light.pdf_li({sh.p, sh.n}, wi) / float(scene.lights().size());
+    return light.pdf_li(r, wi) / float(scene.lights().size());
 }
 
 void DirectIntegrator::sample_lights(const Scene& scene, const Shading& sh, Sampler& sampler,
@@ -158,9 +158,8 @@ void DirectIntegrator::sample_lights(const Scene& scene, const Shading& sh, Samp
     }
 }
 
-Spectrum DirectIntegrator::sample_directions(const Scene& scene, const Shading& sh,
-                                             Sampler& sampler, TraceContext& ctx) const {
-    Spectrum sum;
+void DirectIntegrator::sample_directions(const Shading& sh, Sampler& sampler,
+                                         std::vector<BsdfRay>& rays, uint32_t sample) const {
     const int m = opt_.bsdf_samples;
     for (int j = 0; j < m; ++j) {
         const float u_lobe = sampler.get1d();
@@ -182,21 +181,43 @@ Spectrum DirectIntegrator::sample_directions(const Scene& scene, const Shading& 
             f = bs->f;
         }
         if (pdf <= 0 || f.is_black()) continue;
+        // What the ray finds decides the rest of the term: resolve_bsdf_rays.
+        rays.push_back({spawn_ray(sh.p, sh.n, sh.frame.to_world(wi)),
+                        f * (abs_cos_theta(wi) / (float(m) * pdf)),
+                        float(m) * pdf,
+                        {sh.p, sh.n},
+                        sample});
+    }
+}
 
-        const Vec3 wi_world = sh.frame.to_world(wi);
-        const Ray ray = spawn_ray(sh.p, sh.n, wi_world);
-        const auto hit = scene.intersect(trace_logged(ray, RayKind::bsdf, ctx));
+void DirectIntegrator::resolve_bsdf_rays(const Scene& scene, Pending& pending,
+                                         std::span<SampleValue> samples, TraceContext& ctx) const {
+    const std::vector<BsdfRay>& pend = pending.bsdf_rays;
+    pending.rays.resize(pend.size());
+    for (size_t k = 0; k < pend.size(); ++k) {
+        pending.rays[k] = pend[k].ray;
+        ctx.record(pend[k].ray, RayKind::bsdf);
+    }
+    pending.hits.resize(pend.size());
+    scene.intersect_batch(pending.rays, pending.hits, RayCoherence::incoherent);
+
+    for (size_t k = 0; k < pend.size(); ++k) {
+        const BsdfRay& b = pend[k];
+        const auto& hit = pending.hits[k];
+        if (b.sample >= samples.size()) throw Error("BSDF ray for a sample outside the batch");
         if (!hit || !hit->light) continue;
-        const Spectrum le = hit->light->le(hit->p, hit->ng, -wi_world);
+        // The BSDF sample counts emission where it hits a light, weighed against the light
+        // technique's density toward that light: w_b = weight(h, n_b p_b, n_l p_l).
+        const Spectrum le = hit->light->le(hit->p, hit->ng, -b.ray.d);
         if (le.is_black()) continue;
-
         float w = 1.0f;
         if (opt_.strategy == Strategy::mis && opt_.light_samples > 0)
-            w = mis::weight(opt_.heuristic, m * pdf,
-                            opt_.light_samples * light_pdf(scene, sh, *hit->light, wi_world));
-        sum += f * le * (w * abs_cos_theta(wi) / (float(m) * pdf));
+            w = mis::weight(opt_.heuristic, b.q_bsdf,
+                            opt_.light_samples *
+                                light_pdf(scene, b.receiver, *hit->light, b.ray.d));
+        samples[b.sample].add(kBsdfTechnique, le * b.throughput * w);
     }
-    return sum;
+    pending.bsdf_rays.clear();
 }
 
 } // namespace lumis

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,18 +53,43 @@ struct DirectOptions {
 enum TechniqueChannel { kEmitted = 0, kLightTechnique = 1, kBsdfTechnique = 2 };
 std::vector<std::string> technique_channel_names();
 
+// A direction drawn by BSDF sampling (or the uniform and cosine baselines), waiting for its ray.
+// What it brings depends on what the ray hits: L_e · throughput · w, with w its MIS weight
+// against light sampling at the light it finds.
+struct BsdfRay {
+    Ray ray;             // from the shading point along the drawn direction wi (unit)
+    Spectrum throughput; // f · |cos θi| / (n_b p_b)
+    float q_bsdf;        // n_b p_b: the technique's count-weighted density, for the MIS weight
+    Receiver receiver;   // the shading point, where the light technique's density is taken
+    uint32_t sample;     // the camera sample's index in the batch
+};
+
 class DirectIntegrator {
   public:
     explicit DirectIntegrator(DirectOptions options);
 
-    // The radiance arriving along camera_ray, whose first hit `hit` the caller has traced (the
-    // renderer traces a tile's camera rays together). The sampler stands at the first
-    // integrator dimension, Sampler::kPixelDimensions. The light technique's terms are filed in
-    // `shadows` under index `sample` and count once the batch is resolved (shadow_batch.h).
-    SampleValue li(const Scene& scene, const Ray& camera_ray, const std::optional<SurfaceHit>& hit,
-                   Sampler& sampler, TraceContext& ctx, ShadowBatch& shadows,
-                   uint32_t sample) const;
-    // The same for one ray on its own: it traces the camera ray and resolves the shadow rays.
+    // The rays a batch of camera samples waits for, with the terms they bring: light sampling's
+    // shadow rays and BSDF sampling's rays. shade() files them; resolve() traces them together
+    // (coherent ones as packets) and adds the terms. Per thread, reused from batch to batch.
+    struct Pending {
+        ShadowBatch shadows;
+        std::vector<BsdfRay> bsdf_rays;
+        // resolve()'s scratch: the BSDF rays and their hits.
+        std::vector<Ray> rays;
+        std::vector<std::optional<SurfaceHit>> hits;
+    };
+
+    // Camera sample `sample` of a batch, arriving along camera_ray with first hit `hit` (the
+    // renderer traces a tile's camera rays together). Returns the emission seen directly and
+    // files each technique's rays in `pending`; their terms count once resolve() has run. The
+    // sampler stands at the first integrator dimension, Sampler::kPixelDimensions.
+    SampleValue shade(const Scene& scene, const Ray& camera_ray,
+                      const std::optional<SurfaceHit>& hit, Sampler& sampler, Pending& pending,
+                      uint32_t sample) const;
+    // Traces every pending ray and adds its term to samples[its sample]; empties `pending`.
+    void resolve(const Scene& scene, Pending& pending, std::span<SampleValue> samples,
+                 TraceContext& ctx) const;
+    // The whole estimate for one ray on its own: trace it, shade, resolve.
     SampleValue li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
                    TraceContext& ctx) const;
     const DirectOptions& options() const { return opt_; }
@@ -73,10 +99,12 @@ class DirectIntegrator {
     struct Shading; // the frame and BSDF at the hit, see the .cpp
     void sample_lights(const Scene& scene, const Shading& sh, Sampler& sampler,
                        ShadowBatch& shadows, uint32_t sample) const;
-    Spectrum sample_directions(const Scene& scene, const Shading& sh, Sampler& sampler,
-                               TraceContext& ctx) const;
+    void sample_directions(const Shading& sh, Sampler& sampler, std::vector<BsdfRay>& rays,
+                           uint32_t sample) const;
+    void resolve_bsdf_rays(const Scene& scene, Pending& pending, std::span<SampleValue> samples,
+                           TraceContext& ctx) const;
     // The light technique's (selection × light) pdf of direction wi toward `light`.
-    float light_pdf(const Scene& scene, const Shading& sh, const Light& light, Vec3 wi) const;
+    float light_pdf(const Scene& scene, const Receiver& r, const Light& light, Vec3 wi) const;
 
     DirectOptions opt_;
 };

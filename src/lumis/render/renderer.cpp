@@ -46,18 +46,18 @@ struct ThreadState {
     std::unique_ptr<Sampler> sampler;
     TraceContext trace;
     // One sample index of a tile: its pixels, camera rays, their first hits, the samples'
-    // values and their pending shadow rays.
+    // values and the rays they wait for.
     std::vector<PixelCoord> pixels;
     std::vector<Ray> rays;
     std::vector<std::optional<SurfaceHit>> hits;
     std::vector<SampleValue> values;
-    ShadowBatch shadows;
+    DirectIntegrator::Pending pending;
 };
 
 // Sample `index` of every pixel of a tile. The camera rays are drawn first and traced together
 // (they are coherent, so Embree traverses them in packets); then each sample resumes at the
-// integrator's first dimension, and the tile's shadow rays are traced together at the end
-// (shadow_batch.h). A pixel still receives its samples in index order.
+// integrator's first dimension and files the rays its estimators need, which are traced
+// together at the end. A pixel still receives its samples in index order.
 void render_tile_sample(const Scene& scene, const DirectIntegrator& integrator, const Tile& tile,
                         uint32_t index, Film& film, ThreadState& ts) {
     ts.pixels.clear();
@@ -71,14 +71,14 @@ void render_tile_sample(const Scene& scene, const DirectIntegrator& integrator, 
             ts.trace.record(ts.rays.back(), RayKind::camera);
         }
     ts.hits.resize(ts.rays.size());
-    scene.intersect_coherent(ts.rays, ts.hits);
+    scene.intersect_batch(ts.rays, ts.hits, RayCoherence::coherent);
     ts.values.resize(ts.rays.size());
     for (size_t k = 0; k < ts.pixels.size(); ++k) {
         ts.sampler->start_pixel_sample(ts.pixels[k], index, Sampler::kPixelDimensions);
-        ts.values[k] = integrator.li(scene, ts.rays[k], ts.hits[k], *ts.sampler, ts.trace,
-                                     ts.shadows, uint32_t(k));
+        ts.values[k] =
+            integrator.shade(scene, ts.rays[k], ts.hits[k], *ts.sampler, ts.pending, uint32_t(k));
     }
-    ts.shadows.resolve(scene, ts.values, ts.trace);
+    integrator.resolve(scene, ts.pending, ts.values, ts.trace);
     for (size_t k = 0; k < ts.pixels.size(); ++k) film.add(ts.pixels[k], ts.values[k]);
 }
 

@@ -32,7 +32,7 @@ void ShadowBatch::resolve(const Scene& scene, std::span<SampleValue> samples, Tr
         ctx.record(rays_[k], RayKind::shadow);
     }
     traced_blocked_.resize(n);
-    scene.occluded_coherent(rays_, traced_blocked_);
+    scene.occluded_batch(rays_, traced_blocked_, RayCoherence::coherent);
     blocked_.resize(n);
     for (size_t k = 0; k < n; ++k) blocked_[order_[k]] = traced_blocked_[k];
 

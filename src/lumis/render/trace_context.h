@@ -9,7 +9,8 @@
 
 namespace lumis {
 
-// Camera and shadow rays are traced in coherent batches, BSDF rays one at a time.
+// The renderer traces each kind in batches of its own: camera and shadow rays as coherent
+// streams, BSDF rays as incoherent ones.
 enum class RayKind : uint8_t { camera, bsdf, shadow };
 
 struct TracedRay {

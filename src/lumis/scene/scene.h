@@ -35,12 +35,13 @@ class Scene {
     void commit() { embree_.commit(); }
 
     std::optional<SurfaceHit> intersect(const Ray& ray) const;
-    // The same for a batch of coherent rays, traced together (see EmbreeScene).
-    void intersect_coherent(std::span<const Ray> rays,
-                            std::span<std::optional<SurfaceHit>> hits) const;
+    // The same for a batch of rays, traced together (see EmbreeScene).
+    void intersect_batch(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits,
+                         RayCoherence coherence) const;
     bool occluded(const Ray& ray) const { return embree_.occluded(ray); }
-    void occluded_coherent(std::span<const Ray> rays, std::span<uint8_t> blocked) const {
-        embree_.occluded_coherent(rays, blocked);
+    void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> blocked,
+                        RayCoherence coherence) const {
+        embree_.occluded_batch(rays, blocked, coherence);
     }
 
     const PerspectiveCamera& camera() const { return camera_; }
