@@ -14,6 +14,12 @@
 //              w_l(x) = weight(h, n_l p_l(x), n_b p_b(x)),  w_b likewise.
 // Emission that the camera ray sees directly is added once, outside every strategy.
 //
+// Each technique sample is a direction, a density and a ray to trace. shade() draws the samples
+// and files their rays (Pending); resolve() traces the rays of a whole batch of camera samples
+// together and adds each term: a light sample's if its shadow ray is unblocked, a BSDF sample's
+// from the emission its ray finds. li() does both for one ray on its own; the estimate is the
+// same either way, bit for bit.
+//
 // Sampler dimensions, in the order they are consumed per camera sample (the one place this
 // is written down):
 //   1. get_pixel2d()                    position in the pixel (the renderer)
