@@ -194,7 +194,7 @@ Run add_bench_command(CLI::App& app) {
     cmd->add_flag("--json", args->json, "print the figures as JSON");
     cmd->add_option("--repeats", args->repeats, "timed runs of each kind; the best counts")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1, 1000));
     add_render_options(*cmd, args->setup);
     return [cmd, args]() -> int { return *cmd ? run_bench(*args) : -1; };
 }

@@ -12,10 +12,22 @@
 
 namespace lumis::cli {
 
+namespace {
+
+// An unsigned option must not take "-1" (which the conversion would wrap to 2^64 − 1).
+const CLI::Validator kNonNegative(
+    [](std::string& v) {
+        return !v.empty() && v[0] == '-' ? "must be >= 0, got " + v : std::string();
+    },
+    "UINT");
+
+} // namespace
+
 void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy) {
     cmd.add_option("--spp", s.spp, "camera samples per pixel")->capture_default_str();
     cmd.add_option("--seed", s.seed, "random seed; the image depends only on it")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(kNonNegative);
     cmd.add_option("--threads", s.threads, "worker threads (0: all cores)")->capture_default_str();
     cmd.add_option("--resolution", s.resolution, "image size WxH (default: the scene's)");
     cmd.add_option("--integrator", s.integrator, "integrator: direct")->capture_default_str();

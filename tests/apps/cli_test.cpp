@@ -180,6 +180,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"NegativeSpp", render_args_with_spp("-3"), {"--spp", "-3"}},
         BadInputCase{"ZeroSpp", render_args_with_spp("0"), {"--spp", "got 0"}},
         BadInputCase{"NegativeThreads", render_args({"--threads", "-1"}), {"--threads"}},
+        BadInputCase{"NegativeSeed", render_args({"--seed", "-1"}), {"--seed", "-1"}},
         BadInputCase{"OutputDirectoryMissing",
                      render_args({"-o", "/nonexistent-dir/x.exr"}),
                      {"/nonexistent-dir"}},
@@ -202,6 +203,9 @@ INSTANTIATE_TEST_SUITE_P(
                      render_args({"--light-sampling", "foo"}),
                      {"foo", "area", "solid-angle"}},
         BadInputCase{"UnknownIntegrator", render_args({"--integrator", "foo"}), {"foo"}},
+        BadInputCase{"BenchZeroRepeats",
+                     {"bench", "builtin:veach-mis", "--resolution", "16x10", "--repeats", "0"},
+                     {"--repeats", "1 to 1000"}},
         BadInputCase{"UnknownSubcommand", {"rendr", "builtin:veach-mis"}, {}}),
     [](const testing::TestParamInfo<BadInputCase>& info) { return std::string(info.param.name); });
 
