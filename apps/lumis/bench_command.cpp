@@ -13,10 +13,13 @@
 
 #include <algorithm>
 #include <array>
+#include <unistd.h>
+
 #include <chrono>
 #include <memory>
 
 #include "commands.h"
+#include "lumis/math/error.h"
 #include "render_setup.h"
 
 namespace lumis::cli {
@@ -109,6 +112,22 @@ double replay_batched(const Scene& scene, const std::vector<std::vector<TracedRa
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The replay needs every ray in memory. Refuse up front, with the figure, a log that could take
+// more than half the machine's memory: past that the kernel's OOM killer, not an error message,
+// would end the run.
+void check_log_fits(const Scene& scene, const DirectIntegrator& integrator, int spp) {
+    const DirectOptions& o = integrator.options();
+    const double rays_per_sample = 1.0 + std::max(o.light_samples, 0) + std::max(o.bsdf_samples, 0);
+    const double bytes = double(scene.camera().width()) * scene.camera().height() * spp *
+                         rays_per_sample * sizeof(TracedRay);
+    const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    if (memory > 0 && bytes > 0.5 * memory)
+        throw Error(fmt::format("bench keeps every ray for the replay: up to {:.1f} GB here, more "
+                                "than half of this machine's {:.1f} GB; lower --spp or "
+                                "--resolution",
+                                bytes * 1e-9, memory * 1e-9));
+}
+
 int run_bench(const BenchArgs& a) {
     RenderSetup s = a.setup;
     s.quiet = true;
@@ -120,6 +139,7 @@ int run_bench(const BenchArgs& a) {
     options.threads = threads;
 
     // One untimed render records the rays (and counts them).
+    check_log_fits(*scene, integrator, s.spp);
     std::vector<std::vector<TracedRay>> log;
     RenderOptions logging = options;
     logging.ray_log = &log;

@@ -206,6 +206,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"BenchZeroRepeats",
                      {"bench", "builtin:veach-mis", "--resolution", "16x10", "--repeats", "0"},
                      {"--repeats", "1 to 1000"}},
+        BadInputCase{"BenchLogTooLarge",
+                     {"bench", "builtin:veach-mis", "--resolution", "16384x16384", "--spp",
+                      "100000", "--repeats", "1"},
+                     {"--spp", "GB"}},
         BadInputCase{"UnknownSubcommand", {"rendr", "builtin:veach-mis"}, {}}),
     [](const testing::TestParamInfo<BadInputCase>& info) { return std::string(info.param.name); });
 
