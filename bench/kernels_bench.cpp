@@ -44,7 +44,7 @@ void BM_SphereLightSample(benchmark::State& state) {
         benchmark::DoNotOptimize(light.sample_li(ref, u));
     }
     state.SetItemsProcessed(state.iterations());
-    state.SetLabel(area_sampling_name(mode));
+    state.SetLabel(std::string(area_sampling_name(mode)));
 }
 BENCHMARK(BM_SphereLightSample)->Arg(0)->Arg(1);
 

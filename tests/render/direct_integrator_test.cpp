@@ -81,8 +81,9 @@ TEST(DirectIntegrator, MisIsUnbiasedForEveryHeuristicAndSampleCount) {
                 const auto e =
                     estimate(DirectOptions{Strategy::mis, h, c[0], c[1]}, sampling, 60000, ++seed);
                 expect_unbiased(e, std::string("mis ") + std::string(mis::heuristic_name(h)) +
-                                       " nl=" + std::to_string(c[0]) + " nb=" +
-                                       std::to_string(c[1]) + " " + area_sampling_name(sampling));
+                                       " nl=" + std::to_string(c[0]) +
+                                       " nb=" + std::to_string(c[1]) + " " +
+                                       std::string(area_sampling_name(sampling)));
             }
 }
 
@@ -243,7 +244,7 @@ TEST(DirectIntegrator, TwoLightsMatchTheClosedFormWithEveryTechnique) {
         const std::string what = std::string(strategy_name(c.s)) + " " +
                                  std::string(mis::heuristic_name(c.h)) +
                                  " nl=" + std::to_string(c.nl) + " nb=" + std::to_string(c.nb) +
-                                 " " + area_sampling_name(c.sampling);
+                                 " " + std::string(area_sampling_name(c.sampling));
         EXPECT_TRUE(stats::within_z(e, expected)) << what;
         EXPECT_LT(4 * e.standard_error, 0.05 * expected) << what << ": too few samples";
     }

@@ -1,17 +1,18 @@
 #include "lumis/lights/light.h"
 
-#include "lumis/math/error.h"
+#include "lumis/math/names.h"
 
 namespace lumis {
 
-AreaSampling area_sampling_from_name(const std::string& name) {
-    if (name == "area") return AreaSampling::area;
-    if (name == "solid-angle" || name == "solid_angle") return AreaSampling::solid_angle;
-    throw Error("unknown light sampling '" + name + "' (expected area or solid-angle)");
-}
+namespace {
+const NameTable<AreaSampling> kAreaSampling("light sampling",
+                                            {{"area", AreaSampling::area},
+                                             {"solid-angle", AreaSampling::solid_angle},
+                                             {"solid_angle", AreaSampling::solid_angle}});
+} // namespace
 
-const char* area_sampling_name(AreaSampling s) {
-    return s == AreaSampling::area ? "area" : "solid-angle";
-}
+AreaSampling area_sampling_from_name(std::string_view name) { return kAreaSampling.parse(name); }
+
+std::string_view area_sampling_name(AreaSampling s) { return kAreaSampling.name(s); }
 
 } // namespace lumis

@@ -17,6 +17,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "lumis/math/spectrum.h"
 #include "lumis/math/vec.h"
@@ -50,7 +51,7 @@ class Light {
 };
 
 // Names as on the command line: area, solid-angle. Throws lumis::Error on a typo.
-AreaSampling area_sampling_from_name(const std::string& name);
-const char* area_sampling_name(AreaSampling s);
+AreaSampling area_sampling_from_name(std::string_view name);
+std::string_view area_sampling_name(AreaSampling s);
 
 } // namespace lumis

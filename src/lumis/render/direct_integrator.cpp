@@ -6,34 +6,22 @@
 
 #include "lumis/math/error.h"
 #include "lumis/math/frame.h"
+#include "lumis/math/names.h"
 #include "lumis/sampling/warp.h"
 
 namespace lumis {
 
-Strategy strategy_from_name(const std::string& name) {
-    if (name == "uniform") return Strategy::uniform;
-    if (name == "cosine") return Strategy::cosine;
-    if (name == "bsdf") return Strategy::bsdf;
-    if (name == "light") return Strategy::light;
-    if (name == "mis") return Strategy::mis;
-    throw Error("unknown strategy '" + name + "' (expected uniform, cosine, bsdf, light or mis)");
-}
+namespace {
+const NameTable<Strategy> kStrategies("strategy", {{"uniform", Strategy::uniform},
+                                                   {"cosine", Strategy::cosine},
+                                                   {"bsdf", Strategy::bsdf},
+                                                   {"light", Strategy::light},
+                                                   {"mis", Strategy::mis}});
+} // namespace
 
-const char* strategy_name(Strategy s) {
-    switch (s) {
-    case Strategy::uniform:
-        return "uniform";
-    case Strategy::cosine:
-        return "cosine";
-    case Strategy::bsdf:
-        return "bsdf";
-    case Strategy::light:
-        return "light";
-    case Strategy::mis:
-        return "mis";
-    }
-    return "?";
-}
+Strategy strategy_from_name(std::string_view name) { return kStrategies.parse(name); }
+
+std::string_view strategy_name(Strategy s) { return kStrategies.name(s); }
 
 std::vector<std::string> technique_channel_names() { return {"emitted", "light", "bsdf"}; }
 

@@ -32,6 +32,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lumis/math/ray.h"
@@ -45,8 +46,8 @@
 namespace lumis {
 
 enum class Strategy { uniform, cosine, bsdf, light, mis };
-Strategy strategy_from_name(const std::string& name);
-const char* strategy_name(Strategy s);
+Strategy strategy_from_name(std::string_view name);
+std::string_view strategy_name(Strategy s);
 
 struct DirectOptions {
     Strategy strategy = Strategy::mis;

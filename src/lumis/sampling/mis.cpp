@@ -4,32 +4,21 @@
 #include <cmath>
 #include <string>
 
-#include "lumis/math/error.h"
+#include "lumis/math/names.h"
 
 namespace lumis::mis {
 
-Heuristic heuristic_from_name(std::string_view name) {
-    if (name == "balance") return Heuristic::balance;
-    if (name == "power") return Heuristic::power;
-    if (name == "max" || name == "maximum") return Heuristic::maximum;
-    if (name == "cutoff") return Heuristic::cutoff;
-    throw Error("unknown MIS heuristic '" + std::string(name) +
-                "' (expected balance, power, max or cutoff)");
-}
+namespace {
+const NameTable<Heuristic> kHeuristics("MIS heuristic", {{"balance", Heuristic::balance},
+                                                         {"power", Heuristic::power},
+                                                         {"max", Heuristic::maximum},
+                                                         {"maximum", Heuristic::maximum},
+                                                         {"cutoff", Heuristic::cutoff}});
+} // namespace
 
-std::string_view heuristic_name(Heuristic h) {
-    switch (h) {
-    case Heuristic::balance:
-        return "balance";
-    case Heuristic::power:
-        return "power";
-    case Heuristic::maximum:
-        return "max";
-    case Heuristic::cutoff:
-        return "cutoff";
-    }
-    return "?";
-}
+Heuristic heuristic_from_name(std::string_view name) { return kHeuristics.parse(name); }
+
+std::string_view heuristic_name(Heuristic h) { return kHeuristics.name(h); }
 
 float weight(Heuristic h, float p_self, float p_other) {
     // A technique that cannot produce this sample has no say; if neither can, the sample does not
