@@ -193,11 +193,9 @@ void EmbreeScene::intersect_batch(std::span<const Ray> rays,
                                   RayCoherence coherence) const {
     if (hits.size() != rays.size()) throw Error("intersect_batch: one hit slot per ray");
     RTCIntersectContext ctx = stream_context(coherence);
-    // A tile's worth of rays at a time, converted on the stack (20 KB): no allocation.
-    constexpr size_t kChunk = 256;
-    std::array<RTCRayHit, kChunk> batch;
-    for (size_t start = 0; start < rays.size(); start += kChunk) {
-        const size_t n = std::min(kChunk, rays.size() - start);
+    std::array<RTCRayHit, kRayStreamChunk> batch; // 20 KB: no allocation
+    for (size_t start = 0; start < rays.size(); start += kRayStreamChunk) {
+        const size_t n = std::min(kRayStreamChunk, rays.size() - start);
         for (size_t i = 0; i < n; ++i) batch[i] = to_embree_rayhit(rays[start + i]);
         rtcIntersect1M(scene_, &ctx, batch.data(), unsigned(n), sizeof(RTCRayHit));
         for (size_t i = 0; i < n; ++i) hits[start + i] = from_embree(batch[i]);
@@ -208,10 +206,9 @@ void EmbreeScene::occluded_batch(std::span<const Ray> rays, std::span<uint8_t> b
                                  RayCoherence coherence) const {
     if (blocked.size() != rays.size()) throw Error("occluded_batch: one result per ray");
     RTCIntersectContext ctx = stream_context(coherence);
-    constexpr size_t kChunk = 256;
-    std::array<RTCRay, kChunk> batch;
-    for (size_t start = 0; start < rays.size(); start += kChunk) {
-        const size_t n = std::min(kChunk, rays.size() - start);
+    std::array<RTCRay, kRayStreamChunk> batch;
+    for (size_t start = 0; start < rays.size(); start += kRayStreamChunk) {
+        const size_t n = std::min(kRayStreamChunk, rays.size() - start);
         for (size_t i = 0; i < n; ++i) batch[i] = to_embree_ray(rays[start + i]);
         rtcOccluded1M(scene_, &ctx, batch.data(), unsigned(n), sizeof(RTCRay));
         for (size_t i = 0; i < n; ++i) blocked[start + i] = batch[i].tfar < 0;

@@ -20,6 +20,10 @@ namespace lumis {
 // How alike the rays of a batch are: Embree's hint for how to traverse them.
 enum class RayCoherence { coherent, incoherent };
 
+// Batches are handed to Embree this many rays at a time (one tile's worth), converted in a
+// buffer on the stack.
+inline constexpr size_t kRayStreamChunk = 256;
+
 struct GeometryHit {
     float t = 0;
     unsigned geometry_id = 0;

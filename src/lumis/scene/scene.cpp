@@ -39,10 +39,9 @@ void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<S
                             RayCoherence coherence) const {
     if (hits.size() != rays.size()) throw Error("intersect_batch: one hit slot per ray");
     // Geometry hits become surface hits a tile's worth at a time, through a stack buffer.
-    constexpr size_t kChunk = 256;
-    std::array<std::optional<GeometryHit>, kChunk> g;
-    for (size_t start = 0; start < rays.size(); start += kChunk) {
-        const size_t n = std::min(kChunk, rays.size() - start);
+    std::array<std::optional<GeometryHit>, kRayStreamChunk> g;
+    for (size_t start = 0; start < rays.size(); start += kRayStreamChunk) {
+        const size_t n = std::min(kRayStreamChunk, rays.size() - start);
         embree_.intersect_batch(rays.subspan(start, n), std::span(g).first(n), coherence);
         for (size_t i = 0; i < n; ++i) hits[start + i] = surface_hit(rays[start + i], g[i]);
     }

@@ -38,7 +38,6 @@ class Scene {
     // The same for a batch of rays, traced together (see EmbreeScene).
     void intersect_batch(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits,
                          RayCoherence coherence) const;
-    bool occluded(const Ray& ray) const { return embree_.occluded(ray); }
     void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> blocked,
                         RayCoherence coherence) const {
         embree_.occluded_batch(rays, blocked, coherence);
