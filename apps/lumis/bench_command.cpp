@@ -2,8 +2,8 @@
 // It renders the scene (timed), records every ray the same render traces, replays those rays
 // through rtcIntersect1 / rtcOccluded1 alone (no shading, same threads, same tile order), and
 // prints both rates and their ratio; then it renders with one thread for the scaling figure.
-// A second replay traces the rays in the batches the renderer uses (coherent streams of camera
-// rays and of shadow rays), so that the time the renderer spends outside traversal shows too.
+// A second replay traces the rays in the renderer's own batches, through the same batch queries,
+// so that the time the renderer spends outside traversal shows too.
 // All figures come from one run, so they are comparable on a noisy machine.
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
@@ -11,9 +11,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <algorithm>
-#include <array>
 #include <unistd.h>
+
+#include <algorithm>
 
 #include <chrono>
 #include <memory>
@@ -66,34 +66,27 @@ double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>&
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Traces one tile's rays as the renderer batches them: each run of rays of one kind as one
-// stream of up to a tile's worth, coherent for camera and shadow rays, incoherent for BSDF rays.
-unsigned trace_tile_batched(RTCScene handle, const std::vector<TracedRay>& rays) {
-    RTCIntersectContext coherent, incoherent;
-    rtcInitIntersectContext(&coherent);
-    rtcInitIntersectContext(&incoherent);
-    coherent.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    incoherent.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-    constexpr size_t kChunk = 256;
-    std::array<RTCRayHit, kChunk> hits;
-    std::array<RTCRay, kChunk> shadows;
+// Traces one tile's rays through the same batch queries the renderer calls: each run of rays of
+// one kind as one batch, coherent for camera and shadow rays, incoherent for BSDF rays.
+unsigned trace_tile_batched(const EmbreeScene& embree, const std::vector<TracedRay>& rays) {
+    std::vector<Ray> run;
+    std::vector<std::optional<GeometryHit>> hits;
+    std::vector<uint8_t> blocked;
     unsigned sink = 0;
     for (size_t i = 0; i < rays.size();) {
         const RayKind kind = rays[i].kind;
-        size_t n = 0;
-        for (; i < rays.size() && rays[i].kind == kind && n < kChunk; ++i, ++n) {
-            if (kind == RayKind::shadow)
-                shadows[n] = to_embree_ray(rays[i].ray);
-            else
-                hits[n] = to_embree_rayhit(rays[i].ray);
-        }
+        run.clear();
+        for (; i < rays.size() && rays[i].kind == kind; ++i) run.push_back(rays[i].ray);
         if (kind == RayKind::shadow) {
-            rtcOccluded1M(handle, &coherent, shadows.data(), unsigned(n), sizeof(RTCRay));
-            sink += shadows[0].tfar < 0;
+            blocked.resize(run.size());
+            embree.occluded_batch(run, blocked, RayCoherence::coherent);
+            sink += blocked[0];
         } else {
-            RTCIntersectContext* ctx = kind == RayKind::camera ? &coherent : &incoherent;
-            rtcIntersect1M(handle, ctx, hits.data(), unsigned(n), sizeof(RTCRayHit));
-            sink += hits[0].hit.geomID;
+            hits.resize(run.size());
+            embree.intersect_batch(run, hits,
+                                   kind == RayKind::camera ? RayCoherence::coherent
+                                                           : RayCoherence::incoherent);
+            sink += hits[0].has_value();
         }
     }
     return sink;
@@ -101,12 +94,11 @@ unsigned trace_tile_batched(RTCScene handle, const std::vector<TracedRay>& rays)
 
 double replay_batched(const Scene& scene, const std::vector<std::vector<TracedRay>>& log,
                       int threads) {
-    const RTCScene handle = scene.embree().handle();
     tbb::task_arena arena(threads);
     const auto start = std::chrono::steady_clock::now();
     arena.execute([&] {
         tbb::parallel_for(size_t(0), log.size(), [&](size_t t) {
-            if (trace_tile_batched(handle, log[t]) == 0xdeadbeefu) fmt::print(stderr, " ");
+            if (trace_tile_batched(scene.embree(), log[t]) == 0xdeadbeefu) fmt::print(stderr, " ");
         });
     });
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -117,7 +109,8 @@ double replay_batched(const Scene& scene, const std::vector<std::vector<TracedRa
 // would end the run.
 void check_log_fits(const Scene& scene, const DirectIntegrator& integrator, int spp) {
     const DirectOptions& o = integrator.options();
-    const double rays_per_sample = 1.0 + std::max(o.light_samples, 0) + std::max(o.bsdf_samples, 0);
+    const double rays_per_sample = 1.0 + o.light_samples + o.bsdf_samples; // at most
+
     const double bytes = double(scene.camera().width()) * scene.camera().height() * spp *
                          rays_per_sample * sizeof(TracedRay);
     const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
