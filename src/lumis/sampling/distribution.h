@@ -45,7 +45,8 @@ class PiecewiseConstant1D {
     float max() const { return max_; }
     // ∫ |f| dx over the domain (0 for an all-zero function).
     float integral() const { return static_cast<float>(integral_); }
-    // |f| of cell i.
+    // |f| of cell i as sampled: 0 for a cell whose probability is below the smallest normal
+    // float (dropped, so that no returned pdf rounds to 0).
     float value(int i) const { return func_[i]; }
 
     // A point with density |f(x)| / ∫|f|, by inverting the cdf, which is linear in each cell.
