@@ -4,7 +4,8 @@
 
 #include "lumis/bsdfs/lambert.h"
 #include "lumis/bsdfs/phong.h"
-#include "lumis/lights/sphere_light.h"
+#include "lumis/geometry/sphere.h"
+#include "lumis/lights/diffuse_area_light.h"
 #include "lumis/sampling/rng.h"
 #include "lumis/sampling/warp.h"
 
@@ -36,12 +37,12 @@ BENCHMARK(BM_PhongSample)->Arg(10)->Arg(1000);
 
 void BM_SphereLightSample(benchmark::State& state) {
     const AreaSampling mode = state.range(0) ? AreaSampling::solid_angle : AreaSampling::area;
-    const SphereLight light({{0, 0, 3}, 0.5f}, Spectrum(1.0f), mode);
+    const DiffuseAreaLight light(std::make_shared<Sphere>(Vec3(0, 0, 3), 0.5f), Rgb(1.0f), mode);
     const Receiver ref{{0, 0, 0}, {0, 0, 1}};
     Pcg32 rng;
     for (auto _ : state) {
         const Vec2 u(rng.next_float(), rng.next_float());
-        benchmark::DoNotOptimize(light.sample_li(ref, u));
+        benchmark::DoNotOptimize(light.sample_li(ref, u, SampledWavelengths::rgb()));
     }
     state.SetItemsProcessed(state.iterations());
     state.SetLabel(std::string(area_sampling_name(mode)));

@@ -5,7 +5,6 @@
 // A second replay traces the rays in the renderer's own batches, through the same batch queries,
 // so that the time the renderer spends outside traversal shows too.
 // All figures come from one run, so they are comparable on a noisy machine.
-#include <embree3/rtcore.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
@@ -32,7 +31,7 @@ struct BenchArgs {
     int repeats = 5;
 };
 
-double timed_render(const Scene& scene, const DirectIntegrator& integrator, const Sampler& sampler,
+double timed_render(const Scene& scene, const Integrator& integrator, const Sampler& sampler,
                     const RenderOptions& options) {
     Film film(scene.camera().width(), scene.camera().height());
     return render(scene, integrator, sampler, film, options).seconds;
@@ -40,25 +39,15 @@ double timed_render(const Scene& scene, const DirectIntegrator& integrator, cons
 
 // Traces the logged rays through bare Embree queries; returns the seconds taken.
 double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>& log, int threads) {
-    const RTCScene handle = scene.embree().handle();
+    const EmbreeScene& embree = scene.embree();
     tbb::task_arena arena(threads);
     const auto start = std::chrono::steady_clock::now();
     arena.execute([&] {
         tbb::parallel_for(size_t(0), log.size(), [&](size_t t) {
-            RTCIntersectContext ctx;
-            rtcInitIntersectContext(&ctx);
             unsigned sink = 0;
-            for (const TracedRay& tr : log[t]) {
-                if (tr.kind == RayKind::shadow) {
-                    RTCRay ray = to_embree_ray(tr.ray);
-                    rtcOccluded1(handle, &ctx, &ray);
-                    sink += ray.tfar < 0;
-                } else {
-                    RTCRayHit rh = to_embree_rayhit(tr.ray);
-                    rtcIntersect1(handle, &ctx, &rh);
-                    sink += rh.hit.geomID;
-                }
-            }
+            for (const TracedRay& tr : log[t])
+                sink += tr.kind == RayKind::shadow ? unsigned(embree.raw_occluded(tr.ray))
+                                                   : embree.raw_intersect(tr.ray);
             // Keep the queries from being optimised away.
             if (sink == 0xdeadbeefu) fmt::print(stderr, " ");
         });
@@ -107,9 +96,13 @@ double replay_batched(const Scene& scene, const std::vector<std::vector<TracedRa
 // The replay needs every ray in memory. Refuse up front, with the figure, a log that could take
 // more than half the machine's memory: past that the kernel's OOM killer, not an error message,
 // would end the run.
-void check_log_fits(const Scene& scene, const DirectIntegrator& integrator, int spp) {
-    const DirectOptions& o = integrator.options();
-    const double rays_per_sample = 1.0 + o.light_samples + o.bsdf_samples; // at most
+void check_log_fits(const Scene& scene, const RenderSetup& s) {
+    // The first vertex's rays, and for a path two per further vertex, of which a path of
+    // roulette makes a handful on average (8 assumed).
+    const bool path = s.integrator == "path";
+    const double rays_per_sample = 1.0 + s.light_samples + s.bsdf_samples +
+                                   (path ? 2.0 * std::min(std::max(s.max_depth, 8), 8) : 0.0);
+    const int spp = s.spp;
 
     const double bytes = double(scene.camera().width()) * scene.camera().height() * spp *
                          rays_per_sample * sizeof(TracedRay);
@@ -125,14 +118,15 @@ int run_bench(const BenchArgs& a) {
     RenderSetup s = a.setup;
     s.quiet = true;
     const auto scene = load_scene(s);
-    const DirectIntegrator integrator(direct_options(s));
+    const auto integrator_ptr = make_integrator(s);
+    const Integrator& integrator = *integrator_ptr;
     const auto sampler = make_sampler(s);
     RenderOptions options = render_options(s);
     const int threads = s.threads > 0 ? s.threads : tbb::this_task_arena::max_concurrency();
     options.threads = threads;
 
     // One untimed render records the rays (and counts them).
-    check_log_fits(*scene, integrator, s.spp);
+    check_log_fits(*scene, s);
     std::vector<std::vector<TracedRay>> log;
     RenderOptions logging = options;
     logging.ray_log = &log;

@@ -1,6 +1,7 @@
 // `lumis compare A B`: error metrics of image A against reference B.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "commands.h"
@@ -20,6 +21,14 @@ struct CompareArgs {
 int run_compare(const CompareArgs& a) {
     if (a.downsample < 1) throw lumis::Error("--downsample must be >= 1");
     Image test = read_image(a.test), ref = read_image(a.reference);
+    // A reference rendered at k times the size is box-averaged to the test's size first.
+    const int k = ref.width() / std::max(test.width(), 1);
+    if (k > 1 && ref.width() == k * test.width() && ref.height() == k * test.height()) {
+        if (!a.json)
+            fmt::print("reference {}x{} box-averaged {}x{} to the test's size\n", ref.width(),
+                       ref.height(), k, k);
+        ref = box_downsample(ref, k);
+    }
     if (a.downsample > 1) {
         test = box_downsample(test, a.downsample);
         ref = box_downsample(ref, a.downsample);

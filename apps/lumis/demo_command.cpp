@@ -22,6 +22,7 @@ struct DemoArgs {
     RenderSetup setup;
     std::string output_dir = "out";
     float exposure = 0;
+    int cornell_spp = 64;
 };
 
 struct Variant {
@@ -33,6 +34,28 @@ struct Rendered {
     Image image;
     std::vector<NamedLayer> techniques;
 };
+
+// Path tracing: the Cornell box at depth 65, MIS at every vertex.
+int render_cornell_box(const DemoArgs& a) {
+    RenderSetup s = a.setup;
+    s.scene = "builtin:cornell-box";
+    s.integrator = "path";
+    s.max_depth = 65;
+    s.spp = a.cornell_spp;
+    const auto scene = load_scene(s);
+    const auto integrator = make_integrator(s);
+    Film film(scene->camera().width(), scene->camera().height(), technique_channel_names());
+    if (!s.quiet) fmt::print(stderr, "Cornell box: {}\n", integrator->describe());
+    const RenderStats stats =
+        render(*scene, *integrator, *make_sampler(s), film, render_options(s));
+    const std::string base = a.output_dir + "/cornell-box";
+    write_film(base + ".exr", film);
+    write_image(base + ".png", film.mean(), {}, a.exposure);
+    if (!s.quiet)
+        fmt::print(stderr, "  wrote {}.exr and .png ({} spp, {:.2f} s, {:.2f} M rays/s)\n", base,
+                   s.spp, stats.seconds, mega_rays_per_second(stats));
+    return stats.interrupted ? kExitInterrupted : 0;
+}
 
 int run_demo(DemoArgs a) {
     std::filesystem::create_directories(a.output_dir);
@@ -49,11 +72,11 @@ int run_demo(DemoArgs a) {
         s.strategy = v.strategy;
         s.heuristic = v.heuristic;
         const auto scene = load_scene(s);
-        const DirectIntegrator integrator(direct_options(s));
+        const auto integrator = make_integrator(s);
         Film film(scene->camera().width(), scene->camera().height(), technique_channel_names());
-        if (!s.quiet) fmt::print(stderr, "{}: {}\n", v.label, integrator.describe());
+        if (!s.quiet) fmt::print(stderr, "{}: {}\n", v.label, integrator->describe());
         const RenderStats stats =
-            render(*scene, integrator, *make_sampler(s), film, render_options(s));
+            render(*scene, *integrator, *make_sampler(s), film, render_options(s));
         const std::string base = a.output_dir + "/" + v.file;
         write_film(base + ".exr", film);
         Image mean = film.mean();
@@ -80,7 +103,7 @@ int run_demo(DemoArgs a) {
     const std::string montage = a.output_dir + "/montage.png";
     write_png8(montage, make_montage({top, bottom}));
     if (!a.setup.quiet) fmt::print(stderr, "wrote {}\n", montage);
-    return 0;
+    return render_cornell_box(a);
 }
 
 } // namespace
@@ -89,11 +112,16 @@ Run add_demo_command(CLI::App& app) {
     auto args = std::make_shared<DemoArgs>();
     args->setup.spp = 16;
     CLI::App* cmd = app.add_subcommand(
-        "demo", "Veach's MIS comparison: every strategy on builtin:veach-mis, and a montage");
+        "demo", "Veach's MIS comparison: every strategy on builtin:veach-mis, and a montage; "
+                "then the Cornell box, path traced");
     cmd->add_option("--scene", args->setup.scene, "scene to render")->capture_default_str();
     cmd->add_option("--output-dir", args->output_dir, "where the images go")->capture_default_str();
     cmd->add_option("--exposure", args->exposure, "exposure in stops for the PNGs")
         ->capture_default_str();
+    cmd->add_option("--cornell-spp", args->cornell_spp,
+                    "samples per pixel of the path-traced Cornell box (out/cornell-box.*)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1 << 20));
     add_render_options(*cmd, args->setup, StrategyOptions::left_out);
     return [cmd, args]() -> int { return *cmd ? run_demo(*args) : -1; };
 }

@@ -21,7 +21,7 @@ struct RenderArgs {
 
 int run_render(const RenderArgs& a) {
     // Every option is checked before the render starts, so a typo costs no render time.
-    const DirectIntegrator integrator(direct_options(a.setup));
+    const auto integrator = make_integrator(a.setup);
     const RenderOptions options = render_options(a.setup);
     const auto scene = load_scene(a.setup);
     const auto sampler = make_sampler(a.setup);
@@ -31,16 +31,16 @@ int run_render(const RenderArgs& a) {
         std::filesystem::create_directories("out");
     check_output_path(a.output);
     Film film(scene->camera().width(), scene->camera().height(),
-              a.technique_layers ? technique_channel_names() : std::vector<std::string>{});
+              a.technique_layers ? integrator->technique_names() : std::vector<std::string>{});
 
     install_interrupt_handler();
-    const RenderStats stats = render(*scene, integrator, *sampler, film, options);
+    const RenderStats stats = render(*scene, *integrator, *sampler, film, options);
 
     write_film(a.output, film, a.exposure);
 
     if (!a.setup.quiet) {
         fmt::print(stderr, "{}: {}x{}, {} spp, {}\n", a.output, film.width(), film.height(),
-                   options.spp, integrator.describe());
+                   options.spp, integrator->describe());
         fmt::print(stderr, "{:.2f} s, {:.2f} M rays/s{}\n", stats.seconds,
                    mega_rays_per_second(stats),
                    stats.interrupted ? ", interrupted: wrote the samples finished so far" : "");

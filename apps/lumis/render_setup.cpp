@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -30,7 +31,18 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
         ->check(kNonNegative);
     cmd.add_option("--threads", s.threads, "worker threads (0: all cores)")->capture_default_str();
     cmd.add_option("--resolution", s.resolution, "image size WxH (default: the scene's)");
-    cmd.add_option("--integrator", s.integrator, "integrator: direct")->capture_default_str();
+    cmd.add_option("--integrator", s.integrator,
+                   "integrator: " + integrator_names() +
+                       " (direct is path at depth 1; the last three show the first hit)")
+        ->capture_default_str();
+    cmd.add_option("--max-depth", s.max_depth,
+                   "path: bounces as in pbrt-v4 (0: emission seen only, 1: direct lighting, -1: "
+                   "unlimited)")
+        ->capture_default_str();
+    cmd.add_option("--rr-depth", s.rr_depth,
+                   "path: Russian roulette from vertices with more bounces than this behind them "
+                   "(unbiased; at or above --max-depth it never plays)")
+        ->capture_default_str();
     if (strategy == StrategyOptions::registered) {
         cmd.add_option("--strategy", s.strategy,
                        "direct-lighting estimator: uniform|cosine|bsdf|light|mis")
@@ -38,18 +50,39 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
         cmd.add_option("--heuristic", s.heuristic, "MIS heuristic: balance|power|max|cutoff")
             ->capture_default_str();
     }
-    cmd.add_option("--light-samples", s.light_samples, "light samples per camera sample")
+    cmd.add_option("--light-samples", s.light_samples,
+                   "light samples at the first vertex (deeper vertices of a path take one)")
         ->capture_default_str();
     cmd.add_option("--bsdf-samples", s.bsdf_samples,
-                   "BSDF (or uniform/cosine) direction samples per camera sample")
+                   "BSDF (or uniform/cosine) directions at the first vertex; the path goes on "
+                   "from the first, deeper vertices take one")
         ->capture_default_str();
     cmd.add_option("--light-sampling", s.light_sampling,
                    "how area lights are sampled: area|solid-angle")
+        ->capture_default_str();
+    cmd.add_option("--light-selection", s.light_selection,
+                   "which light a light sample goes to: uniform|power (in proportion to power)")
+        ->capture_default_str();
+    cmd.add_option("--env-constant", s.env_constant,
+                   "a constant environment light of radiance R,G,B around the scene");
+    cmd.add_option("--clamp", s.clamp,
+                   "scale sample values down to at most this (0: off); biased, it trades "
+                   "fireflies' energy for less noise")
         ->capture_default_str();
     cmd.add_flag("-q,--quiet", s.quiet, "no progress bar or summary");
 }
 
 namespace {
+Rgb parse_rgb(const std::string& option, const std::string& text) {
+    float r = 0, g = 0, b = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &r, &g, &b, &extra) != 3 || !(r >= 0) ||
+        !(g >= 0) || !(b >= 0) || !std::isfinite(r + g + b))
+        throw Error(fmt::format("{}: expected R,G,B with finite values >= 0 (e.g. 1,1,1), got '{}'",
+                                option, text));
+    return {r, g, b};
+}
+
 void parse_resolution(const std::string& text, int& w, int& h) {
     char x = 0;
     char extra = 0;
@@ -64,6 +97,8 @@ void parse_resolution(const std::string& text, int& w, int& h) {
 std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
     SceneOptions options;
     options.light_sampling = area_sampling_from_name(s.light_sampling);
+    options.light_selection = light_selection_from_name(s.light_selection);
+    if (!s.env_constant.empty()) options.environment = parse_rgb("--env-constant", s.env_constant);
     std::unique_ptr<Scene> scene;
     const std::string prefix = "builtin:";
     if (s.scene.rfind(prefix, 0) == 0) {
@@ -72,30 +107,39 @@ std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
         throw Error(fmt::format("cannot open scene '{}': no such file", s.scene));
     } else {
         throw Error(fmt::format("cannot read scene '{}': scene files are not supported yet; use "
-                                "builtin:NAME (builtin:veach-mis, builtin:sphere-over-plane)",
+                                "builtin:NAME (builtin:veach-mis, builtin:cornell-box, "
+                                "builtin:sphere-over-plane)",
                                 s.scene));
     }
     if (!s.resolution.empty()) {
         int w = 0, h = 0;
         parse_resolution(s.resolution, w, h);
-        scene->set_camera(scene->camera().with_resolution(w, h));
+        scene->set_resolution(w, h);
     }
     return scene;
 }
 
-DirectOptions direct_options(const RenderSetup& s) {
-    if (s.integrator != "direct")
-        throw Error(fmt::format("unknown integrator '{}' (expected direct)", s.integrator));
+PathOptions path_options(const RenderSetup& s) {
     if (s.light_samples < 0 || s.light_samples > 4096)
         throw Error(fmt::format("--light-samples must be in 0..4096, got {}", s.light_samples));
     if (s.bsdf_samples < 0 || s.bsdf_samples > 4096)
         throw Error(fmt::format("--bsdf-samples must be in 0..4096, got {}", s.bsdf_samples));
-    DirectOptions o;
+    if (s.max_depth < -1 || s.max_depth > 100000)
+        throw Error(
+            fmt::format("--max-depth must be in -1..100000 (-1: unlimited), got {}", s.max_depth));
+    if (s.rr_depth < 0) throw Error(fmt::format("--rr-depth must be >= 0, got {}", s.rr_depth));
+    PathOptions o;
     o.strategy = strategy_from_name(s.strategy);
     o.heuristic = mis::heuristic_from_name(s.heuristic);
     o.light_samples = s.light_samples;
     o.bsdf_samples = s.bsdf_samples;
+    o.max_depth = s.max_depth;
+    o.rr_depth = s.rr_depth;
     return o;
+}
+
+std::unique_ptr<Integrator> make_integrator(const RenderSetup& s) {
+    return lumis::make_integrator(s.integrator, path_options(s));
 }
 
 std::unique_ptr<Sampler> make_sampler(const RenderSetup& s) {
@@ -106,7 +150,10 @@ RenderOptions render_options(const RenderSetup& s) {
     if (s.spp <= 0) throw Error(fmt::format("--spp must be >= 1, got {}", s.spp));
     if (s.threads < 0 || s.threads > 1024)
         throw Error(fmt::format("--threads must be in 0..1024, got {}", s.threads));
+    if (!(s.clamp >= 0) || !std::isfinite(s.clamp))
+        throw Error(fmt::format("--clamp must be finite and >= 0 (0: off), got {}", s.clamp));
     RenderOptions o;
+    o.clamp = s.clamp;
     o.spp = s.spp;
     o.threads = s.threads;
     o.progress = !s.quiet && stderr_is_terminal();

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "lumis/render/direct_integrator.h"
+#include "lumis/render/integrators.h"
 #include "lumis/render/renderer.h"
 #include "lumis/samplers/sampler.h"
 #include "lumis/scene/builtin_scenes.h"
@@ -26,6 +26,11 @@ struct RenderSetup {
     int light_samples = 1;
     int bsdf_samples = 1;
     std::string light_sampling = "solid-angle";
+    std::string light_selection = "uniform";
+    int max_depth = 5;
+    int rr_depth = 1;
+    std::string env_constant; // "R,G,B", empty for none
+    float clamp = 0;
     bool quiet = false;
 };
 
@@ -37,7 +42,8 @@ void add_render_options(CLI::App& cmd, RenderSetup& s,
 
 // Checks every option and builds the pieces; throws lumis::Error naming the bad option.
 std::unique_ptr<Scene> load_scene(const RenderSetup& s);
-DirectOptions direct_options(const RenderSetup& s);
+PathOptions path_options(const RenderSetup& s);
+std::unique_ptr<Integrator> make_integrator(const RenderSetup& s);
 std::unique_ptr<Sampler> make_sampler(const RenderSetup& s);
 RenderOptions render_options(const RenderSetup& s);
 

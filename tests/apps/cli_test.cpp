@@ -22,6 +22,7 @@
 #include "lumis/image/metrics.h"
 #include "lumis/image/png_io.h"
 #include "lumis/image/tonemap.h"
+#include "lumis/render/direct_integrator.h"
 #include "lumis/render/renderer.h"
 #include "lumis/samplers/independent.h"
 #include "lumis/scene/builtin_scenes.h"
@@ -81,7 +82,7 @@ void expect_plausible_render(const Image& image, int w, int h) {
     ASSERT_EQ(image.height(), h);
     double sum = 0;
     int bad = 0;
-    for (const Spectrum& p : image.pixels()) {
+    for (const Rgb& p : image.pixels()) {
         for (int c = 0; c < 3; ++c) {
             if (!std::isfinite(p[c]) || p[c] < 0) ++bad;
             sum += p[c];
@@ -336,7 +337,7 @@ TEST_F(CliTest, SigintWritesThePartialImageAndExits130) {
     const Image full = read_image(file("full.exr"));
     auto lit = [](const Image& im) {
         int n = 0;
-        for (const Spectrum& p : im.pixels()) n += !p.is_black();
+        for (const Rgb& p : im.pixels()) n += !p.is_black();
         return n;
     };
     EXPECT_GE(lit(partial), int(0.95 * lit(full)))
@@ -420,7 +421,7 @@ TEST_P(CliLibraryRenderTest, ImageAndLayersMatchTheLibraryBitForBit) {
     SceneOptions so;
     so.light_sampling = c.light_sampling;
     auto scene = make_builtin_scene("veach-mis", so);
-    scene->set_camera(scene->camera().with_resolution(w, h));
+    scene->set_resolution(w, h);
     Film film(w, h, technique_channel_names());
     RenderOptions ro;
     ro.spp = spp;
@@ -521,7 +522,7 @@ TEST_F(CliTest, CompareDownsamplesBothImagesFirst) {
     // A 4x2 ramp against black: 2x2 blocks average to 2.5 and 4.5, so MSE = (2.5² + 4.5²)/2.
     Image a(4, 2), b(4, 2);
     for (int y = 0; y < 2; ++y)
-        for (int x = 0; x < 4; ++x) a.at(x, y) = Spectrum(float(x + 4 * y));
+        for (int x = 0; x < 4; ++x) a.at(x, y) = Rgb(float(x + 4 * y));
     write_image(file("a.exr"), a);
     write_image(file("b.exr"), b);
     const ProcessResult r =
@@ -602,8 +603,9 @@ TEST_F(CliTest, DemoWritesEveryStrategyAndAMontage) {
     for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
     const std::vector<std::string> expected = {
-        "bsdf.exr",        "bsdf.png",      "light.exr",     "light.png",  "mis-balance.exr",
-        "mis-balance.png", "mis-power.exr", "mis-power.png", "montage.png"};
+        "bsdf.exr",      "bsdf.png",      "cornell-box.exr", "cornell-box.png",
+        "light.exr",     "light.png",     "mis-balance.exr", "mis-balance.png",
+        "mis-power.exr", "mis-power.png", "montage.png"};
     EXPECT_EQ(names, expected);
     for (const char* v : {"bsdf", "light", "mis-balance", "mis-power"}) {
         SCOPED_TRACE(v);

@@ -152,7 +152,7 @@ TEST_P(BsdfCase, SampleAgreesWithEvalAndPdf) {
             weight.add(0.0);
             continue;
         }
-        ASSERT_FALSE(s->delta);
+        ASSERT_FALSE(s->specular());
         ASSERT_GT(s->wi.z, 0.0f) << "sampled below the horizon";
         ASSERT_GT(s->pdf, 0.0f);
         const Spectrum f = bsdf.eval(wo, s->wi);
@@ -267,7 +267,9 @@ TEST(Lambert, WeightIsExactlyTheAlbedo) {
     EXPECT_NEAR(l.eval(wo, direction_deg(20, 200)).r, 0.5f / kPi, 1e-7f);
 }
 
-TEST(Bsdfs, NothingBelowTheHorizon) {
+// Two-sided: nothing crosses the surface, and a viewer below it gets the mirror image of what a
+// viewer above gets (bsdf.h: the frame is not turned toward the viewer).
+TEST(Bsdfs, NothingCrossesTheSurfaceAndBothSidesReflect) {
     const Lambert l(Spectrum(0.5f));
     const Phong p(Spectrum(0.8f), 10);
     const MixtureBsdf m(std::make_shared<Lambert>(Spectrum(0.3f)),
@@ -279,7 +281,18 @@ TEST(Bsdfs, NothingBelowTheHorizon) {
         EXPECT_TRUE(b->eval(down, up).is_black()) << b->describe();
         EXPECT_EQ(b->pdf(up, down), 0.0f) << b->describe();
         EXPECT_EQ(b->pdf(down, up), 0.0f) << b->describe();
-        EXPECT_FALSE(b->sample(down, 0.5f, {0.3f, 0.6f})) << b->describe();
+        const auto flip = [](Vec3 v) { return Vec3(v.x, v.y, -v.z); };
+        const auto s_up = b->sample(up, 0.5f, {0.3f, 0.6f});
+        const auto s_down = b->sample(flip(up), 0.5f, {0.3f, 0.6f});
+        ASSERT_TRUE(s_up && s_down) << b->describe();
+        EXPECT_LT(s_down->wi.z, 0.0f) << b->describe();
+        // The value and density below are those of the mirror image above.
+        const Vec3 above = flip(s_down->wi);
+        EXPECT_NEAR(s_down->pdf, b->pdf(up, above), 1e-5f * s_down->pdf) << b->describe();
+        EXPECT_NEAR(b->eval(flip(up), s_down->wi).g, b->eval(up, above).g,
+                    1e-5f * b->eval(up, above).g)
+            << b->describe();
+        EXPECT_NEAR(b->pdf(flip(up), s_down->wi), b->pdf(up, above), 1e-5f * s_down->pdf);
     }
 }
 

@@ -68,7 +68,9 @@ TEST_F(EmbreeBatchTest, BatchIntersectAgreesWithOneRayAtATime) {
             ++hit_count;
             EXPECT_EQ(hits[i]->geometry_id, one->geometry_id) << i;
             EXPECT_NEAR(hits[i]->t, one->t, 1e-5f * one->t) << i;
-            EXPECT_NEAR(dot(hits[i]->ng, one->ng), 1.0f, 1e-5f) << i;
+            EXPECT_EQ(hits[i]->primitive_id, one->primitive_id) << i;
+            EXPECT_NEAR(hits[i]->u, one->u, 1e-5f) << i;
+            EXPECT_NEAR(hits[i]->v, one->v, 1e-5f) << i;
         }
         // Both outcomes occur, so the comparison means something.
         EXPECT_GT(hit_count, 100) << coherent;

@@ -103,9 +103,8 @@ TEST_F(ExrIoTest, DataWindowIsPlacedInTheDisplayWindow) {
         for (int x = 0; x < 4; ++x) {
             const int fx = x + 10, fy = y + 20;
             const bool inside = fx >= 11 && fx <= 12 && fy >= 21;
-            const Spectrum expected =
-                inside ? Spectrum(value(fx, fy, 0), value(fx, fy, 1), value(fx, fy, 2))
-                       : Spectrum(0);
+            const Rgb expected =
+                inside ? Rgb(value(fx, fy, 0), value(fx, fy, 1), value(fx, fy, 2)) : Rgb(0);
             EXPECT_EQ(image.at(x, y), expected) << "at " << x << "," << y;
         }
 }
@@ -117,8 +116,8 @@ TEST_F(ExrIoTest, DataOutsideTheDisplayWindowIsDropped) {
                   [](int x, int y, int) { return float(100 + 10 * x + y); });
     const Image image = read_exr(file("over.exr"));
     ASSERT_EQ(image.width(), 2);
-    EXPECT_EQ(image.at(0, 0), Spectrum(100)); // file x = 0, not the overscan column x = -1
-    EXPECT_EQ(image.at(1, 1), Spectrum(111));
+    EXPECT_EQ(image.at(0, 0), Rgb(100)); // file x = 0, not the overscan column x = -1
+    EXPECT_EQ(image.at(1, 1), Rgb(111));
 }
 
 TEST_F(ExrIoTest, LuminanceOnlyFileReadsAsGrey) {
@@ -126,8 +125,8 @@ TEST_F(ExrIoTest, LuminanceOnlyFileReadsAsGrey) {
     write_raw_exr(file("y.exr"), window, window, {"Y"},
                   [](int x, int y, int) { return 0.25f * x + y; });
     const Image image = read_exr(file("y.exr"));
-    EXPECT_EQ(image.at(2, 1), Spectrum(1.5f));
-    EXPECT_EQ(image.at(1, 0), Spectrum(0.25f));
+    EXPECT_EQ(image.at(2, 1), Rgb(1.5f));
+    EXPECT_EQ(image.at(1, 0), Rgb(0.25f));
 }
 
 TEST_F(ExrIoTest, MissingGreenAndBlueCopyRed) {
@@ -135,7 +134,7 @@ TEST_F(ExrIoTest, MissingGreenAndBlueCopyRed) {
     write_raw_exr(file("r.exr"), window, window, {"R", "B"},
                   [](int x, int, int c) { return float(x + 10 * c); });
     const Image image = read_exr(file("r.exr"));
-    EXPECT_EQ(image.at(1, 0), Spectrum(1, 1, 11)); // G from R, B its own
+    EXPECT_EQ(image.at(1, 0), Rgb(1, 1, 11)); // G from R, B its own
 }
 
 TEST_F(ExrIoTest, FileWithoutColourChannelsIsAnError) {

@@ -10,7 +10,7 @@
 namespace lumis {
 namespace {
 
-Image two_pixels(Spectrum a, Spectrum b) {
+Image two_pixels(Rgb a, Rgb b) {
     Image image(2, 1);
     image.at(0, 0) = a;
     image.at(1, 0) = b;
@@ -82,7 +82,7 @@ TEST(Metrics, NonFinitePixelsAreCountedAndLeftOut) {
 
 TEST(Metrics, NoFinitePixelsGiveNaN) {
     Image test(1, 1);
-    test.at(0, 0) = Spectrum(std::numeric_limits<float>::quiet_NaN());
+    test.at(0, 0) = Rgb(std::numeric_limits<float>::quiet_NaN());
     EXPECT_TRUE(std::isnan(compare_images(test, Image(1, 1)).overall.mse));
 }
 
@@ -97,7 +97,22 @@ TEST(Metrics, JsonHasEveryField) {
     EXPECT_DOUBLE_EQ(j["channels"]["B"]["rel_mse"].get<double>(), m.channel[2].rel_mse);
     EXPECT_DOUBLE_EQ(j["overall"]["rmse"].get<double>(), m.overall.rmse);
     EXPECT_EQ(j["channels"].size(), 3u);
-    EXPECT_EQ(j["overall"].size(), 4u);
+    EXPECT_EQ(j["overall"].size(), 6u);
+    // R: test 1, 0.5 against 0, 1 (neither within 5%); G: identical.
+    EXPECT_DOUBLE_EQ(j["channels"]["R"]["mean_ratio"].get<double>(), 1.5);
+    EXPECT_DOUBLE_EQ(j["channels"]["R"]["within_5_percent"].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(j["channels"]["G"]["mean_ratio"].get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(j["channels"]["G"]["within_5_percent"].get<double>(), 1.0);
+}
+
+// Within 5% is measured against the reference's own value, and in luminance for `all`.
+TEST(Metrics, AgreementCountsPixelsWithinFivePercent) {
+    const ImageMetrics m = compare_images(two_pixels({1.04f, 1, 1}, {1.06f, 1.06f, 1.06f}),
+                                          two_pixels({1, 1, 1}, {1, 1, 1}));
+    EXPECT_DOUBLE_EQ(m.channel[0].within_5, 0.5);
+    EXPECT_DOUBLE_EQ(m.channel[1].within_5, 0.5);
+    EXPECT_DOUBLE_EQ(m.overall.within_5, 0.5);
+    EXPECT_NEAR(m.channel[0].mean_ratio, 1.05, 1e-6);
 }
 
 TEST(Metrics, TableHasOneAlignedRowPerChannel) {
@@ -123,8 +138,8 @@ TEST(Metrics, BoxDownsampleAveragesBlocksAndDropsPartialOnes) {
     const Image small = box_downsample(image, 2);
     ASSERT_EQ(small.width(), 2);
     ASSERT_EQ(small.height(), 1);
-    EXPECT_EQ(small.at(0, 0), Spectrum((0 + 1 + 10 + 11) / 4.0f, 1, 0));
-    EXPECT_EQ(small.at(1, 0), Spectrum((2 + 3 + 12 + 13) / 4.0f, 1, 0));
+    EXPECT_EQ(small.at(0, 0), Rgb((0 + 1 + 10 + 11) / 4.0f, 1, 0));
+    EXPECT_EQ(small.at(1, 0), Rgb((2 + 3 + 12 + 13) / 4.0f, 1, 0));
     EXPECT_EQ(box_downsample(image, 1).pixels(), image.pixels());
     EXPECT_THROW(box_downsample(image, 0), Error);
 }

@@ -13,7 +13,7 @@ namespace {
 
 Image flat(int w, int h, float value) {
     Image image(w, h);
-    for (Spectrum& p : image.pixels()) p = Spectrum(value);
+    for (Rgb& p : image.pixels()) p = Rgb(value);
     return image;
 }
 

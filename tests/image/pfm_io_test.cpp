@@ -79,7 +79,7 @@ TEST_F(PfmIoTest, FileStartsWithTheBottomRow) {
     ASSERT_EQ(bytes.size(), header.size() + 2 * 3 * 12);
     float first[3];
     std::memcpy(first, bytes.data() + header.size(), sizeof first);
-    EXPECT_EQ(Spectrum(first[0], first[1], first[2]), image.at(0, 2)); // bottom-left pixel
+    EXPECT_EQ(Rgb(first[0], first[1], first[2]), image.at(0, 2)); // bottom-left pixel
 }
 
 TEST_F(PfmIoTest, GreyFileIsReplicatedAndFlipped) {
@@ -87,18 +87,18 @@ TEST_F(PfmIoTest, GreyFileIsReplicatedAndFlipped) {
     const std::string path = write_bytes("g.pfm", "Pf\n1 2\n-1.000000\n" + float_bytes({0.25f, 4}));
     const Image image = read_pfm(path);
     ASSERT_EQ(image.height(), 2);
-    EXPECT_EQ(image.at(0, 0), Spectrum(4));
-    EXPECT_EQ(image.at(0, 1), Spectrum(0.25f));
+    EXPECT_EQ(image.at(0, 0), Rgb(4));
+    EXPECT_EQ(image.at(0, 1), Rgb(0.25f));
 }
 
 TEST_F(PfmIoTest, PositiveScaleMeansBigEndian) {
     const std::string path = write_bytes("be.pfm", "PF\n1 1\n1.0\n" + float_bytes({1, 2, 3}, true));
-    EXPECT_EQ(read_pfm(path).at(0, 0), Spectrum(1, 2, 3));
+    EXPECT_EQ(read_pfm(path).at(0, 0), Rgb(1, 2, 3));
 }
 
 TEST_F(PfmIoTest, ScaleMagnitudeMultipliesTheValues) {
     const std::string path = write_bytes("s.pfm", "PF 1 1 -2.5\n" + float_bytes({1, 2, 4}));
-    EXPECT_EQ(read_pfm(path).at(0, 0), Spectrum(2.5f, 5, 10));
+    EXPECT_EQ(read_pfm(path).at(0, 0), Rgb(2.5f, 5, 10));
 }
 
 TEST_F(PfmIoTest, ReadsASharedReference) {
@@ -109,7 +109,7 @@ TEST_F(PfmIoTest, ReadsASharedReference) {
     ASSERT_EQ(image.width(), 640);
     ASSERT_EQ(image.height(), 360);
     double sum = 0;
-    for (const Spectrum& p : image.pixels()) {
+    for (const Rgb& p : image.pixels()) {
         ASSERT_TRUE(p.is_finite());
         sum += p.average();
     }

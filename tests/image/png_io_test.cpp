@@ -71,7 +71,7 @@ TEST_F(PngIoTest, WritesTheExactCodes) {
 
 TEST_F(PngIoTest, ExposureIsAppliedOnWrite) {
     Image image(1, 1);
-    image.at(0, 0) = Spectrum(0.25f);
+    image.at(0, 0) = Rgb(0.25f);
     write_png(file("e.png"), image, 1);
     EXPECT_EQ(read_png8(file("e.png")).at(0, 0)[0], 188); // 0.25 * 2 = 0.5
 }
@@ -107,8 +107,8 @@ void write_raw_png(const std::string& path, int w, int h, png_uint_32 format,
 TEST_F(PngIoTest, ReadsGreyAndRgbaFiles) {
     write_raw_png(file("grey.png"), 2, 1, PNG_FORMAT_GRAY, {0, 188});
     const Image grey = read_png(file("grey.png"));
-    EXPECT_EQ(grey.at(0, 0), Spectrum(0));
-    EXPECT_EQ(grey.at(1, 0), Spectrum(srgb8_to_linear(188))); // code 188 is 0.5029 linear
+    EXPECT_EQ(grey.at(0, 0), Rgb(0));
+    EXPECT_EQ(grey.at(1, 0), Rgb(srgb8_to_linear(188))); // code 188 is 0.5029 linear
 
     // Alpha is dropped, not composited: a transparent pixel keeps its colour.
     write_raw_png(file("rgba.png"), 1, 1, PNG_FORMAT_RGBA, {255, 10, 188, 0});

@@ -38,57 +38,57 @@ std::optional<long double> reference_t(const Sphere& s, const Ray& r) {
 
 TEST(Sphere, HitFromOutside) {
     const Sphere s{{0, 0, 0}, 1};
-    const auto t = s.intersect(ray({0, 0, -5}, {0, 0, 1}));
+    const auto t = s.intersect_t(ray({0, 0, -5}, {0, 0, 1}));
     ASSERT_TRUE(t);
     EXPECT_FLOAT_EQ(*t, 4.0f);
     const Sphere s2{{1, 2, 3}, 0.5f};
-    const auto t2 = s2.intersect(ray({1, 2, 0}, {0, 0, 1}));
+    const auto t2 = s2.intersect_t(ray({1, 2, 0}, {0, 0, 1}));
     ASSERT_TRUE(t2);
     EXPECT_FLOAT_EQ(*t2, 2.5f);
     // An oblique ray: the hit point lies on the surface.
     const Vec3 o(3, 0.2f, -0.4f), d = normalize(Vec3(-1, 0.1f, 0.15f));
-    const auto t3 = s.intersect(ray(o, d));
+    const auto t3 = s.intersect_t(ray(o, d));
     ASSERT_TRUE(t3);
     EXPECT_NEAR(length(o + d * *t3), 1.0f, 1e-6f);
 }
 
 TEST(Sphere, HitFromInsideReturnsTheExit) {
     const Sphere s{{0, 0, 0}, 1};
-    const auto t = s.intersect(ray({0, 0, 0}, {0, 0, 1}));
+    const auto t = s.intersect_t(ray({0, 0, 0}, {0, 0, 1}));
     ASSERT_TRUE(t);
     EXPECT_FLOAT_EQ(*t, 1.0f);
-    const auto t2 = s.intersect(ray({0.5f, 0, 0}, {1, 0, 0}));
+    const auto t2 = s.intersect_t(ray({0.5f, 0, 0}, {1, 0, 0}));
     ASSERT_TRUE(t2);
     EXPECT_FLOAT_EQ(*t2, 0.5f);
-    const auto t3 = s.intersect(ray({0.5f, 0, 0}, {-1, 0, 0}));
+    const auto t3 = s.intersect_t(ray({0.5f, 0, 0}, {-1, 0, 0}));
     ASSERT_TRUE(t3);
     EXPECT_FLOAT_EQ(*t3, 1.5f);
 }
 
 TEST(Sphere, Misses) {
     const Sphere s{{0, 0, 0}, 1};
-    EXPECT_FALSE(s.intersect(ray({0, 2, -5}, {0, 0, 1})));       // passes beside
-    EXPECT_FALSE(s.intersect(ray({0, 0, -5}, {0, 0, -1})));      // points away
-    EXPECT_FALSE(s.intersect(ray({0, 0, 5}, {0, 0, 1})));        // sphere behind
-    EXPECT_FALSE(s.intersect(ray({0, 1.0001f, -5}, {0, 0, 1}))); // just beside
-    EXPECT_TRUE(s.intersect(ray({0, 0.9999f, -5}, {0, 0, 1})));  // just inside the rim
+    EXPECT_FALSE(s.intersect_t(ray({0, 2, -5}, {0, 0, 1})));       // passes beside
+    EXPECT_FALSE(s.intersect_t(ray({0, 0, -5}, {0, 0, -1})));      // points away
+    EXPECT_FALSE(s.intersect_t(ray({0, 0, 5}, {0, 0, 1})));        // sphere behind
+    EXPECT_FALSE(s.intersect_t(ray({0, 1.0001f, -5}, {0, 0, 1}))); // just beside
+    EXPECT_TRUE(s.intersect_t(ray({0, 0.9999f, -5}, {0, 0, 1})));  // just inside the rim
 }
 
 TEST(Sphere, RespectsTheOpenInterval) {
     const Sphere s{{0, 0, 0}, 1};
     const Vec3 o(0, 0, -5), d(0, 0, 1); // roots at 4 and 6
-    EXPECT_FALSE(s.intersect(ray(o, d, 0.0f, 3.9f)));
-    EXPECT_FALSE(s.intersect(ray(o, d, 0.0f, 4.0f))); // t_max is exclusive
-    EXPECT_FLOAT_EQ(*s.intersect(ray(o, d, 0.0f, 4.1f)), 4.0f);
-    EXPECT_FLOAT_EQ(*s.intersect(ray(o, d, 4.0f)), 6.0f); // t_min is exclusive: the far root
-    EXPECT_FLOAT_EQ(*s.intersect(ray(o, d, 4.5f)), 6.0f);
-    EXPECT_FALSE(s.intersect(ray(o, d, 4.5f, 5.9f)));
-    EXPECT_FALSE(s.intersect(ray(o, d, 6.5f)));
+    EXPECT_FALSE(s.intersect_t(ray(o, d, 0.0f, 3.9f)));
+    EXPECT_FALSE(s.intersect_t(ray(o, d, 0.0f, 4.0f))); // t_max is exclusive
+    EXPECT_FLOAT_EQ(*s.intersect_t(ray(o, d, 0.0f, 4.1f)), 4.0f);
+    EXPECT_FLOAT_EQ(*s.intersect_t(ray(o, d, 4.0f)), 6.0f); // t_min is exclusive: the far root
+    EXPECT_FLOAT_EQ(*s.intersect_t(ray(o, d, 4.5f)), 6.0f);
+    EXPECT_FALSE(s.intersect_t(ray(o, d, 4.5f, 5.9f)));
+    EXPECT_FALSE(s.intersect_t(ray(o, d, 6.5f)));
 }
 
 TEST(Sphere, UnnormalizedDirectionGivesTInItsUnits) {
     const Sphere s{{0, 0, 0}, 1};
-    const auto t = s.intersect(ray({0, 0, -5}, {0, 0, 2}));
+    const auto t = s.intersect_t(ray({0, 0, -5}, {0, 0, 2}));
     ASSERT_TRUE(t);
     EXPECT_FLOAT_EQ(*t, 2.0f);
 }
@@ -110,7 +110,7 @@ TEST(Sphere, FarRayIsAccurate) {
             const Vec3 target = s.center + (f.s * disk.x + f.t * disk.y) * (0.999f * r);
             const Vec3 d = normalize(target - o);
             const Ray ry = ray(o, d);
-            const auto t = s.intersect(ry);
+            const auto t = s.intersect_t(ry);
             const auto t_ref = reference_t(s, ry);
             ASSERT_EQ(bool(t), bool(t_ref)) << "r = " << r << ", k = " << k;
             if (!t) continue;
@@ -122,7 +122,7 @@ TEST(Sphere, FarRayIsAccurate) {
                 << "r = " << r << ", k = " << k;
             // The exit point, past the entry (t_min between the roots).
             const Ray beyond = ray(o, d, *t * (1 + 1e-6f) + 1e-3f * r);
-            const auto t_exit = s.intersect(beyond);
+            const auto t_exit = s.intersect_t(beyond);
             const auto t_exit_ref = reference_t(s, beyond);
             ASSERT_EQ(bool(t_exit), bool(t_exit_ref)) << "r = " << r << ", k = " << k;
             if (t_exit) {

@@ -124,13 +124,34 @@ TEST(Vec3, SafeMathClampsRoundingErrors) {
     EXPECT_FLOAT_EQ(kInv4Pi * 4 * kPi, 1.0f);
 }
 
-TEST(Ray, AtAndEpsilon) {
+TEST(Ray, At) {
     const Ray ray{{1, 2, 3}, {0, 0, -1}};
     EXPECT_EQ(ray.at(2), Vec3(1, 2, 1));
     EXPECT_EQ(ray.t_min, 0.0f);
     EXPECT_TRUE(std::isinf(ray.t_max));
-    EXPECT_FLOAT_EQ(ray_epsilon({0.1f, 0, 0}), 1e-4f);
-    EXPECT_FLOAT_EQ(ray_epsilon({0, -1000, 5}), 1e-1f); // grows with the coordinates
+}
+
+// The origin moves off the surface by the error box's extent along the normal, to w's side, and
+// is rounded away so that the addition cannot undo it.
+TEST(Ray, OffsetRayOriginClearsTheErrorBox) {
+    const Vec3 p(1e5f, 3, -2), err(0.01f, 0.02f, 0.03f), n(0, 0, 1);
+    const Vec3 up = offset_ray_origin(p, err, n, {0.3f, 0, 1});
+    const Vec3 down = offset_ray_origin(p, err, n, {0.3f, 0, -1});
+    EXPECT_GT(up.z, p.z + 0.03f);
+    EXPECT_LT(down.z, p.z - 0.03f);
+    EXPECT_EQ(up.x, p.x);
+    EXPECT_EQ(up.y, p.y);
+    // A tilted normal moves by |n|·err along n.
+    const Vec3 nt = normalize(Vec3(1, 1, 0));
+    const Vec3 t = offset_ray_origin(p, err, nt, nt);
+    EXPECT_GE(dot(t - p, nt), dot(Vec3(std::abs(nt.x), std::abs(nt.y), 0), err) * 0.999f);
+    // No error: the origin stays (up to the rounding step), never behind.
+    const Vec3 z = offset_ray_origin(p, {}, n, n);
+    EXPECT_EQ(z, p);
+    EXPECT_GT(next_float_up(1.0f), 1.0f);
+    EXPECT_LT(next_float_down(1.0f), 1.0f);
+    EXPECT_GT(next_float_up(-0.0f), 0.0f);
+    EXPECT_LT(next_float_down(0.0f), 0.0f);
 }
 
 TEST(Spectrum, ArithmeticAndLuminance) {

@@ -12,7 +12,7 @@
 #include <cmath>
 
 #include "lumis/bsdfs/lambert.h"
-#include "lumis/lights/sphere_light.h"
+#include "lumis/lights/diffuse_area_light.h"
 #include "lumis/math/error.h"
 #include "lumis/render/direct_integrator.h"
 #include "lumis/samplers/independent.h"
@@ -42,7 +42,7 @@ Estimate estimate(const DirectOptions& opt, AreaSampling sampling, int n, uint64
     double mean = 0, m2 = 0;
     for (int i = 0; i < n; ++i) {
         sampler.start_pixel_sample({0, 0}, uint32_t(i));
-        const double x = integrator.li(*scene, ray, sampler, ctx).value.g;
+        const double x = integrator.li(*scene, scene->to_render(ray), sampler, ctx).value.g;
         const double delta = x - mean;
         mean += delta / (i + 1);
         m2 += delta * (x - mean);
@@ -140,13 +140,13 @@ TEST(DirectIntegrator, CameraRaySeesTheLightsRadianceOnce) {
         sampler.start_pixel_sample({0, 0}, 0);
         TraceContext ctx;
         const SampleValue outside =
-            integrator.li(*scene, Ray{{0, 0, 0.5f}, {0, 0, 1}}, sampler, ctx);
+            integrator.li(*scene, scene->to_render(Ray{{0, 0, 0.5f}, {0, 0, 1}}), sampler, ctx);
         EXPECT_EQ(outside.value, Spectrum(kSetup.radiance)) << strategy_name(s);
         EXPECT_EQ(outside.techniques[kEmitted], Spectrum(kSetup.radiance)) << strategy_name(s);
         EXPECT_TRUE(outside.techniques[kLightTechnique].is_black()) << strategy_name(s);
         EXPECT_TRUE(outside.techniques[kBsdfTechnique].is_black()) << strategy_name(s);
         const SampleValue inside =
-            integrator.li(*scene, Ray{{0, 0, 2.0f}, {0, 0, 1}}, sampler, ctx);
+            integrator.li(*scene, scene->to_render(Ray{{0, 0, 2.0f}, {0, 0, 1}}), sampler, ctx);
         EXPECT_TRUE(inside.value.is_black()) << strategy_name(s);
     }
 }
@@ -167,8 +167,7 @@ std::unique_ptr<Scene> plane_under_lights(const std::vector<TestLight>& lights, 
         PerspectiveCamera(Transform::look_at({0, 0, 0.2f}, {0, 0, 0}, {0, 1, 0}), 1.0f, 4, 4));
     for (const TestLight& l : lights) {
         const Sphere s{place.point(l.center), l.radius};
-        scene->add_sphere(s, nullptr,
-                          std::make_shared<SphereLight>(s, Spectrum(l.radiance), sampling));
+        scene->add_sphere(s, kBlack, AreaEmission{Rgb(l.radiance), sampling});
     }
     const float e = 200;
     const Vec3 a = place.point({-e, -e, 0}), b = place.point({e, -e, 0}),
@@ -197,7 +196,7 @@ stats::MeanEstimate estimate_at_origin(const Scene& scene, const DirectOptions& 
     const Ray ray{place.point({0, 0, 0.5f}), normalize(place.vector({0, 0, -1}))};
     return stats::mean_and_stderr(n, [&](int64_t i) {
         sampler.start_pixel_sample({0, 0}, uint32_t(i));
-        return double(integrator.li(scene, ray, sampler, ctx).value.g);
+        return double(integrator.li(scene, scene.to_render(ray), sampler, ctx).value.g);
     });
 }
 

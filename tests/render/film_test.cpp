@@ -63,9 +63,9 @@ TEST(Film, OneSampleHasZeroVarianceOfTheMean) {
     Film film(2, 1);
     film.add({0, 0}, SampleValue{Spectrum(5.0f), {}});
     const Image var = film.variance_of_mean();
-    EXPECT_EQ(var.at(0, 0), Spectrum(0.0f));
-    EXPECT_EQ(var.at(1, 0), Spectrum(0.0f));
-    EXPECT_EQ(film.mean().at(0, 0), Spectrum(5.0f));
+    EXPECT_EQ(var.at(0, 0), Rgb(0.0f));
+    EXPECT_EQ(var.at(1, 0), Rgb(0.0f));
+    EXPECT_EQ(film.mean().at(0, 0), Rgb(5.0f));
 }
 
 TEST(Film, EachPixelKeepsItsOwnSamplesAtItsCoordinates) {
@@ -88,7 +88,7 @@ TEST(Film, EachPixelKeepsItsOwnSamplesAtItsCoordinates) {
         for (int x = 0; x < w; ++x) {
             const float v = float(10 * y + x);
             EXPECT_EQ(film.samples({x, y}), uint64_t(x + 1)) << x << "," << y;
-            EXPECT_EQ(mean.at(x, y), Spectrum(v, v + 0.5f, -v)) << x << "," << y;
+            EXPECT_EQ(mean.at(x, y), Rgb(v, v + 0.5f, -v)) << x << "," << y;
             EXPECT_FLOAT_EQ(layers[0].image.at(x, y).g, 100 + v) << x << "," << y;
         }
     EXPECT_EQ(film.total_samples(), uint64_t(3 * (1 + 2 + 3 + 4)));

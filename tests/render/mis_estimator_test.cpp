@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "lumis/bsdfs/lambert.h"
-#include "lumis/lights/sphere_light.h"
+#include "lumis/lights/diffuse_area_light.h"
 #include "lumis/math/frame.h"
 #include "lumis/render/direct_integrator.h"
 #include "lumis/scene/builtin_scenes.h"
@@ -46,19 +46,19 @@ SampleValue mis_sample(const Scene& scene, mis::Heuristic h, std::pair<int, int>
     sampler.light_samples = counts.first;
     sampler.start_pixel_sample({0, 0}, 0);
     TraceContext ctx;
-    return integrator.li(scene, Ray{{0, 0, 0.5f}, {0, 0, -1}}, sampler, ctx);
+    return integrator.li(scene, scene.to_render(Ray{{0, 0, 0.5f}, {0, 0, -1}}), sampler, ctx);
 }
 
 TEST(MisEstimator, TechniqueContributionsMatchTheFormula) {
     const SphereOverPlane setup{0.5f, 1.0f, 2.0f, 4.0f};
     const auto scene = make_sphere_over_plane_scene({}, setup);
     const Light& light = *scene->lights()[0];
-    const Receiver ref{{0, 0, 0}, {0, 0, 1}};
+    const Receiver ref{scene->to_render(Vec3(0, 0, 0)), {0, 0, 1}};
     const float albedo_over_pi = setup.albedo * kInvPi;
 
     // A light direction, and a cosine-sampled direction that hits the light (u near the pole).
     const Vec2 light_u(0.3f, 0.7f), dir_u(0.52f, 0.47f);
-    const auto ls = light.sample_li(ref, light_u);
+    const auto ls = light.sample_li(ref, light_u, SampledWavelengths::rgb());
     ASSERT_TRUE(ls.has_value());
     const Frame frame(Vec3(0, 0, 1));
     const Vec3 wo(0, 0, 1);
@@ -101,21 +101,19 @@ TEST(MisEstimator, TwoLightContributionsIncludeTheSelectionProbability) {
     auto scene = std::make_unique<Scene>(
         PerspectiveCamera(Transform::look_at({0, 0, 0.2f}, {0, 0, 0}, {0, 1, 0}), 1.0f, 4, 4));
     const Sphere above{{0, 0, 2}, 1.0f}, aside{{3, 0, 2}, 1.0f};
-    const auto light_above =
-        std::make_shared<SphereLight>(above, Spectrum(4.0f), AreaSampling::solid_angle);
-    const auto light_aside =
-        std::make_shared<SphereLight>(aside, Spectrum(6.0f), AreaSampling::solid_angle);
-    scene->add_sphere(above, nullptr, light_above);
-    scene->add_sphere(aside, nullptr, light_aside);
+    scene->add_sphere(above, kBlack, AreaEmission{Rgb(4.0f), AreaSampling::solid_angle});
+    scene->add_sphere(aside, kBlack, AreaEmission{Rgb(6.0f), AreaSampling::solid_angle});
     scene->add_mesh(
         TriangleMesh::quad({-100, -100, 0}, {100, -100, 0}, {100, 100, 0}, {-100, 100, 0}),
         std::make_shared<Lambert>(Spectrum(albedo)));
     scene->commit();
     ASSERT_EQ(scene->lights().size(), 2u);
+    const Light* light_above = scene->lights()[0].get();
+    const Light* light_aside = scene->lights()[1].get();
 
-    const Receiver ref{{0, 0, 0}, {0, 0, 1}};
+    const Receiver ref{scene->to_render(Vec3(0, 0, 0)), {0, 0, 1}};
     const Vec2 light_u(0.3f, 0.7f), dir_u(0.52f, 0.47f);
-    const auto ls = light_aside->sample_li(ref, light_u);
+    const auto ls = light_aside->sample_li(ref, light_u, SampledWavelengths::rgb());
     ASSERT_TRUE(ls.has_value());
     const auto bs = Lambert(Spectrum(albedo)).sample({0, 0, 1}, 0.5f, dir_u);
     ASSERT_TRUE(bs.has_value());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lumis/image/metrics.h"
+#include "lumis/render/direct_integrator.h"
 #include "lumis/render/interrupt.h"
 #include "lumis/render/renderer.h"
 #include "lumis/samplers/independent.h"
@@ -19,7 +20,7 @@ struct Result {
 
 Result render_veach(int w, int h, int spp, uint64_t seed, int threads, DirectOptions opt = {}) {
     auto scene = make_veach_mis_scene({});
-    scene->set_camera(scene->camera().with_resolution(w, h));
+    scene->set_resolution(w, h);
     const DirectIntegrator integrator(opt);
     Film film(w, h, technique_channel_names());
     RenderOptions ro;
@@ -51,8 +52,8 @@ TEST(Renderer, TechniqueLayersSumToTheImage) {
     double total = 0;
     for (int y = 0; y < r.mean.height(); ++y)
         for (int x = 0; x < r.mean.width(); ++x) {
-            const Spectrum sum = r.layers[0].image.at(x, y) + r.layers[1].image.at(x, y) +
-                                 r.layers[2].image.at(x, y);
+            const Rgb sum = r.layers[0].image.at(x, y) + r.layers[1].image.at(x, y) +
+                            r.layers[2].image.at(x, y);
             for (int c = 0; c < 3; ++c)
                 EXPECT_NEAR(sum[c], r.mean.at(x, y)[c],
                             1e-5f * std::abs(r.mean.at(x, y)[c]) + 1e-6f);
@@ -63,7 +64,7 @@ TEST(Renderer, TechniqueLayersSumToTheImage) {
 
 TEST(Renderer, InterruptStopsEarlyWithFinishedSamplesOnly) {
     auto scene = make_veach_mis_scene({});
-    scene->set_camera(scene->camera().with_resolution(32, 32));
+    scene->set_resolution(32, 32);
     const DirectIntegrator integrator({});
     Film film(32, 32);
     RenderOptions ro;
@@ -107,7 +108,7 @@ TEST(Renderer, FilmIsTheDocumentedSampleRecipeBitForBit) {
     const int w = 37, h = 19, spp = 9;
     const uint64_t seed = 21;
     auto scene = make_veach_mis_scene({});
-    scene->set_camera(scene->camera().with_resolution(w, h));
+    scene->set_resolution(w, h);
     const DirectIntegrator integrator({});
     Film film(w, h, technique_channel_names());
     RenderOptions ro;

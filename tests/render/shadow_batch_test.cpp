@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lumis/bsdfs/lambert.h"
-#include "lumis/lights/sphere_light.h"
+#include "lumis/lights/diffuse_area_light.h"
 #include "lumis/math/error.h"
 #include "lumis/render/direct_integrator.h"
 #include "lumis/render/shadow_batch.h"
@@ -19,11 +19,11 @@ namespace {
 // A floor at z = 0, a sphere light of radius 0.5 at height 4 and, when asked, an opaque square
 // at z = 2 over x, y in [−1, 1], which hides the light from the floor's centre.
 std::unique_ptr<Scene> floor_light_blocker(bool blocker) {
+    // The camera at the origin makes render space the world space the rays below are written in.
     auto scene = std::make_unique<Scene>(
-        PerspectiveCamera(Transform::look_at({0, 0, 1}, {0, 0, 0}, {0, 1, 0}), 10.0f, 8, 8));
+        PerspectiveCamera(Transform::look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}), 10.0f, 8, 8));
     const Sphere s{{0, 0, 4}, 0.5f};
-    scene->add_sphere(s, nullptr,
-                      std::make_shared<SphereLight>(s, Spectrum(5.0f), AreaSampling::solid_angle));
+    scene->add_sphere(s, kBlack, AreaEmission{Rgb(5.0f), AreaSampling::solid_angle});
     auto grey = std::make_shared<Lambert>(Spectrum(0.5f));
     scene->add_mesh(TriangleMesh::quad({-9, -9, 0}, {9, -9, 0}, {9, 9, 0}, {-9, 9, 0}), grey);
     if (blocker)
@@ -115,8 +115,8 @@ TEST(ShadowBatch, IntegratorLightTechniqueIsDarkBehindABlocker) {
             double light = 0, bsdf = 0;
             for (uint32_t i = 0; i < 64; ++i) {
                 sampler.start_pixel_sample({0, 0}, i);
-                const SampleValue v =
-                    integrator.li(*scene, Ray{{0, 0, 1}, {0, 0, -1}}, sampler, ctx);
+                const SampleValue v = integrator.li(
+                    *scene, scene->to_render(Ray{{0, 0, 1}, {0, 0, -1}}), sampler, ctx);
                 light += v.techniques[kLightTechnique].g;
                 bsdf += v.techniques[kBsdfTechnique].g;
             }

@@ -4,20 +4,32 @@
 
 #include <cmath>
 
-#include "lumis/lights/sphere_light.h"
+#include "lumis/lights/diffuse_area_light.h"
 #include "lumis/math/error.h"
 #include "lumis/scene/builtin_scenes.h"
 
 namespace lumis {
 namespace {
 
+// The sphere a built-in sphere light emits from (render space).
+const Sphere& sphere_of(const Light& l) {
+    return dynamic_cast<const Sphere&>(dynamic_cast<const DiffuseAreaLight&>(l).shape());
+}
+
+// The BSDF at a hit, through its material.
+const Bsdf* bsdf_of(const SurfaceHit& hit) {
+    static thread_local ScratchBuffer scratch;
+    return hit.material ? hit.material->bsdf(hit.si, SampledWavelengths::rgb(), scratch) : nullptr;
+}
+
 TEST(BuiltinScenes, VeachSceneHasFourEqualPowerLightsAndAFillLight) {
     const auto scene = make_veach_mis_scene({});
     ASSERT_EQ(scene->lights().size(), 5u);
-    std::vector<const SphereLight*> spheres;
+    std::vector<const DiffuseAreaLight*> spheres;
     for (const auto& l : scene->lights()) {
-        const auto* s = dynamic_cast<const SphereLight*>(l.get());
+        const auto* s = dynamic_cast<const DiffuseAreaLight*>(l.get());
         ASSERT_NE(s, nullptr);
+        ASSERT_NE(dynamic_cast<const Sphere*>(&s->shape()), nullptr);
         spheres.push_back(s);
     }
     // The four row lights: equal power (radius² · radiance constant), small ones on the left.
@@ -25,8 +37,8 @@ TEST(BuiltinScenes, VeachSceneHasFourEqualPowerLightsAndAFillLight) {
         // 1e-2: the scene file rounds the radii (0.03333² · 901.803 = 1.0018).
         EXPECT_NEAR(spheres[i]->power() / spheres[0]->power(), 1.0, 1e-2);
         if (i > 0) {
-            EXPECT_GT(spheres[i]->sphere().center.x, spheres[i - 1]->sphere().center.x);
-            EXPECT_GT(spheres[i]->sphere().radius, spheres[i - 1]->sphere().radius);
+            EXPECT_GT(sphere_of(*spheres[i]).center.x, sphere_of(*spheres[i - 1]).center.x);
+            EXPECT_GT(sphere_of(*spheres[i]).radius, sphere_of(*spheres[i - 1]).radius);
         }
     }
     EXPECT_EQ(scene->camera().width(), 768);
@@ -37,7 +49,7 @@ TEST(BuiltinScenes, SmallestLightIsOnTheLeftOfTheImage) {
     const auto scene = make_veach_mis_scene({});
     const auto& cam = scene->camera();
     // Scan the row through the lights' height for the first emitter seen from the left.
-    const Sphere smallest = dynamic_cast<const SphereLight&>(*scene->lights()[0]).sphere();
+    const Sphere& smallest = sphere_of(*scene->lights()[0]);
     bool found = false;
     for (int y = 0; y < cam.height() && !found; ++y)
         for (int x = 0; x < cam.width() / 2 && !found; ++x) {
@@ -53,7 +65,7 @@ TEST(BuiltinScenes, CameraSeesThePlatesInTheLowerMiddle) {
     const auto& cam = scene->camera();
     const auto hit = scene->intersect(cam.generate_ray({384, 400}));
     ASSERT_TRUE(hit.has_value());
-    EXPECT_NE(hit->bsdf, nullptr);
+    EXPECT_NE(bsdf_of(*hit), nullptr);
     EXPECT_EQ(hit->light, nullptr);
 }
 
@@ -71,18 +83,19 @@ TEST(BuiltinScenes, VeachLightsHaveTheClassicPositionsSizesAndRadiance) {
                      {{10, 10, 4}, 0.5f, 800.0f}};
     ASSERT_EQ(scene->lights().size(), 5u);
     for (int i = 0; i < 5; ++i) {
-        const auto& l = dynamic_cast<const SphereLight&>(*scene->lights()[i]);
-        EXPECT_EQ(l.sphere().center, expected[i].center) << "light " << i;
-        EXPECT_FLOAT_EQ(l.sphere().radius, expected[i].radius) << "light " << i;
-        EXPECT_EQ(l.radiance(), Spectrum(expected[i].radiance)) << "light " << i;
-        EXPECT_EQ(l.sampling(), AreaSampling::solid_angle) << "light " << i;
+        const Sphere& l = sphere_of(*scene->lights()[i]);
+        EXPECT_EQ(l.center, scene->to_render(expected[i].center)) << "light " << i;
+        EXPECT_FLOAT_EQ(l.radius, expected[i].radius) << "light " << i;
+        const auto& emitter = dynamic_cast<const DiffuseAreaLight&>(*scene->lights()[i]);
+        EXPECT_EQ(emitter.radiance(), Rgb(expected[i].radiance)) << "light " << i;
+        EXPECT_EQ(emitter.sampling(), AreaSampling::solid_angle) << "light " << i;
     }
     // The scene option reaches every light.
     SceneOptions by_area;
     by_area.light_sampling = AreaSampling::area;
     const auto area_scene = make_veach_mis_scene(by_area);
     for (const auto& l : area_scene->lights())
-        EXPECT_EQ(dynamic_cast<const SphereLight&>(*l).sampling(), AreaSampling::area);
+        EXPECT_EQ(dynamic_cast<const DiffuseAreaLight&>(*l).sampling(), AreaSampling::area);
 }
 
 // Looking at each plate's middle (x = 0, halfway between its edges) from the camera: the plate
@@ -101,24 +114,25 @@ TEST(BuiltinScenes, VeachPlatesGoFromSharpAtTheBackToRoughAtTheFront) {
     for (int i = 0; i < 4; ++i) {
         const Vec3 middle(0, 0.5f * (edges[i][0] + edges[i][2]),
                           0.5f * (edges[i][1] + edges[i][3]));
-        const auto hit = scene->intersect(Ray{eye, normalize(middle - eye)});
+        const auto hit = scene->intersect(scene->to_render(Ray{eye, normalize(middle - eye)}));
         ASSERT_TRUE(hit.has_value()) << "plate " << i;
-        ASSERT_NEAR(distance(hit->p, middle), 0, 1e-3f) << "plate " << i << " is hidden";
-        ASSERT_NE(hit->bsdf, nullptr);
-        const Spectrum peak = hit->bsdf->eval(normal, normal);
+        ASSERT_NEAR(distance(hit->si.p, scene->to_render(middle)), 0, 1e-3f)
+            << "plate " << i << " is hidden";
+        ASSERT_NE(bsdf_of(*hit), nullptr);
+        const Spectrum peak = bsdf_of(*hit)->eval(normal, normal);
         const double n = (peak.g - 0.09 / kPi) * 2 * kPi / 0.25 - 2;
         EXPECT_NEAR(n, exponents[i], 1e-3 * exponents[i]) << "plate " << i;
-        const Spectrum base = hit->bsdf->eval(normal, off_mirror);
+        const Spectrum base = bsdf_of(*hit)->eval(normal, off_mirror);
         EXPECT_NEAR(base.r, 0.07f / kPi, 1e-6f) << "plate " << i;
         EXPECT_NEAR(base.g, 0.09f / kPi, 1e-6f) << "plate " << i;
         EXPECT_NEAR(base.b, 0.13f / kPi, 1e-6f) << "plate " << i;
     }
     // Floor and back wall: grey Lambert 0.4.
     for (const Vec3 target : {Vec3(0, -4.14615f, 8), Vec3(-6, 6, -2)}) {
-        const auto hit = scene->intersect(Ray{eye, normalize(target - eye)});
+        const auto hit = scene->intersect(scene->to_render(Ray{eye, normalize(target - eye)}));
         ASSERT_TRUE(hit.has_value());
-        ASSERT_NEAR(distance(hit->p, target), 0, 1e-3f);
-        EXPECT_NEAR(hit->bsdf->eval(normal, off_mirror).g, 0.4f / kPi, 1e-6f);
+        ASSERT_NEAR(distance(hit->si.p, scene->to_render(target)), 0, 1e-3f);
+        EXPECT_NEAR(bsdf_of(*hit)->eval(normal, off_mirror).g, 0.4f / kPi, 1e-6f);
     }
 }
 
@@ -130,7 +144,7 @@ TEST(BuiltinScenes, VeachCameraHasTwentyEightDegreesAcrossTheHeight) {
     EXPECT_FLOAT_EQ(cam.fov_degrees(), 28.0f);
     const Vec3 view = normalize(Vec3(0, -4, -12.5f));
     const Ray centre = cam.generate_ray({384, 256});
-    EXPECT_NEAR(distance(centre.o, Vec3(0, 2, 15)), 0, 1e-5f);
+    EXPECT_NEAR(distance(centre.o, scene->to_render(Vec3(0, 2, 15))), 0, 1e-5f);
     EXPECT_NEAR(dot(centre.d, view), 1, 1e-6f);
     const float half = 14 * kPi / 180;
     EXPECT_NEAR(std::acos(dot(cam.generate_ray({384, 0}).d, view)), half, 1e-4f);
@@ -148,27 +162,28 @@ TEST(BuiltinScenes, SphereOverPlaneUsesEveryParameter) {
     options.light_sampling = AreaSampling::area;
     const auto scene = make_sphere_over_plane_scene(options, p);
     ASSERT_EQ(scene->lights().size(), 1u);
-    const auto& light = dynamic_cast<const SphereLight&>(*scene->lights()[0]);
-    EXPECT_EQ(light.sphere().center, Vec3(0, 0, 3.0f));
-    EXPECT_FLOAT_EQ(light.sphere().radius, 0.25f);
-    EXPECT_EQ(light.radiance(), Spectrum(10.0f));
-    EXPECT_EQ(light.sampling(), AreaSampling::area);
+    const Sphere& light = sphere_of(*scene->lights()[0]);
+    EXPECT_EQ(light.center, scene->to_render(Vec3(0, 0, 3.0f)));
+    EXPECT_FLOAT_EQ(light.radius, 0.25f);
+    const auto& emitter = dynamic_cast<const DiffuseAreaLight&>(*scene->lights()[0]);
+    EXPECT_EQ(emitter.radiance(), Rgb(10.0f));
+    EXPECT_EQ(emitter.sampling(), AreaSampling::area);
 
     const auto& cam = scene->camera();
     const Ray centre = cam.generate_ray({0.5f * cam.width(), 0.5f * cam.height()});
     EXPECT_NEAR(centre.d.z, -1, 1e-6f);
     const auto hit = scene->intersect(centre);
     ASSERT_TRUE(hit.has_value());
-    EXPECT_NEAR(length(hit->p), 0, 1e-5f);
-    ASSERT_NE(hit->bsdf, nullptr);
+    EXPECT_NEAR(length(hit->si.p - scene->to_render(Vec3(0, 0, 0))), 0, 1e-5f);
+    ASSERT_NE(bsdf_of(*hit), nullptr);
     EXPECT_EQ(hit->light, nullptr);
     const Vec3 n(0, 0, 1), wi = normalize(Vec3(0.3f, -0.2f, 0.9f));
-    EXPECT_NEAR(hit->bsdf->eval(n, wi).g, 0.8f / kPi, 1e-6f);
+    EXPECT_NEAR(bsdf_of(*hit)->eval(n, wi).g, 0.8f / kPi, 1e-6f);
     // The emitter is seen from below.
-    const auto up = scene->intersect(Ray{{0, 0, 0.1f}, {0, 0, 1}});
+    const auto up = scene->intersect(scene->to_render(Ray{{0, 0, 0.1f}, {0, 0, 1}}));
     ASSERT_TRUE(up.has_value());
-    EXPECT_EQ(up->light, &light);
-    EXPECT_NEAR(up->t, 3.0f - 0.25f - 0.1f, 1e-5f);
+    EXPECT_EQ(up->light, scene->lights()[0].get());
+    EXPECT_NEAR(up->si.t, 3.0f - 0.25f - 0.1f, 1e-5f);
 }
 
 TEST(BuiltinScenes, UnknownNameListsTheValidOnes) {

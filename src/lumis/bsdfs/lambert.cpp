@@ -8,21 +8,22 @@
 namespace lumis {
 
 Spectrum Lambert::eval(Vec3 wo, Vec3 wi) const {
-    if (cos_theta(wo) <= 0 || cos_theta(wi) <= 0) return {};
+    if (!same_hemisphere(wo, wi)) return {};
     return albedo_ * kInvPi;
 }
 
 std::optional<BsdfSample> Lambert::sample(Vec3 wo, float, Vec2 u) const {
-    if (cos_theta(wo) <= 0) return std::nullopt;
-    const Vec3 wi = sample_cosine_hemisphere(u);
-    const float p = cosine_hemisphere_pdf(cos_theta(wi));
+    if (cos_theta(wo) == 0) return std::nullopt;
+    Vec3 wi = sample_cosine_hemisphere(u);
+    if (cos_theta(wo) < 0) wi.z = -wi.z; // two-sided: reflect on the viewer's side
+    const float p = cosine_hemisphere_pdf(abs_cos_theta(wi));
     if (p <= 0) return std::nullopt;
-    return BsdfSample{wi, albedo_ * kInvPi, p, false};
+    return BsdfSample{wi, albedo_ * kInvPi, p, kBsdfReflection | kBsdfDiffuse, 1.0f};
 }
 
 float Lambert::pdf(Vec3 wo, Vec3 wi) const {
-    if (cos_theta(wo) <= 0) return 0;
-    return cosine_hemisphere_pdf(cos_theta(wi));
+    if (!same_hemisphere(wo, wi)) return 0;
+    return cosine_hemisphere_pdf(abs_cos_theta(wi));
 }
 
 std::string Lambert::describe() const {

@@ -22,8 +22,8 @@ std::optional<BsdfSample> MixtureBsdf::sample(Vec3 wo, float u_lobe, Vec2 u) con
     const float u_rest = pick_a ? u_lobe / q_ : (u_lobe - q_) / (1.0f - q_);
     auto s = lobe.sample(wo, std::min(u_rest, 0x1.fffffep-1f), u);
     if (!s) return std::nullopt;
-    if (s->delta) {
-        // A delta lobe's direction has probability zero under the other lobe.
+    if (s->specular()) {
+        // A delta lobe's direction has probability zero under the other lobe (bsdf.h).
         s->pdf *= q;
         return s;
     }

@@ -17,6 +17,7 @@ class MixtureBsdf final : public Bsdf {
     std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
     float pdf(Vec3 wo, Vec3 wi) const override;
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
+    uint8_t flags() const override { return a_->flags() | b_->flags(); }
     float albedo_estimate() const override;
     std::string describe() const override;
     float probability_a() const { return q_; }

@@ -30,18 +30,18 @@ BsdfEval Phong::eval_pdf(Vec3 wo, Vec3 wi) const {
 }
 
 std::optional<BsdfSample> Phong::sample(Vec3 wo, float, Vec2 u) const {
-    if (cos_theta(wo) <= 0) return std::nullopt;
+    if (cos_theta(wo) == 0) return std::nullopt;
     // Draw around +z with p ∝ cosⁿ, then rotate +z onto the mirror direction.
     const Frame lobe(Vec3(-wo.x, -wo.y, wo.z));
     const Vec3 wi = lobe.to_world(sample_power_cosine(u, n_));
-    if (cos_theta(wi) <= 0) return std::nullopt; // the lobe reaches below the horizon: lost
+    if (!same_hemisphere(wo, wi)) return std::nullopt; // the lobe reaches past the horizon: lost
     const float p = pdf(wo, wi);
     if (p <= 0) return std::nullopt;
-    return BsdfSample{wi, f_from_pdf(p), p, false};
+    return BsdfSample{wi, f_from_pdf(p), p, kBsdfReflection | kBsdfGlossy, 1.0f};
 }
 
 float Phong::pdf(Vec3 wo, Vec3 wi) const {
-    if (cos_theta(wo) <= 0 || cos_theta(wi) <= 0) return 0;
+    if (!same_hemisphere(wo, wi)) return 0;
     return power_cosine_pdf(cos_alpha(wo, wi), n_);
 }
 

@@ -7,6 +7,7 @@
 // energy for any exponent n. Sampling draws wi exactly in proportion to cosⁿα around the mirror
 // direction (pdf = (n+1)/(2π) cosⁿα); draws that land below the horizon are lost (sample()
 // returns nullopt), so pdf() integrates to less than 1 over the hemisphere at grazing wo.
+// Two-sided: the mirror direction of wo is on wo's side of the surface, whichever side that is.
 #pragma once
 
 #include "lumis/bsdfs/bsdf.h"
@@ -20,6 +21,7 @@ class Phong final : public Bsdf {
     std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
     float pdf(Vec3 wo, Vec3 wi) const override;
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
+    uint8_t flags() const override { return kBsdfReflection | kBsdfGlossy; }
     float albedo_estimate() const override { return specular_.max_component(); }
     std::string describe() const override;
     float exponent() const { return n_; }

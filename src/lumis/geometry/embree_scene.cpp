@@ -1,5 +1,7 @@
 #include "lumis/geometry/embree_scene.h"
 
+#include <embree3/rtcore.h>
+
 #include <algorithm>
 #include <array>
 #include <memory>
@@ -47,7 +49,7 @@ void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const Ray r = ray_from_n(rays, args->N, i);
-        const auto t = s->intersect(r);
+        const auto t = s->intersect_t(r);
         if (!t) continue;
         const Vec3 n = r.at(*t) - s->center;
         RTCRayN_tfar(rays, args->N, i) = *t;
@@ -68,7 +70,7 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
         if (args->valid[i] != -1) continue;
         const Ray r = ray_from_n(args->ray, args->N, i);
         // Embree's convention: an occluded ray has tfar set to −∞.
-        if (s->intersect(r)) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+        if (s->intersect_t(r)) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
     }
 }
 
@@ -89,10 +91,7 @@ EmbreeScene::~EmbreeScene() {
 }
 
 unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
-    if (mesh.indices.size() % 3 != 0)
-        throw Error("triangle mesh index count is not a multiple of 3");
-    for (uint32_t i : mesh.indices)
-        if (i >= mesh.positions.size()) throw Error("triangle mesh index out of range");
+    mesh.validate();
     RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
         g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
@@ -132,6 +131,10 @@ void EmbreeScene::commit() {
     check(device_, "scene commit");
 }
 
+namespace {
+
+RTCRay to_embree_ray(const Ray& ray);
+
 RTCRayHit to_embree_rayhit(const Ray& ray) {
     RTCRayHit rh;
     rh.ray = to_embree_ray(ray);
@@ -158,8 +161,6 @@ RTCRay to_embree_ray(const Ray& ray) {
     return r;
 }
 
-namespace {
-
 RTCIntersectContext stream_context(RayCoherence coherence) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -174,7 +175,8 @@ std::optional<GeometryHit> from_embree(const RTCRayHit& rh) {
     h.t = rh.ray.tfar;
     h.geometry_id = rh.hit.geomID;
     h.primitive_id = rh.hit.primID;
-    h.ng = normalize(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+    h.u = rh.hit.u;
+    h.v = rh.hit.v;
     return h;
 }
 
@@ -222,5 +224,15 @@ bool EmbreeScene::occluded(const Ray& ray) const {
     rtcOccluded1(scene_, &ctx, &r);
     return r.tfar < 0;
 }
+
+unsigned EmbreeScene::raw_intersect(const Ray& ray) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh = to_embree_rayhit(ray);
+    rtcIntersect1(scene_, &ctx, &rh);
+    return rh.hit.geomID;
+}
+
+bool EmbreeScene::raw_occluded(const Ray& ray) const { return occluded(ray); }
 
 } // namespace lumis

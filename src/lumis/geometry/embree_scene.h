@@ -1,10 +1,9 @@
 // The Embree scene: owns the Embree device and scene and answers the two ray queries every
 // integrator needs, closest hit and any hit (occlusion). Triangle meshes are Embree triangle
-// geometry; spheres are Embree user geometry that calls Sphere::intersect, so hit points and
-// normals are exact rather than those of a tessellation.
+// geometry; spheres are Embree user geometry that calls Sphere::intersect_t, so hit points and
+// normals are exact rather than those of a tessellation. Embree's own header stays inside
+// geometry/*.cpp: nothing above this layer sees an Embree type.
 #pragma once
-
-#include <embree3/rtcore.h>
 
 #include <memory>
 #include <optional>
@@ -14,6 +13,11 @@
 #include "lumis/geometry/sphere.h"
 #include "lumis/geometry/triangle_mesh.h"
 #include "lumis/math/ray.h"
+
+// Embree's handles, declared here as Embree declares them, so that this header does not include
+// Embree's.
+struct RTCDeviceTy;
+struct RTCSceneTy;
 
 namespace lumis {
 
@@ -28,7 +32,7 @@ struct GeometryHit {
     float t = 0;
     unsigned geometry_id = 0;
     unsigned primitive_id = 0;
-    Vec3 ng; // unit geometric normal (the side it faces is the shape's own orientation)
+    float u = 0, v = 0; // barycentrics of a triangle's vertices 1 and 2
 };
 
 class EmbreeScene {
@@ -45,6 +49,10 @@ class EmbreeScene {
 
     std::optional<GeometryHit> intersect(const Ray& ray) const;
     bool occluded(const Ray& ray) const;
+    // The bare Embree queries, one ray each, nothing converted: what the benchmark compares the
+    // renderer against. Return the hit geometry id (or ~0u) and the occlusion.
+    unsigned raw_intersect(const Ray& ray) const;
+    bool raw_occluded(const Ray& ray) const;
     // The same two queries for a batch of rays, traced as one Embree stream (rtcIntersect1M /
     // rtcOccluded1M). Coherent rays (similar origins and directions: a tile's camera rays, its
     // shadow rays toward one light) are traversed as SIMD packets, several times faster per ray
@@ -55,17 +63,11 @@ class EmbreeScene {
     void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> blocked,
                         RayCoherence coherence) const;
 
-    RTCScene handle() const { return scene_; }
-
   private:
-    RTCDevice device_ = nullptr;
-    RTCScene scene_ = nullptr;
+    RTCDeviceTy* device_ = nullptr;
+    RTCSceneTy* scene_ = nullptr;
     // Stable storage for the spheres the user-geometry callbacks read (one per geometry).
     std::vector<std::unique_ptr<Sphere>> spheres_;
 };
-
-// Converts between our Ray and Embree's ray structs (shared with the raw-Embree benchmark).
-RTCRayHit to_embree_rayhit(const Ray& ray);
-RTCRay to_embree_ray(const Ray& ray);
 
 } // namespace lumis

@@ -1,9 +1,13 @@
-// A triangle mesh: shared vertex positions and three indices per triangle, in world space.
+// A triangle mesh: shared vertex positions, optional per-vertex normals and uvs, three indices
+// per triangle. Scenes hold meshes in render space (scene.h); a mesh is given in its own object
+// space and transformed once when it is added.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "lumis/geometry/interaction.h"
+#include "lumis/math/transform.h"
 #include "lumis/math/vec.h"
 
 namespace lumis {
@@ -11,13 +15,34 @@ namespace lumis {
 struct TriangleMesh {
     std::vector<Vec3> positions;
     std::vector<uint32_t> indices; // 3 per triangle
+    std::vector<Vec3> normals;     // empty, or one per position
+    std::vector<Vec2> uvs;         // empty, or one per position
+    // Flips the geometric normal of a mesh without vertex normals (pbrt's ReverseOrientation);
+    // with vertex normals, they decide the orientation.
+    bool reverse_orientation = false;
 
     size_t triangle_count() const { return indices.size() / 3; }
 
     // The quad p0 p1 p2 p3 (in order around its boundary) as two triangles.
     static TriangleMesh quad(Vec3 p0, Vec3 p1, Vec3 p2, Vec3 p3) {
-        return {{p0, p1, p2, p3}, {0, 1, 2, 0, 2, 3}};
+        return {{p0, p1, p2, p3}, {0, 1, 2, 0, 2, 3}, {}, {}, false};
     }
+
+    // Throws lumis::Error naming what is inconsistent (index out of range, counts that differ).
+    void validate() const;
+    // The mesh with positions and normals transformed (in double: transform.h); a transform
+    // that swaps handedness flips the orientation, as in pbrt.
+    TriangleMesh transformed(const Transform& t) const;
+
+    float triangle_area(uint32_t triangle) const;
+    // Triangle `triangle` at barycentrics (b1, b2) of vertices 1 and 2 (Embree's u, v), hit by
+    // `ray` at distance t.
+    SurfaceInteraction interaction(uint32_t triangle, float b1, float b2, const Ray& ray,
+                                   float t) const;
+    // The unit geometric normal of a triangle, oriented as interaction() orients it, and the
+    // point at barycentrics (b1, b2) with its error bound.
+    Vec3 geometric_normal(uint32_t triangle, float b1, float b2) const;
+    Vec3 point(uint32_t triangle, float b1, float b2, Vec3& p_error) const;
 };
 
 } // namespace lumis

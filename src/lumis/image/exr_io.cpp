@@ -16,9 +16,9 @@ namespace lumis {
 
 namespace {
 
-// The frame buffers below point straight into Image's pixel array: each Spectrum is three
+// The frame buffers below point straight into Image's pixel array: each Rgb is three
 // consecutive floats, so channel c of pixel i lives at float offset 3 * i + c.
-static_assert(sizeof(Spectrum) == 3 * sizeof(float), "Spectrum must be three packed floats");
+static_assert(sizeof(Rgb) == 3 * sizeof(float), "Rgb must be three packed floats");
 
 constexpr const char* rgb_suffixes[3] = {"R", "G", "B"};
 
@@ -29,8 +29,8 @@ std::string channel_name(const std::string& prefix, int c) {
 // Adds the three channels of `image` to the header and the frame buffer.
 void add_rgb(Imf::Header& header, Imf::FrameBuffer& fb, const std::string& prefix,
              const Image& image) {
-    const size_t x_stride = sizeof(Spectrum);
-    const size_t y_stride = sizeof(Spectrum) * image.width();
+    const size_t x_stride = sizeof(Rgb);
+    const size_t y_stride = sizeof(Rgb) * image.width();
     // OpenEXR's Slice takes a char* for input and output alike; writing only reads through it.
     char* base = const_cast<char*>(reinterpret_cast<const char*>(image.pixels().data()));
     for (int c = 0; c < 3; ++c) {
@@ -116,12 +116,12 @@ Image read_group(Imf::InputFile& file, const RgbSources& sources, const std::str
     for (int c = 0; c < 3; ++c)
         if (first_use(sources, c) == c)
             fb.insert(sources.channel[c],
-                      Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), data, sizeof(Spectrum),
-                                       sizeof(Spectrum) * data_size.width));
+                      Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), data, sizeof(Rgb),
+                                       sizeof(Rgb) * data_size.width));
     file.setFrameBuffer(fb);
     file.readPixels(data.min.y, data.max.y);
     const int src[3] = {first_use(sources, 0), first_use(sources, 1), first_use(sources, 2)};
-    for (Spectrum& p : buffer.pixels()) p = {p[src[0]], p[src[1]], p[src[2]]};
+    for (Rgb& p : buffer.pixels()) p = {p[src[0]], p[src[1]], p[src[2]]};
     if (data == display) return buffer;
 
     Image image(display_size.width, display_size.height);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "lumis/math/spectrum.h"
+#include "lumis/math/rgb.h"
 
 namespace lumis {
 
@@ -19,14 +19,14 @@ class Image {
     int height() const { return h_; }
     bool empty() const { return px_.empty(); }
 
-    Spectrum& at(int x, int y) { return px_[size_t(y) * w_ + x]; }
-    const Spectrum& at(int x, int y) const { return px_[size_t(y) * w_ + x]; }
-    const std::vector<Spectrum>& pixels() const { return px_; }
-    std::vector<Spectrum>& pixels() { return px_; }
+    Rgb& at(int x, int y) { return px_[size_t(y) * w_ + x]; }
+    const Rgb& at(int x, int y) const { return px_[size_t(y) * w_ + x]; }
+    const std::vector<Rgb>& pixels() const { return px_; }
+    std::vector<Rgb>& pixels() { return px_; }
 
   private:
     int w_ = 0, h_ = 0;
-    std::vector<Spectrum> px_;
+    std::vector<Rgb> px_;
 };
 
 // An extra layer of an EXR file: written as channels "<name>.R", "<name>.G", "<name>.B".

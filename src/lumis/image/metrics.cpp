@@ -14,20 +14,27 @@ namespace {
 // Keeps relMSE finite where the reference is black; see metrics.h.
 constexpr double rel_mse_epsilon = 0.01;
 
+// The relative tolerance of the agreement fraction.
+constexpr double kAgreement = 0.05;
+
 struct ErrorSums {
-    double squared = 0, relative = 0, absolute = 0;
-    int64_t count = 0;
+    double squared = 0, relative = 0, absolute = 0, test = 0, reference = 0;
+    int64_t count = 0, within = 0;
 
     void add(double a, double b) {
         const double d = a - b;
         squared += d * d;
         relative += d * d / (b * b + rel_mse_epsilon);
         absolute += std::fabs(d);
+        test += a;
+        reference += b;
+        within += std::fabs(d) <= kAgreement * std::fabs(b);
         ++count;
     }
 
     void add(const ErrorSums& o) {
         squared += o.squared, relative += o.relative, absolute += o.absolute, count += o.count;
+        test += o.test, reference += o.reference;
     }
 
     // Zero samples give NaN (0 / 0): there is nothing to measure, and 0 would claim a match.
@@ -38,6 +45,8 @@ struct ErrorSums {
         m.rel_mse = relative / n;
         m.rmse = std::sqrt(m.mse);
         m.mae = absolute / n;
+        m.mean_ratio = test / reference;
+        m.within_5 = double(within) / n;
         return m;
     }
 };
@@ -47,7 +56,8 @@ std::string size_string(const Image& image) {
 }
 
 nlohmann::json channel_json(const ChannelMetrics& m) {
-    return {{"mse", m.mse}, {"rel_mse", m.rel_mse}, {"rmse", m.rmse}, {"mae", m.mae}};
+    return {{"mse", m.mse}, {"rel_mse", m.rel_mse},       {"rmse", m.rmse},
+            {"mae", m.mae}, {"mean_ratio", m.mean_ratio}, {"within_5_percent", m.within_5}};
 }
 
 } // namespace
@@ -59,15 +69,16 @@ ImageMetrics compare_images(const Image& test, const Image& reference) {
     ImageMetrics metrics;
     metrics.width = test.width();
     metrics.height = test.height();
-    ErrorSums sums[3];
+    ErrorSums sums[3], luminance;
     for (size_t i = 0; i < test.pixels().size(); ++i) {
-        const Spectrum& a = test.pixels()[i];
-        const Spectrum& b = reference.pixels()[i];
+        const Rgb& a = test.pixels()[i];
+        const Rgb& b = reference.pixels()[i];
         if (!a.is_finite() || !b.is_finite()) {
             ++metrics.nonfinite_pixels;
             continue;
         }
         for (int c = 0; c < 3; ++c) sums[c].add(a[c], b[c]);
+        luminance.add(a.luminance(), b.luminance());
     }
     ErrorSums all;
     for (int c = 0; c < 3; ++c) {
@@ -75,17 +86,19 @@ ImageMetrics compare_images(const Image& test, const Image& reference) {
         all.add(sums[c]);
     }
     metrics.overall = all.means();
+    metrics.overall.within_5 = luminance.means().within_5;
     return metrics;
 }
 
 std::string format_metrics_table(const ImageMetrics& metrics) {
     const char* names[4] = {"R", "G", "B", "all"};
-    std::string table =
-        fmt::format("{:<8}{:>15}{:>15}{:>15}{:>15}\n", "channel", "MSE", "relMSE", "RMSE", "MAE");
+    std::string table = fmt::format("{:<8}{:>15}{:>15}{:>15}{:>15}{:>12}{:>12}\n", "channel", "MSE",
+                                    "relMSE", "RMSE", "MAE", "mean ratio", "within 5%");
     for (int row = 0; row < 4; ++row) {
         const ChannelMetrics& m = row < 3 ? metrics.channel[row] : metrics.overall;
-        table += fmt::format("{:<8}{:>15.6e}{:>15.6e}{:>15.6e}{:>15.6e}\n", names[row], m.mse,
-                             m.rel_mse, m.rmse, m.mae);
+        table += fmt::format("{:<8}{:>15.6e}{:>15.6e}{:>15.6e}{:>15.6e}{:>12.4f}{:>11.1f}%\n",
+                             names[row], m.mse, m.rel_mse, m.rmse, m.mae, m.mean_ratio,
+                             100 * m.within_5);
     }
     if (metrics.nonfinite_pixels > 0)
         table += fmt::format("{} non-finite pixels left out\n", metrics.nonfinite_pixels);
@@ -113,7 +126,7 @@ Image box_downsample(const Image& image, int factor) {
             double sum[3] = {0, 0, 0};
             for (int dy = 0; dy < factor; ++dy)
                 for (int dx = 0; dx < factor; ++dx) {
-                    const Spectrum& p = image.at(x * factor + dx, y * factor + dy);
+                    const Rgb& p = image.at(x * factor + dx, y * factor + dy);
                     for (int c = 0; c < 3; ++c) sum[c] += p[c];
                 }
             out.at(x, y) = {float(sum[0] * inv_area), float(sum[1] * inv_area),

@@ -5,8 +5,11 @@
 //                                             0.01 keeps black reference pixels from dominating
 //   RMSE    = sqrt(MSE)
 //   MAE     = mean |a - b|
-// "overall" pools the three channels. Sums are accumulated in double: a 4K image has 8 million
-// pixels, and float sums lose their last digits long before that.
+// "overall" pools the three channels. Agreement, as shared/refs/README.md measures renderers
+// against each other: each channel's mean over the image relative to the reference's, and the
+// fraction of pixels within 5% of the reference (in luminance, and per channel). Sums are
+// accumulated in double: a 4K image has 8 million pixels, and float sums lose their last digits
+// long before that.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +23,8 @@ namespace lumis {
 
 struct ChannelMetrics {
     double mse = 0, rel_mse = 0, rmse = 0, mae = 0;
+    double mean_ratio = 0; // Σ test / Σ reference
+    double within_5 = 0;   // fraction of pixels with |a − b| ≤ 5% of b (luminance for overall)
 };
 
 struct ImageMetrics {
@@ -35,7 +40,8 @@ struct ImageMetrics {
 // is finite in both, every metric is NaN.
 ImageMetrics compare_images(const Image& test, const Image& reference);
 
-// A plain-text table: rows R, G, B, all; columns MSE, relMSE, RMSE, MAE.
+// A plain-text table: rows R, G, B, all; columns MSE, relMSE, RMSE, MAE, mean ratio, within 5%
+// (the `all` row's in luminance).
 std::string format_metrics_table(const ImageMetrics& metrics);
 
 // {"width", "height", "nonfinite_pixels", "channels": {"R": {"mse", "rel_mse", "rmse", "mae"},

@@ -119,7 +119,7 @@ void write_pfm(const std::string& path, const Image& image) {
         // PFM stores the bottom row first.
         for (int y = image.height() - 1; y >= 0; --y)
             out.write(reinterpret_cast<const char*>(&image.at(0, y)),
-                      std::streamsize(sizeof(Spectrum)) * image.width());
+                      std::streamsize(sizeof(Rgb)) * image.width());
         out.close();
         if (!out) throw Error("cannot write '" + path + "': output failed (disk full?)");
     });
@@ -154,7 +154,7 @@ Image read_pfm(const std::string& path) {
             std::memcpy(v, data + (size_t(file_row) * width + x) * channels * sizeof(float),
                         channels * sizeof(float));
             for (int c = 0; c < channels; ++c) v[c] = (swap ? byte_swapped(v[c]) : v[c]) * factor;
-            image.at(x, y) = channels == 3 ? Spectrum(v[0], v[1], v[2]) : Spectrum(v[0]);
+            image.at(x, y) = channels == 3 ? Rgb(v[0], v[1], v[2]) : Rgb(v[0]);
         }
     }
     return image;

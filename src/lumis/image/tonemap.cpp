@@ -30,7 +30,7 @@ Image8 tonemap_srgb8(const Image& linear, float exposure_stops) {
     Image8 out(linear.width(), linear.height());
     for (int y = 0; y < linear.height(); ++y)
         for (int x = 0; x < linear.width(); ++x) {
-            const Spectrum p = linear.at(x, y) * k;
+            const Rgb p = linear.at(x, y) * k;
             out.set(x, y, linear_to_srgb8(p.r), linear_to_srgb8(p.g), linear_to_srgb8(p.b));
         }
     return out;

@@ -1,39 +1,45 @@
-// Light interface. Lights see only a minimal receiver context {p, n} and know nothing of
-// BSDFs or the renderer.
+// Light interface. Lights see only a minimal receiver context (geometry/interaction.h: Receiver,
+// the point and its normal) and know nothing of BSDFs or the renderer.
 //
-//   sample_li(ref, u)   draws a direction wi from ref.p toward the light with density pdf per
-//                       unit solid angle at ref.p; returns {wi, Li (unoccluded radiance arriving
-//                       along −wi), pdf, distance to the light point, delta}. nullopt when the
-//                       draw gives no light (a back-facing point, a receiver inside a sphere).
-//                       The caller traces the shadow ray.
-//   pdf_li(ref, wi)     the density sample_li draws wi with, per unit solid angle (0 when the
-//                       ray ref.p + t·wi does not reach the light's emitting side).
-//   le(p, n, w)         radiance emitted from the light point p (surface normal n) along w,
-//                       w pointing away from the light: what a ray that hits the light sees.
+//   sample_li(ref, u, λ)  draws a direction wi from ref.p toward the light with density pdf per
+//                         unit solid angle at ref.p; returns {wi, Li (unoccluded radiance
+//                         arriving along −wi), pdf, the light point (for the shadow ray), delta}.
+//                         nullopt when the draw gives no light (a back-facing point, a receiver
+//                         behind a one-sided emitter). The caller traces the shadow ray.
+//   pdf_li(ref, wi)       the density sample_li draws wi with, per unit solid angle (0 when the
+//                         ray ref.p + t·wi does not reach the light).
+//   le(p, n, uv, w, λ)    an area light's radiance leaving its point p (normal n) along w, w
+//                         pointing away from the light: what a ray that hits the light sees.
+//   le_escaped(d, λ)      an infinite light's radiance arriving along a ray of direction d that
+//                         left the scene (0 for lights at finite distance).
+//   power()               total emitted power (W, the channels' average), for light selection.
 //
 // Area lights take a sampling technique, by area or by solid angle; both give the same
-// expected value and differ only in variance (tests/lights/ prove both).
+// expected value and differ only in variance (tests/lights/ prove both). A delta light (point,
+// spot, distant: the light-sampling issue) returns delta = true: no other technique can find
+// it, so MIS gives it weight 1 (mis.h).
 #pragma once
 
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "lumis/geometry/interaction.h"
+#include "lumis/math/bounds.h"
 #include "lumis/math/spectrum.h"
 #include "lumis/math/vec.h"
+#include "lumis/math/wavelengths.h"
 
 namespace lumis {
-
-struct Receiver {
-    Vec3 p;
-    Vec3 n; // unit normal at p; zero for a point in a medium
-};
 
 struct LightSample {
     Vec3 wi;
     Spectrum li;
     float pdf = 0;
-    float distance = 0;
+    // The light point the shadow ray must reach, with its error bound and normal; for an
+    // infinite light `infinite` is set and the shadow ray is unbounded.
+    Vec3 p, p_error, n;
+    bool infinite = false;
     bool delta = false;
 };
 
@@ -42,11 +48,21 @@ enum class AreaSampling { area, solid_angle };
 class Light {
   public:
     virtual ~Light() = default;
-    virtual std::optional<LightSample> sample_li(const Receiver& ref, Vec2 u) const = 0;
+    virtual std::optional<LightSample> sample_li(const Receiver& ref, Vec2 u,
+                                                 const SampledWavelengths& lambda) const = 0;
     virtual float pdf_li(const Receiver& ref, Vec3 wi) const = 0;
-    virtual Spectrum le(Vec3 p, Vec3 n, Vec3 w) const = 0;
-    // Total emitted power (W, per RGB channel averaged), for power-based light selection.
+    virtual Spectrum le(Vec3 p, Vec3 n, Vec2 uv, Vec3 w, const SampledWavelengths& lambda) const {
+        (void)p, (void)n, (void)uv, (void)w, (void)lambda;
+        return {};
+    }
+    virtual Spectrum le_escaped(Vec3 d, const SampledWavelengths& lambda) const {
+        (void)d, (void)lambda;
+        return {};
+    }
     virtual float power() const = 0;
+    // Infinite lights learn the scene's extent here, once it is complete (for power()).
+    virtual void preprocess(const Bounds3& scene_bounds) { (void)scene_bounds; }
+    virtual bool is_infinite() const { return false; }
     virtual std::string describe() const = 0;
 };
 

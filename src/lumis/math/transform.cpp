@@ -52,7 +52,7 @@ Mat4 Mat4::inverse() const {
     }
     Mat4 r;
     for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) r.m[i][j] = static_cast<float>(a[i][j + 4]);
+        for (int j = 0; j < 4; ++j) r.m[i][j] = a[i][j + 4];
     return r;
 }
 
@@ -72,7 +72,7 @@ Transform Transform::scale(Vec3 s) {
     Mat4 m = Mat4::identity(), inv = Mat4::identity();
     for (int i = 0; i < 3; ++i) {
         m.m[i][i] = s[i];
-        inv.m[i][i] = 1.0f / s[i];
+        inv.m[i][i] = 1.0 / double(s[i]);
     }
     return {m, inv};
 }
@@ -99,25 +99,26 @@ Transform Transform::look_at(Vec3 eye, Vec3 target, Vec3 up) {
 
 Vec3 Transform::point(Vec3 p) const {
     const auto& a = m_.m;
-    const float x = a[0][0] * p.x + a[0][1] * p.y + a[0][2] * p.z + a[0][3];
-    const float y = a[1][0] * p.x + a[1][1] * p.y + a[1][2] * p.z + a[1][3];
-    const float z = a[2][0] * p.x + a[2][1] * p.y + a[2][2] * p.z + a[2][3];
-    const float w = a[3][0] * p.x + a[3][1] * p.y + a[3][2] * p.z + a[3][3];
-    return (w == 1.0f) ? Vec3(x, y, z) : Vec3(x, y, z) / w;
+    const double x = a[0][0] * p.x + a[0][1] * p.y + a[0][2] * p.z + a[0][3];
+    const double y = a[1][0] * p.x + a[1][1] * p.y + a[1][2] * p.z + a[1][3];
+    const double z = a[2][0] * p.x + a[2][1] * p.y + a[2][2] * p.z + a[2][3];
+    const double w = a[3][0] * p.x + a[3][1] * p.y + a[3][2] * p.z + a[3][3];
+    const double inv_w = (w == 1.0) ? 1.0 : 1.0 / w;
+    return {float(x * inv_w), float(y * inv_w), float(z * inv_w)};
 }
 
 Vec3 Transform::vector(Vec3 v) const {
     const auto& a = m_.m;
-    return {a[0][0] * v.x + a[0][1] * v.y + a[0][2] * v.z,
-            a[1][0] * v.x + a[1][1] * v.y + a[1][2] * v.z,
-            a[2][0] * v.x + a[2][1] * v.y + a[2][2] * v.z};
+    return {float(a[0][0] * v.x + a[0][1] * v.y + a[0][2] * v.z),
+            float(a[1][0] * v.x + a[1][1] * v.y + a[1][2] * v.z),
+            float(a[2][0] * v.x + a[2][1] * v.y + a[2][2] * v.z)};
 }
 
 Vec3 Transform::normal(Vec3 n) const {
     const auto& a = inv_.m; // transpose of the inverse: use columns as rows
-    return {a[0][0] * n.x + a[1][0] * n.y + a[2][0] * n.z,
-            a[0][1] * n.x + a[1][1] * n.y + a[2][1] * n.z,
-            a[0][2] * n.x + a[1][2] * n.y + a[2][2] * n.z};
+    return {float(a[0][0] * n.x + a[1][0] * n.y + a[2][0] * n.z),
+            float(a[0][1] * n.x + a[1][1] * n.y + a[2][1] * n.z),
+            float(a[0][2] * n.x + a[1][2] * n.y + a[2][2] * n.z)};
 }
 
 } // namespace lumis

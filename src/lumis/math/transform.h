@@ -1,5 +1,8 @@
 // Rigid and projective transforms as 4x4 row-major matrices, with the inverse kept alongside so
-// normals transform by the inverse transpose without inverting at use.
+// normals transform by the inverse transpose without inverting at use. Matrices and the products
+// that apply them are in double: a scene 10⁵ units from the origin is composed with the
+// render-from-world translation (scene.h) before anything is rounded to float, so it keeps the
+// precision of one near the origin.
 #pragma once
 
 #include <array>
@@ -9,7 +12,7 @@
 namespace lumis {
 
 struct Mat4 {
-    std::array<std::array<float, 4>, 4> m{};
+    std::array<std::array<double, 4>, 4> m{};
     static Mat4 identity();
     Mat4 operator*(const Mat4& b) const;
     Mat4 transposed() const;

@@ -1,5 +1,7 @@
 #include "lumis/render/film.h"
 
+#include <cmath>
+
 #include "lumis/math/error.h"
 
 namespace lumis {
@@ -11,24 +13,30 @@ Film::Film(int width, int height, std::vector<std::string> technique_names)
     if (names_.size() > kMaxTechniques) throw Error("too many technique channels");
 }
 
-void Film::add(PixelCoord p, const SampleValue& s) {
+void Film::add(PixelCoord p, const SampleValue& s, float weight, const SampledWavelengths& lambda) {
     Pixel& px = px_[index(p)];
-    if (!s.value.is_finite()) {
+    const Rgb x = to_rgb(s.value, lambda);
+    if (!x.is_finite() || !std::isfinite(weight)) {
         ++px.dropped;
         return;
     }
+    if (px.n == 0)
+        for (int c = 0; c < 3; ++c) px.shift[c] = x[c];
     ++px.n;
-    const double inv_n = 1.0 / double(px.n);
+    const double w = weight;
+    px.w += w;
+    px.w2 += w * w;
     for (int c = 0; c < 3; ++c) {
-        // Welford: the new mean moves by δ/n; M2 grows by δ·(x − new mean).
-        const double x = s.value[c];
-        const double delta = x - px.mean[c];
-        px.mean[c] += delta * inv_n;
-        px.m2[c] += delta * (x - px.mean[c]);
+        const double d = double(x[c]) - px.shift[c];
+        px.sum[c] += w * d;
+        px.sum_w2[c] += w * w * d;
+        px.sum_w2_sq[c] += w * w * d * d;
     }
     TechniqueSums* sums = technique_sums_.data() + index(p) * names_.size();
-    for (size_t t = 0; t < names_.size(); ++t)
-        for (int c = 0; c < 3; ++c) sums[t][c] += s.techniques[t][c];
+    for (size_t t = 0; t < names_.size(); ++t) {
+        const Rgb c = to_rgb(s.techniques[t], lambda);
+        for (int k = 0; k < 3; ++k) sums[t][k] += w * c[k];
+    }
 }
 
 uint64_t Film::total_samples() const {
@@ -46,8 +54,12 @@ uint64_t Film::dropped_samples() const {
 Image Film::mean() const {
     Image img(w_, h_);
     for (size_t i = 0; i < px_.size(); ++i) {
-        const auto& m = px_[i].mean;
-        img.pixels()[i] = Spectrum(float(m[0]), float(m[1]), float(m[2]));
+        const Pixel& p = px_[i];
+        if (p.n == 0 || p.w == 0) continue;
+        const double inv = 1.0 / p.w;
+        img.pixels()[i] =
+            Rgb(float(p.shift[0] + p.sum[0] * inv), float(p.shift[1] + p.sum[1] * inv),
+                float(p.shift[2] + p.sum[2] * inv));
     }
     return img;
 }
@@ -56,9 +68,16 @@ Image Film::variance_of_mean() const {
     Image img(w_, h_);
     for (size_t i = 0; i < px_.size(); ++i) {
         const Pixel& p = px_[i];
-        if (p.n < 2) continue;
-        const double k = 1.0 / (double(p.n - 1) * double(p.n));
-        img.pixels()[i] = Spectrum(float(p.m2[0] * k), float(p.m2[1] * k), float(p.m2[2] * k));
+        if (p.n < 2 || p.w == 0) continue;
+        const double n = double(p.n);
+        float v[3];
+        for (int c = 0; c < 3; ++c) {
+            // Σ w² (x − m)² with m − K = Σ w (x − K) / Σ w, expanded around K.
+            const double dm = p.sum[c] / p.w;
+            const double ss = p.sum_w2_sq[c] - 2 * dm * p.sum_w2[c] + dm * dm * p.w2;
+            v[c] = float(std::max(0.0, ss) / (p.w * p.w) * n / (n - 1));
+        }
+        img.pixels()[i] = Rgb(v[0], v[1], v[2]);
     }
     return img;
 }
@@ -69,10 +88,10 @@ std::vector<NamedLayer> Film::technique_layers() const {
         Image img(w_, h_);
         for (size_t i = 0; i < px_.size(); ++i) {
             const Pixel& p = px_[i];
-            if (p.n == 0) continue;
-            const double inv = 1.0 / double(p.n);
+            if (p.n == 0 || p.w == 0) continue;
+            const double inv = 1.0 / p.w;
             const TechniqueSums& s = technique_sums_[i * names_.size() + t];
-            img.pixels()[i] = Spectrum(float(s[0] * inv), float(s[1] * inv), float(s[2] * inv));
+            img.pixels()[i] = Rgb(float(s[0] * inv), float(s[1] * inv), float(s[2] * inv));
         }
         layers.push_back({names_[t], std::move(img)});
     }

@@ -1,9 +1,16 @@
-// Film: per-pixel accumulation of the samples' mean and variance with a box pixel filter (each
-// sample counts for the pixel it falls in, with equal weight). Mean and variance use Welford's
-// online update in double (Welford 1962; Knuth TAOCP vol. 2, 4.2.2), which stays accurate over
-// millions of samples where the naive Σx² − (Σx)²/n cancels catastrophically.
+// Film: per-pixel accumulation of the samples' weighted mean and its variance. Each camera sample
+// counts for the pixel it was drawn for, with the weight w = f/p its filter sample gave it
+// (render/filter.h: filter importance sampling), and the pixel is Σ w x / Σ w, as pbrt-v4's film
+// computes it. Dividing by the weights' own sum (not by their expectation) makes a constant scene
+// give a constant image for every filter, negative lobes (Mitchell) included.
 //
-// Optional technique channels keep the mean of each technique's weighted contribution (for MIS:
+// The variance of that ratio estimate is Σ w² (x − m)² / (Σ w)² · n/(n − 1) (the ratio
+// estimator's linearised variance; with unit weights s²/n exactly). It is accumulated in double
+// around the pixel's first sample value K, Σ w²(x − K)^k for k = 0, 1, 2, so that the expansion
+// around the mean does not cancel the digits of a small variance on a large mean (the shifted
+// data algorithm; Chan, Golub & LeVeque 1983).
+//
+// Optional technique channels keep the weighted mean of each technique's contribution (for MIS:
 // light sampling and BSDF sampling); they sum to the pixel mean.
 #pragma once
 
@@ -14,6 +21,7 @@
 
 #include "lumis/image/image.h"
 #include "lumis/math/spectrum.h"
+#include "lumis/math/wavelengths.h"
 #include "lumis/samplers/sampler.h"
 
 namespace lumis {
@@ -36,8 +44,10 @@ class Film {
   public:
     Film(int width, int height, std::vector<std::string> technique_names = {});
 
-    // Only one thread adds to a given pixel at a time (tiles own their pixels).
-    void add(PixelCoord p, const SampleValue& s);
+    // Only one thread adds to a given pixel at a time (tiles own their pixels). `weight` is the
+    // filter's f/p for this sample (1 for the box filter).
+    void add(PixelCoord p, const SampleValue& s, float weight = 1.0f,
+             const SampledWavelengths& lambda = SampledWavelengths::rgb());
 
     int width() const { return w_; }
     int height() const { return h_; }
@@ -57,7 +67,10 @@ class Film {
     struct Pixel {
         uint64_t n = 0;
         uint32_t dropped = 0;
-        std::array<double, 3> mean{}, m2{};
+        double w = 0, w2 = 0;                        // Σ w, Σ w²
+        std::array<double, 3> shift{};               // K: the first sample's value
+        std::array<double, 3> sum{};                 // Σ w (x − K)
+        std::array<double, 3> sum_w2{}, sum_w2_sq{}; // Σ w² (x − K), Σ w² (x − K)²
     };
     using TechniqueSums = std::array<double, 3>;
     size_t index(PixelCoord p) const { return size_t(p.y) * w_ + p.x; }

@@ -44,47 +44,47 @@ std::vector<int> make_passes(int spp) {
 
 struct ThreadState {
     std::unique_ptr<Sampler> sampler;
+    std::unique_ptr<Integrator::Workspace> workspace;
     TraceContext trace;
-    // One sample index of a tile: its pixels, camera rays, their first hits, the samples'
-    // values and the rays they wait for.
-    std::vector<PixelCoord> pixels;
-    std::vector<Ray> rays;
-    std::vector<std::optional<SurfaceHit>> hits;
+    // One sample index of a tile: its camera samples and their values.
+    std::vector<CameraSample> samples;
     std::vector<SampleValue> values;
-    DirectIntegrator::Pending pending;
 };
 
-// Sample `index` of every pixel of a tile. The camera rays are drawn first and traced together
-// (they are coherent, so Embree traverses them in packets); then each sample resumes at the
-// integrator's first dimension and files the rays its estimators need, which are traced
-// together at the end. A pixel still receives its samples in index order.
-void render_tile_sample(const Scene& scene, const DirectIntegrator& integrator, const Tile& tile,
-                        uint32_t index, Film& film, ThreadState& ts) {
-    ts.pixels.clear();
-    ts.rays.clear();
+// A sample's value scaled so that its largest channel is at most `clamp` (techniques alike, so
+// that they still sum to the value).
+void clamp_value(SampleValue& v, float clamp) {
+    const float m = v.value.max_component();
+    if (clamp <= 0 || !(m > clamp)) return;
+    const float s = clamp / m;
+    v.value *= s;
+    for (Spectrum& t : v.techniques) t *= s;
+}
+
+// Sample `index` of every pixel of a tile: the camera rays are drawn first, then the integrator
+// estimates them together (tracing them as a batch), and each pixel receives its value.
+void render_tile_sample(const Scene& scene, const Integrator& integrator, const Tile& tile,
+                        uint32_t index, Film& film, float clamp, ThreadState& ts) {
+    ts.samples.clear();
     for (int y = tile.y0; y < tile.y1; ++y)
         for (int x = tile.x0; x < tile.x1; ++x) {
             ts.sampler->start_pixel_sample({x, y}, index);
             const Vec2 u = ts.sampler->get_pixel2d();
-            ts.pixels.push_back({x, y});
-            ts.rays.push_back(scene.camera().generate_ray({float(x) + u.x, float(y) + u.y}));
-            ts.trace.record(ts.rays.back(), RayKind::camera);
+            ts.samples.push_back(
+                {scene.camera().generate_ray({float(x) + u.x, float(y) + u.y}), {x, y}, index});
         }
-    ts.hits.resize(ts.rays.size());
-    scene.intersect_batch(ts.rays, ts.hits, RayCoherence::coherent);
-    ts.values.resize(ts.rays.size());
-    for (size_t k = 0; k < ts.pixels.size(); ++k) {
-        ts.sampler->start_pixel_sample(ts.pixels[k], index, Sampler::kPixelDimensions);
-        ts.values[k] =
-            integrator.shade(scene, ts.rays[k], ts.hits[k], *ts.sampler, ts.pending, uint32_t(k));
+    ts.values.resize(ts.samples.size());
+    integrator.li_batch(scene, ts.samples, scene.camera().sample_dimensions(), *ts.sampler,
+                        *ts.workspace, ts.values, ts.trace);
+    for (size_t k = 0; k < ts.samples.size(); ++k) {
+        clamp_value(ts.values[k], clamp);
+        film.add(ts.samples[k].pixel, ts.values[k]);
     }
-    integrator.resolve(scene, ts.pending, ts.values, ts.trace);
-    for (size_t k = 0; k < ts.pixels.size(); ++k) film.add(ts.pixels[k], ts.values[k]);
 }
 
 } // namespace
 
-RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const Sampler& sampler,
+RenderStats render(const Scene& scene, const Integrator& integrator, const Sampler& sampler,
                    Film& film, const RenderOptions& options) {
     if (options.spp <= 0) throw Error("samples per pixel must be >= 1");
     if (film.width() != scene.camera().width() || film.height() != scene.camera().height())
@@ -96,8 +96,9 @@ RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const
     const int threads =
         options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(threads);
-    tbb::enumerable_thread_specific<ThreadState> state(
-        [&] { return ThreadState{sampler.clone(), {}, {}, {}, {}, {}, {}}; });
+    tbb::enumerable_thread_specific<ThreadState> state([&] {
+        return ThreadState{sampler.clone(), integrator.make_workspace(), {}, {}, {}};
+    });
     Progress progress(uint64_t(film.width()) * film.height() * options.spp, options.progress);
     std::atomic<bool> stopped{false};
 
@@ -114,7 +115,8 @@ RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const
                 ts.trace.log = options.ray_log ? &(*options.ray_log)[t] : nullptr;
                 const Tile& tile = tiles[t];
                 for (int i = first_index; i < first_index + pass_spp; ++i)
-                    render_tile_sample(scene, integrator, tile, uint32_t(i), film, ts);
+                    render_tile_sample(scene, integrator, tile, uint32_t(i), film, options.clamp,
+                                       ts);
                 progress.advance(uint64_t(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * pass_spp);
             });
         });

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "lumis/render/direct_integrator.h"
 #include "lumis/render/film.h"
+#include "lumis/render/integrator.h"
 #include "lumis/samplers/sampler.h"
 #include "lumis/scene/scene.h"
 
@@ -18,6 +18,9 @@ struct RenderOptions {
     int spp = 16;
     int threads = 0; // 0: all hardware threads
     bool progress = false;
+    // Sample values whose largest channel exceeds this are scaled down to it (0: off). Biased:
+    // it trades the energy of rare bright paths (fireflies) for less variance.
+    float clamp = 0;
     // With a log, every traced ray is recorded per tile (for the raw-Embree benchmark).
     std::vector<std::vector<TracedRay>>* ray_log = nullptr;
 };
@@ -31,7 +34,7 @@ struct RenderStats {
 
 inline constexpr int kTileSize = 16;
 
-RenderStats render(const Scene& scene, const DirectIntegrator& integrator, const Sampler& sampler,
+RenderStats render(const Scene& scene, const Integrator& integrator, const Sampler& sampler,
                    Film& film, const RenderOptions& options);
 
 } // namespace lumis

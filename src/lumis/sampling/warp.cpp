@@ -71,4 +71,18 @@ float power_cosine_pdf(float cos_theta, float exponent) {
     return (exponent + 1.0f) * kInv2Pi * std::exp(e);
 }
 
+Vec3 sample_uniform_triangle(Vec2 u) {
+    // The square's two halves below and above the diagonal each map onto the triangle, shearing
+    // along the diagonal so that strata stay compact.
+    float b0, b1;
+    if (u.x < u.y) {
+        b0 = 0.5f * u.x;
+        b1 = u.y - b0;
+    } else {
+        b1 = 0.5f * u.y;
+        b0 = u.x - b1;
+    }
+    return {b0, b1, 1.0f - b0 - b1};
+}
+
 } // namespace lumis

@@ -41,4 +41,9 @@ float uniform_cone_pdf(float one_minus_cos_max);
 Vec3 sample_power_cosine(Vec2 u, float exponent);
 float power_cosine_pdf(float cos_theta, float exponent);
 
+// Uniform point on a triangle as barycentrics (b0, b1, b2), by Heitz's low-distortion map
+// ("A Low-Distortion Map Between Triangle and Square", 2019): area-preserving, so the point
+// p = b0 p0 + b1 p1 + b2 p2 has pdf 1/A per unit area on any triangle.
+Vec3 sample_uniform_triangle(Vec2 u);
+
 } // namespace lumis

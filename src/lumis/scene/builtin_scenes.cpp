@@ -3,17 +3,17 @@
 #include "lumis/bsdfs/lambert.h"
 #include "lumis/bsdfs/mixture.h"
 #include "lumis/bsdfs/phong.h"
-#include "lumis/lights/sphere_light.h"
+#include "lumis/lights/constant_environment.h"
 #include "lumis/math/error.h"
 
 namespace lumis {
 
 namespace {
 
+// A sphere that only emits (it reflects nothing), outward.
 void add_sphere_light(Scene& scene, Vec3 center, float radius, float radiance,
                       AreaSampling sampling) {
-    const Sphere s{center, radius};
-    scene.add_sphere(s, nullptr, std::make_shared<SphereLight>(s, Spectrum(radiance), sampling));
+    scene.add_sphere(Sphere(center, radius), kBlack, AreaEmission{Rgb(radiance), sampling});
 }
 
 // A plate of the Veach scene: the rectangle x ∈ [−4, 4] through the two edge points (y, z)
@@ -69,7 +69,7 @@ std::unique_ptr<Scene> make_veach_mis_scene(const SceneOptions& options) {
                     grey);
     scene->add_mesh(TriangleMesh::quad({-10, -10, -2}, {10, -10, -2}, {10, 10, -2}, {-10, 10, -2}),
                     grey);
-    scene->commit();
+    finish_builtin_scene(*scene, options);
     return scene;
 }
 
@@ -83,14 +83,21 @@ std::unique_ptr<Scene> make_sphere_over_plane_scene(const SceneOptions& options,
     const float s = 100.0f * p.height; // wide enough to look infinite from the origin
     scene->add_mesh(TriangleMesh::quad({-s, -s, 0}, {s, -s, 0}, {s, s, 0}, {-s, s, 0}),
                     std::make_shared<Lambert>(Spectrum(p.albedo)));
-    scene->commit();
+    finish_builtin_scene(*scene, options);
     return scene;
+}
+
+void finish_builtin_scene(Scene& scene, const SceneOptions& o) {
+    if (o.environment) scene.add_light(std::make_shared<ConstantEnvironment>(*o.environment));
+    scene.commit(o.light_selection);
 }
 
 const std::vector<BuiltinScene>& builtin_scenes() {
     static const std::vector<BuiltinScene> scenes = {
         {"veach-mis", "Veach's MIS comparison: four glossy plates, four sphere lights",
          make_veach_mis_scene},
+        {"cornell-box", "Bitterli's Cornell box (diffuse walls and boxes, one area light), 256x256",
+         make_cornell_box_scene},
         {"sphere-over-plane",
          "closed-form check: Lambertian plane under a sphere light, L = rho L_e (r/d)^2",
          build_sphere_over_plane},

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lumis/lights/light.h"
+#include "lumis/lights/light_sampler.h"
 #include "lumis/scene/scene.h"
 
 namespace lumis {
@@ -14,6 +15,9 @@ namespace lumis {
 // Choices that shape how a scene is built rather than how it is rendered.
 struct SceneOptions {
     AreaSampling light_sampling = AreaSampling::solid_angle;
+    LightSelection light_selection = LightSelection::uniform;
+    // A constant environment of this radiance around the scene (none when absent).
+    std::optional<Rgb> environment;
 };
 
 struct BuiltinScene {
@@ -23,10 +27,15 @@ struct BuiltinScene {
 };
 
 const std::vector<BuiltinScene>& builtin_scenes();
+// What every built-in scene does last: adds the options' environment, commits.
+void finish_builtin_scene(Scene& scene, const SceneOptions& options);
 std::unique_ptr<Scene> make_builtin_scene(const std::string& name, const SceneOptions& options);
 
 // Veach's multiple-importance-sampling scene (thesis fig. 9.2), classic four-light layout.
 std::unique_ptr<Scene> make_veach_mis_scene(const SceneOptions& options);
+
+// Bitterli's Cornell box (cornell_box.cpp), 256×256.
+std::unique_ptr<Scene> make_cornell_box_scene(const SceneOptions& options);
 
 // The closed-form test: a Lambertian square of albedo `albedo` at z = 0 facing +z, under a sphere
 // light of radius `radius` and radiance `radiance` centred at height `height` straight above the

@@ -30,6 +30,10 @@ Ray PerspectiveCamera::generate_ray(Vec2 raster) const {
     return Ray{origin_, normalize(corner_ + step_x_ * raster.x + step_y_ * raster.y)};
 }
 
+PerspectiveCamera PerspectiveCamera::transformed(const Transform& t) const {
+    return PerspectiveCamera(t * camera_to_world_, fov_, width_, height_);
+}
+
 PerspectiveCamera PerspectiveCamera::with_resolution(int width, int height) const {
     return PerspectiveCamera(camera_to_world_, fov_, width, height);
 }

@@ -22,6 +22,13 @@ class PerspectiveCamera {
     float fov_degrees() const { return fov_; }
     // The same camera with another resolution (the field of view keeps its axis).
     PerspectiveCamera with_resolution(int width, int height) const;
+    // The same camera after the transform t (its camera-to-world becomes t · camera-to-world).
+    PerspectiveCamera transformed(const Transform& t) const;
+    const Transform& camera_to_world() const { return camera_to_world_; }
+    Vec3 position() const { return origin_; }
+    // The sampler dimensions a camera sample takes: the film position (2). Lens and time
+    // dimensions would add to it; the integrator's dimensions start after these.
+    uint32_t sample_dimensions() const { return 2; }
 
   private:
     Transform camera_to_world_;

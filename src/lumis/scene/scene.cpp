@@ -5,30 +5,109 @@
 
 #include <fmt/format.h>
 
+#include "lumis/geometry/triangle.h"
+#include "lumis/lights/diffuse_area_light.h"
+#include "lumis/materials/bsdf_material.h"
 #include "lumis/math/error.h"
 
 namespace lumis {
 
-void Scene::attach(unsigned geometry_id, std::shared_ptr<const Bsdf> bsdf, const Light* light) {
-    if (primitives_.size() <= geometry_id) primitives_.resize(geometry_id + 1);
-    primitives_[geometry_id] = Primitive{std::move(bsdf), light};
+namespace {
+std::shared_ptr<const Material> material_of(std::shared_ptr<const Bsdf> bsdf) {
+    return bsdf ? std::make_shared<BsdfMaterial>(std::move(bsdf)) : nullptr;
+}
+} // namespace
+
+Scene::Scene(const PerspectiveCamera& camera)
+    : render_from_world_(Transform::translate(-camera.position())),
+      camera_(camera.transformed(render_from_world_)) {}
+
+void Scene::attach(unsigned geometry_id, Geometry g) {
+    if (geometries_.size() <= geometry_id) geometries_.resize(geometry_id + 1);
+    geometries_[geometry_id] = std::move(g);
 }
 
-void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf) {
-    attach(embree_.add_mesh(mesh), std::move(bsdf), nullptr);
+uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e) {
+    lights_.push_back(std::make_shared<DiffuseAreaLight>(std::move(shape), e.radiance, e.sampling,
+                                                         e.two_sided, e.scale));
+    return uint32_t(lights_.size() - 1);
+}
+
+void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> material,
+                     const Transform& world_from_object,
+                     const std::optional<AreaEmission>& emission) {
+    if (committed_) throw Error("scene: shapes must be added before commit()");
+    mesh.validate();
+    auto m = std::make_shared<const TriangleMesh>(
+        mesh.transformed(render_from_world_ * world_from_object));
+    for (const Vec3& p : m->positions) bounds_.expand(p);
+    Geometry g{m, nullptr, std::move(material), kNoLight};
+    if (emission) {
+        // One light per triangle, in primitive order: triangle i is light first_light + i.
+        for (uint32_t i = 0; i < m->triangle_count(); ++i) {
+            const uint32_t index = add_emitter(std::make_shared<Triangle>(m, i), *emission);
+            if (i == 0) g.first_light = index;
+        }
+    }
+    attach(embree_.add_mesh(*m), std::move(g));
+}
+
+void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> material,
+                       const std::optional<AreaEmission>& emission) {
+    if (committed_) throw Error("scene: shapes must be added before commit()");
+    auto s = std::make_shared<const Sphere>(to_render(sphere.center), sphere.radius,
+                                            sphere.reverse_orientation);
+    bounds_.expand(s->center - Vec3(s->radius, s->radius, s->radius));
+    bounds_.expand(s->center + Vec3(s->radius, s->radius, s->radius));
+    Geometry g{nullptr, s, std::move(material), kNoLight};
+    if (emission) g.first_light = add_emitter(s, *emission);
+    attach(embree_.add_sphere(*s), std::move(g));
+}
+
+void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf,
+                     const Transform& world_from_object,
+                     const std::optional<AreaEmission>& emission) {
+    add_mesh(mesh, material_of(std::move(bsdf)), world_from_object, emission);
 }
 
 void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Bsdf> bsdf,
-                       std::shared_ptr<const Light> light) {
-    attach(embree_.add_sphere(sphere), std::move(bsdf), light.get());
-    if (light) lights_.push_back(std::move(light));
+                       const std::optional<AreaEmission>& emission) {
+    add_sphere(sphere, material_of(std::move(bsdf)), emission);
+}
+
+void Scene::add_light(std::shared_ptr<Light> light) {
+    if (committed_) throw Error("scene: lights must be added before commit()");
+    if (!light || !light->is_infinite())
+        throw Error("scene: add_light takes infinite lights; shapes emit through AreaEmission");
+    infinite_.push_back(uint32_t(lights_.size()));
+    lights_.push_back(std::move(light));
+}
+
+void Scene::commit(LightSelection selection) {
+    if (committed_) throw Error("scene: commit() called twice");
+    embree_.commit();
+    for (const auto& l : lights_) l->preprocess(bounds_);
+    std::vector<const Light*> all;
+    for (const auto& l : lights_) all.push_back(l.get());
+    light_sampler_ = LightSampler(all, selection);
+    committed_ = true;
 }
 
 std::optional<SurfaceHit> Scene::surface_hit(const Ray& ray,
                                              const std::optional<GeometryHit>& g) const {
     if (!g) return std::nullopt;
-    const Primitive& prim = primitives_[g->geometry_id];
-    return SurfaceHit{g->t, ray.at(g->t), g->ng, prim.bsdf.get(), prim.light};
+    const Geometry& geo = geometries_[g->geometry_id];
+    SurfaceHit h;
+    h.si = geo.mesh ? geo.mesh->interaction(g->primitive_id, g->u, g->v, ray, g->t)
+                    : geo.sphere->interaction(ray, g->t);
+    h.si.geometry_id = g->geometry_id;
+    h.si.primitive_id = g->primitive_id;
+    h.material = geo.material.get();
+    if (geo.first_light != kNoLight) {
+        h.light_index = geo.first_light + (geo.mesh ? g->primitive_id : 0);
+        h.light = lights_[h.light_index].get();
+    }
+    return h;
 }
 
 std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
@@ -48,7 +127,7 @@ void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<S
 }
 
 std::string Scene::describe() const {
-    return fmt::format("{} shapes, {} lights, camera {}x{} fov {}", primitives_.size(),
+    return fmt::format("{} shapes, {} lights, camera {}x{} fov {}", geometries_.size(),
                        lights_.size(), camera_.width(), camera_.height(), camera_.fov_degrees());
 }
 

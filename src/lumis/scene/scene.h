@@ -1,6 +1,18 @@
-// Scene: the camera, the geometry in Embree, a material per shape and the lights. It answers
+// Scene: the camera, the geometry in Embree, a material per shape, and the lights. It answers
 // the integrator's questions — what does this ray hit, and is this segment blocked — in terms of
-// rendering (a surface point with its BSDF and, for an emitter, its light), not of Embree ids.
+// rendering (a surface interaction with its material and, for an emitter, its light), not of
+// Embree ids.
+//
+// Render space. Shapes and the camera are given in world space (meshes in object space with a
+// world-from-object transform); the scene holds them in render space, the world translated so
+// that the camera sits at the origin ("camera-world" space, pbrt-v4's default). Transforms are
+// composed in double before anything is rounded to float, so a scene far from the world's
+// origin renders as precisely as one at it. Rays given to intersect() are in render space;
+// to_render() converts world-space points and rays.
+//
+// Emitters. Any shape can emit (AreaEmission): a sphere becomes one DiffuseAreaLight, a mesh one
+// per triangle. A hit finds its light by (geometry id, primitive id). Infinite lights (the
+// environment) are added with add_light and are seen by rays that escape.
 #pragma once
 
 #include <memory>
@@ -9,30 +21,60 @@
 #include <string>
 #include <vector>
 
-#include "lumis/bsdfs/bsdf.h"
 #include "lumis/geometry/embree_scene.h"
+#include "lumis/geometry/interaction.h"
+#include "lumis/geometry/sphere.h"
+#include "lumis/geometry/triangle_mesh.h"
 #include "lumis/lights/light.h"
+#include "lumis/lights/light_sampler.h"
+#include "lumis/materials/material.h"
+#include "lumis/math/bounds.h"
+#include "lumis/math/rgb.h"
+#include "lumis/math/transform.h"
 #include "lumis/scene/camera.h"
 
 namespace lumis {
 
+inline constexpr uint32_t kNoLight = ~0u;
+
+// The material of a surface that reflects nothing (a pure emitter, a black body).
+inline const std::shared_ptr<const Material> kBlack;
+
 struct SurfaceHit {
-    float t = 0;
-    Vec3 p;
-    Vec3 ng;                      // unit geometric normal
-    const Bsdf* bsdf = nullptr;   // null for a surface that only emits (or a black one)
-    const Light* light = nullptr; // non-null when the surface is an area light
+    SurfaceInteraction si;
+    const Material* material = nullptr; // null: the surface reflects nothing
+    const Light* light = nullptr;       // the area light of this primitive, if it emits
+    uint32_t light_index = kNoLight;    // its index in lights()
+};
+
+// What makes a shape emit: a DiffuseAreaLight per sphere or triangle.
+struct AreaEmission {
+    Rgb radiance;
+    AreaSampling sampling = AreaSampling::solid_angle;
+    bool two_sided = false;
+    float scale = 1.0f;
 };
 
 class Scene {
   public:
-    explicit Scene(PerspectiveCamera camera) : camera_(std::move(camera)) {}
+    // `camera` is in world space; the scene moves it (and everything after it) to render space.
+    explicit Scene(const PerspectiveCamera& camera);
 
-    // Shapes. `bsdf` may be null (a pure emitter); `light` makes the shape an area light.
-    void add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf);
+    void add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> material,
+                  const Transform& world_from_object = {},
+                  const std::optional<AreaEmission>& emission = std::nullopt);
+    void add_sphere(const Sphere& sphere, std::shared_ptr<const Material> material,
+                    const std::optional<AreaEmission>& emission = std::nullopt);
+    // A material that is one fixed BSDF (materials/bsdf_material.h); null reflects nothing.
+    void add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf,
+                  const Transform& world_from_object = {},
+                  const std::optional<AreaEmission>& emission = std::nullopt);
     void add_sphere(const Sphere& sphere, std::shared_ptr<const Bsdf> bsdf,
-                    std::shared_ptr<const Light> light = nullptr);
-    void commit() { embree_.commit(); }
+                    const std::optional<AreaEmission>& emission = std::nullopt);
+    // An infinite light (the environment).
+    void add_light(std::shared_ptr<Light> light);
+    // Builds the acceleration structure and the light sampler; call once, after the shapes.
+    void commit(LightSelection selection = LightSelection::uniform);
 
     std::optional<SurfaceHit> intersect(const Ray& ray) const;
     // The same for a batch of rays, traced together (see EmbreeScene).
@@ -43,25 +85,45 @@ class Scene {
         embree_.occluded_batch(rays, blocked, coherence);
     }
 
+    // The camera in render space.
     const PerspectiveCamera& camera() const { return camera_; }
-    void set_camera(PerspectiveCamera c) { camera_ = std::move(c); }
-    const std::vector<std::shared_ptr<const Light>>& lights() const { return lights_; }
+    // Another resolution for the same camera (the field of view keeps its axis).
+    void set_resolution(int width, int height) { camera_ = camera_.with_resolution(width, height); }
+    Vec3 to_render(Vec3 p_world) const { return render_from_world_.point(p_world); }
+    Ray to_render(Ray r) const { return {to_render(r.o), r.d, r.t_min, r.t_max}; }
+    const Transform& render_from_world() const { return render_from_world_; }
+
+    const std::vector<std::shared_ptr<Light>>& lights() const { return lights_; }
+    const Light& light(uint32_t index) const { return *lights_[index]; }
+    // Indices in lights() of the infinite lights, which escaped rays see.
+    const std::vector<uint32_t>& infinite_lights() const { return infinite_; }
+    const LightSampler& light_sampler() const { return light_sampler_; }
+    const Bounds3& bounds() const { return bounds_; }
     const EmbreeScene& embree() const { return embree_; }
     std::string describe() const;
 
   private:
-    struct Primitive {
-        std::shared_ptr<const Bsdf> bsdf;
-        const Light* light = nullptr;
+    // One Embree geometry: its shape, material and lights.
+    struct Geometry {
+        std::shared_ptr<const TriangleMesh> mesh; // or
+        std::shared_ptr<const Sphere> sphere;
+        std::shared_ptr<const Material> material;
+        uint32_t first_light = kNoLight; // primitive i emits through light first_light + i
     };
-    void attach(unsigned geometry_id, std::shared_ptr<const Bsdf> bsdf, const Light* light);
+    void attach(unsigned geometry_id, Geometry g);
+    uint32_t add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e);
     std::optional<SurfaceHit> surface_hit(const Ray& ray,
                                           const std::optional<GeometryHit>& g) const;
 
+    Transform render_from_world_;
     PerspectiveCamera camera_;
     EmbreeScene embree_;
-    std::vector<Primitive> primitives_; // indexed by Embree geometry id
-    std::vector<std::shared_ptr<const Light>> lights_;
+    std::vector<Geometry> geometries_; // indexed by Embree geometry id
+    std::vector<std::shared_ptr<Light>> lights_;
+    std::vector<uint32_t> infinite_;
+    LightSampler light_sampler_;
+    Bounds3 bounds_;
+    bool committed_ = false;
 };
 
 } // namespace lumis

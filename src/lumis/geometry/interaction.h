@@ -1,0 +1,50 @@
+// Where a ray meets a surface, and where rays leaving that point start.
+//
+// SurfaceInteraction is what a shape reports about a hit: the point with its floating-point
+// error bound, the geometric normal (the shape's own orientation: outward on a sphere, toward the
+// vertex normals on a mesh that has them, else by the winding p0 → p1 → p2), the shading normal
+// (interpolated vertex normals; in the geometric normal's hemisphere), the surface
+// parametrisation (uv, ∂p/∂u, ∂p/∂v and the normal's derivatives, for textures and bump mapping)
+// and which primitive was hit. Rays leave it through spawn_ray / spawn_ray_to, which offset the
+// origin by the error bound (math/ray.h) instead of a fixed epsilon.
+#pragma once
+
+#include "lumis/math/ray.h"
+#include "lumis/math/vec.h"
+
+namespace lumis {
+
+// What a light or a shape sampling toward a point needs of that point.
+struct Receiver {
+    Vec3 p;
+    Vec3 n;         // unit geometric normal at p; zero for a point in a medium
+    Vec3 p_error{}; // absolute error bound of p per axis
+};
+
+struct SurfaceInteraction {
+    Vec3 p;
+    Vec3 p_error; // |p − exact point| ≤ p_error, per axis
+    Vec3 ng;      // unit geometric normal
+    Vec3 ns;      // unit shading normal, dot(ns, ng) ≥ 0
+    Vec2 uv;
+    Vec3 dpdu, dpdv, dndu, dndv;
+    Vec3 wo; // unit, toward where the ray came from
+    float t = 0;
+    unsigned geometry_id = 0, primitive_id = 0;
+
+    Receiver receiver() const { return {p, ng, p_error}; }
+
+    // A ray from this point along d (not necessarily unit).
+    Ray spawn_ray(Vec3 d) const { return Ray{offset_ray_origin(p, p_error, ng, d), d}; }
+
+    // A shadow ray from this point to the point `to` (with its own error bound and normal; a zero
+    // normal for a point that is not on a surface): both ends are moved off their surfaces, and
+    // the ray stops kShadowEpsilon short of its end, so neither surface counts as a blocker.
+    Ray spawn_ray_to(Vec3 to, Vec3 to_error, Vec3 to_n) const {
+        const Vec3 from = offset_ray_origin(p, p_error, ng, to - p);
+        const Vec3 end = offset_ray_origin(to, to_error, to_n, from - to);
+        return Ray{from, end - from, 0.0f, 1.0f - kShadowEpsilon};
+    }
+};
+
+} // namespace lumis

@@ -1,0 +1,55 @@
+// Shape interface: what a light needs of the surface it makes emit. Its area, a uniform point on
+// it (pdf 1/A per unit area), a point seen from a receiver with its pdf per unit solid angle at the
+// receiver, and that pdf for a given direction. The default solid-angle pair converts the
+// area density by the Jacobian p_ω = p_A · d² / |cos θ_y| (PBRT 4th ed., eq. 4.9); a shape that
+// can sample its subtended solid angle directly (the sphere's cone) overrides both.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "lumis/geometry/interaction.h"
+#include "lumis/math/ray.h"
+#include "lumis/math/vec.h"
+
+namespace lumis {
+
+struct ShapeSample {
+    Vec3 p;
+    Vec3 n;        // unit geometric normal at p (the shape's orientation)
+    Vec3 p_error;  // error bound of p
+    float pdf = 0; // per unit area (sample_area) or per unit solid angle at the receiver
+};
+
+// A ray's nearest hit of one shape: enough to convert densities.
+struct ShapeHit {
+    float t = 0;
+    Vec3 p;
+    Vec3 n; // unit geometric normal
+};
+
+class Shape {
+  public:
+    virtual ~Shape() = default;
+    virtual float area() const = 0;
+    virtual ShapeSample sample_area(Vec2 u) const = 0;
+    virtual std::optional<ShapeHit> intersect(const Ray& ray) const = 0;
+    virtual std::string describe() const = 0;
+
+    // A point of the shape for the receiver, pdf per unit solid angle at ref.p; nullopt when it
+    // cannot contribute (it coincides with the receiver). By default sample_by_area.
+    virtual std::optional<ShapeSample> sample_solid_angle(const Receiver& ref, Vec2 u) const {
+        return sample_by_area(ref, u);
+    }
+    // The density sample_solid_angle gives direction wi (unit) from ref.p.
+    virtual float pdf_solid_angle(const Receiver& ref, Vec3 wi) const {
+        return pdf_by_area(ref, wi);
+    }
+
+    // Area sampling seen from a receiver: a uniform point, its density converted to solid angle
+    // at ref.p; the density of a direction is that of the nearest point the ray meets.
+    std::optional<ShapeSample> sample_by_area(const Receiver& ref, Vec2 u) const;
+    float pdf_by_area(const Receiver& ref, Vec3 wi) const;
+};
+
+} // namespace lumis

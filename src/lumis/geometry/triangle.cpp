@@ -1,0 +1,61 @@
+#include "lumis/geometry/triangle.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lumis/math/error.h"
+#include "lumis/sampling/warp.h"
+
+namespace lumis {
+
+Triangle::Triangle(std::shared_ptr<const TriangleMesh> mesh, uint32_t index)
+    : mesh_(std::move(mesh)), index_(index) {
+    if (!mesh_ || index_ >= mesh_->triangle_count())
+        throw Error(fmt::format("triangle {} is not in its mesh", index));
+    area_ = mesh_->triangle_area(index_);
+}
+
+ShapeSample Triangle::sample_area(Vec2 u) const {
+    const Vec3 b = sample_uniform_triangle(u);
+    ShapeSample s;
+    s.p = mesh_->point(index_, b.y, b.z, s.p_error);
+    s.n = mesh_->geometric_normal(index_, b.y, b.z);
+    s.pdf = 1.0f / area_;
+    return s;
+}
+
+std::optional<ShapeHit> Triangle::intersect(const Ray& ray) const {
+    // Möller & Trumbore 1997, "Fast, minimum storage ray-triangle intersection", in double so
+    // that the density of a direction agrees with the hit Embree found up to the triangle's edge.
+    const auto& m = *mesh_;
+    const Vec3 p0 = m.positions[m.indices[3 * index_]], p1 = m.positions[m.indices[3 * index_ + 1]],
+               p2 = m.positions[m.indices[3 * index_ + 2]];
+    const double e1[3] = {double(p1.x) - p0.x, double(p1.y) - p0.y, double(p1.z) - p0.z};
+    const double e2[3] = {double(p2.x) - p0.x, double(p2.y) - p0.y, double(p2.z) - p0.z};
+    const double d[3] = {ray.d.x, ray.d.y, ray.d.z};
+    const double s[3] = {double(ray.o.x) - p0.x, double(ray.o.y) - p0.y, double(ray.o.z) - p0.z};
+    const double pv[3] = {d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2],
+                          d[0] * e2[1] - d[1] * e2[0]};
+    const double det = e1[0] * pv[0] + e1[1] * pv[1] + e1[2] * pv[2];
+    if (det == 0) return std::nullopt;
+    const double inv = 1.0 / det;
+    const double b1 = (s[0] * pv[0] + s[1] * pv[1] + s[2] * pv[2]) * inv;
+    if (b1 < 0 || b1 > 1) return std::nullopt;
+    const double q[3] = {s[1] * e1[2] - s[2] * e1[1], s[2] * e1[0] - s[0] * e1[2],
+                         s[0] * e1[1] - s[1] * e1[0]};
+    const double b2 = (d[0] * q[0] + d[1] * q[1] + d[2] * q[2]) * inv;
+    if (b2 < 0 || b1 + b2 > 1) return std::nullopt;
+    const double t = (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]) * inv;
+    if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
+    Vec3 err;
+    return ShapeHit{float(t), m.point(index_, float(b1), float(b2), err),
+                    m.geometric_normal(index_, float(b1), float(b2))};
+}
+
+std::string Triangle::describe() const {
+    return fmt::format("triangle {} of a {}-triangle mesh (area {})", index_,
+                       mesh_->triangle_count(), area_);
+}
+
+} // namespace lumis

@@ -1,0 +1,66 @@
+#include "lumis/lights/diffuse_area_light.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lumis/math/error.h"
+
+namespace lumis {
+
+DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radiance,
+                                   AreaSampling sampling, bool two_sided, float scale)
+    : shape_(std::move(shape)), radiance_(radiance), sampling_(sampling), two_sided_(two_sided),
+      scale_(scale) {
+    if (!shape_) throw Error("an area light needs a shape");
+    for (int c = 0; c < 3; ++c)
+        if (!(radiance[c] >= 0) || !std::isfinite(radiance[c]))
+            throw Error(fmt::format("area light radiance must be finite and >= 0, got {} {} {}",
+                                    radiance.r, radiance.g, radiance.b));
+    if (!(scale >= 0) || !std::isfinite(scale))
+        throw Error(fmt::format("area light scale must be finite and >= 0, got {}", scale));
+}
+
+Spectrum DiffuseAreaLight::le(Vec3, Vec3 n, Vec2, Vec3 w, const SampledWavelengths& lambda) const {
+    if (!two_sided_ && dot(n, w) <= 0) return {};
+    return to_spectrum(radiance_, lambda, ColorRole::illuminant) * scale_;
+}
+
+std::optional<LightSample> DiffuseAreaLight::sample_li(const Receiver& ref, Vec2 u,
+                                                       const SampledWavelengths& lambda) const {
+    const auto s = sampling_ == AreaSampling::area ? shape_->sample_by_area(ref, u)
+                                                   : shape_->sample_solid_angle(ref, u);
+    if (!s || !(s->pdf > 0)) return std::nullopt;
+    const Vec3 to = s->p - ref.p;
+    const float d2 = length_squared(to);
+    if (!(d2 > 0)) return std::nullopt;
+    const Vec3 wi = to / std::sqrt(d2);
+    const Spectrum li = le(s->p, s->n, {}, -wi, lambda);
+    if (li.is_black()) return std::nullopt; // the back of a one-sided emitter
+    LightSample ls;
+    ls.wi = wi;
+    ls.li = li;
+    ls.pdf = s->pdf;
+    ls.p = s->p;
+    ls.p_error = s->p_error;
+    ls.n = s->n;
+    return ls;
+}
+
+float DiffuseAreaLight::pdf_li(const Receiver& ref, Vec3 wi) const {
+    return sampling_ == AreaSampling::area ? shape_->pdf_by_area(ref, wi)
+                                           : shape_->pdf_solid_angle(ref, wi);
+}
+
+float DiffuseAreaLight::power() const {
+    // Each point emits L over a hemisphere per emitting side: π L per unit area and side.
+    return kPi * (two_sided_ ? 2.0f : 1.0f) * shape_->area() * scale_ * radiance_.average();
+}
+
+std::string DiffuseAreaLight::describe() const {
+    return fmt::format("diffuse area light ({}, L {} {} {}{}, by {})", shape_->describe(),
+                       radiance_.r * scale_, radiance_.g * scale_, radiance_.b * scale_,
+                       two_sided_ ? ", two-sided" : "", area_sampling_name(sampling_));
+}
+
+} // namespace lumis

@@ -1,0 +1,44 @@
+// A diffuse area light: any shape emitting a uniform radiance L·scale from its front side (the
+// shape's normal), or from both sides when two-sided (pbrt-v4's "diffuse" AreaLightSource). A
+// mesh emits through one such light per triangle.
+//
+// Sampling by area draws a uniform point of the shape (its density converted to solid angle at
+// the receiver); by solid angle, the shape's own solid-angle sampler (a sphere's cone; shapes
+// without one fall back to area sampling). Both give the same expected value.
+#pragma once
+
+#include <memory>
+
+#include "lumis/geometry/shape.h"
+#include "lumis/lights/light.h"
+#include "lumis/math/rgb.h"
+
+namespace lumis {
+
+class DiffuseAreaLight final : public Light {
+  public:
+    // Throws lumis::Error for a null shape, a negative or non-finite radiance or scale.
+    DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radiance, AreaSampling sampling,
+                     bool two_sided = false, float scale = 1.0f);
+
+    std::optional<LightSample> sample_li(const Receiver& ref, Vec2 u,
+                                         const SampledWavelengths& lambda) const override;
+    float pdf_li(const Receiver& ref, Vec3 wi) const override;
+    Spectrum le(Vec3 p, Vec3 n, Vec2 uv, Vec3 w, const SampledWavelengths& lambda) const override;
+    float power() const override;
+    std::string describe() const override;
+
+    const Shape& shape() const { return *shape_; }
+    Rgb radiance() const { return radiance_ * scale_; }
+    AreaSampling sampling() const { return sampling_; }
+    bool two_sided() const { return two_sided_; }
+
+  private:
+    std::shared_ptr<const Shape> shape_;
+    Rgb radiance_;
+    AreaSampling sampling_;
+    bool two_sided_;
+    float scale_;
+};
+
+} // namespace lumis

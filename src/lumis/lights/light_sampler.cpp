@@ -1,0 +1,46 @@
+#include "lumis/lights/light_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lumis/math/names.h"
+
+namespace lumis {
+
+namespace {
+const NameTable<LightSelection> kSelections("light selection",
+                                            {{"uniform", LightSelection::uniform},
+                                             {"power", LightSelection::power}});
+} // namespace
+
+LightSelection light_selection_from_name(std::string_view name) { return kSelections.parse(name); }
+
+std::string_view light_selection_name(LightSelection s) { return kSelections.name(s); }
+
+LightSampler::LightSampler(std::span<const Light* const> lights, LightSelection selection)
+    : selection_(selection), count_(lights.size()) {
+    if (selection != LightSelection::power || lights.empty()) return;
+    std::vector<float> power(lights.size());
+    for (size_t i = 0; i < lights.size(); ++i) {
+        const float p = lights[i]->power();
+        power[i] = std::isfinite(p) && p > 0 ? p : 0.0f;
+    }
+    if (*std::max_element(power.begin(), power.end()) > 0) by_power_.emplace(power);
+}
+
+std::optional<LightChoice> LightSampler::sample(const Receiver&, float u) const {
+    if (count_ == 0) return std::nullopt;
+    if (by_power_) {
+        const DiscreteSample s = by_power_->sample(u);
+        return LightChoice{uint32_t(s.index), s.pmf};
+    }
+    const size_t k = std::min(size_t(u * float(count_)), count_ - 1);
+    return LightChoice{uint32_t(k), 1.0f / float(count_)};
+}
+
+float LightSampler::pmf(const Receiver&, uint32_t index) const {
+    if (index >= count_) return 0;
+    return by_power_ ? by_power_->pmf(int(index)) : 1.0f / float(count_);
+}
+
+} // namespace lumis

@@ -1,0 +1,48 @@
+// Light selection: which light a light sample goes to. A receiver picks light k with probability
+// pmf(ref, k), then samples that light; the light technique's density of a direction is
+// pmf · pdf_li, in sampling and in MIS alike (the integrator asks both of this one object).
+//   uniform  pmf = 1/K
+//   power    pmf ∝ Light::power(), through an alias table (Walker 1977; sampling/alias_table.h)
+// The receiver is an argument so that a light BVH, whose pmf depends on the receiver, can take
+// the same place (the light-sampling issue).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "lumis/lights/light.h"
+#include "lumis/sampling/alias_table.h"
+
+namespace lumis {
+
+enum class LightSelection { uniform, power };
+// Names as on the command line: uniform, power. Throws lumis::Error on a typo.
+LightSelection light_selection_from_name(std::string_view name);
+std::string_view light_selection_name(LightSelection s);
+
+struct LightChoice {
+    uint32_t index;
+    float pmf;
+};
+
+class LightSampler {
+  public:
+    LightSampler() = default;
+    // With power selection and every light of power 0, selection is uniform.
+    LightSampler(std::span<const Light* const> lights, LightSelection selection);
+
+    std::optional<LightChoice> sample(const Receiver& ref, float u) const;
+    float pmf(const Receiver& ref, uint32_t index) const;
+    LightSelection selection() const { return selection_; }
+    size_t size() const { return count_; }
+
+  private:
+    LightSelection selection_ = LightSelection::uniform;
+    size_t count_ = 0;
+    std::optional<AliasTable> by_power_;
+};
+
+} // namespace lumis

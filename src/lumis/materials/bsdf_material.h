@@ -1,0 +1,26 @@
+// A material whose BSDF is the same at every point: one BSDF built once and shared. For scenes
+// written in code (the built-in scenes, the tests) whose BSDFs have no material of their own yet,
+// such as Veach's plates (Lambert + Phong).
+#pragma once
+
+#include <memory>
+
+#include "lumis/materials/material.h"
+
+namespace lumis {
+
+class BsdfMaterial final : public Material {
+  public:
+    // A null BSDF makes a surface that reflects nothing.
+    explicit BsdfMaterial(std::shared_ptr<const Bsdf> bsdf) : bsdf_(std::move(bsdf)) {}
+    const Bsdf* bsdf(const SurfaceInteraction&, const SampledWavelengths&,
+                     ScratchBuffer&) const override {
+        return bsdf_.get();
+    }
+    std::string describe() const override { return bsdf_ ? bsdf_->describe() : "black"; }
+
+  private:
+    std::shared_ptr<const Bsdf> bsdf_;
+};
+
+} // namespace lumis

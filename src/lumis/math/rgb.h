@@ -1,0 +1,37 @@
+// Rgb: a linear RGB triple (sRGB primaries) as images, files and scene inputs hold it. What light
+// transport carries is a Spectrum (math/spectrum.h); the two meet in one place,
+// math/wavelengths.h, so a spectral mode changes Spectrum and those conversions, not the images.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace lumis {
+
+struct Rgb {
+    float r = 0, g = 0, b = 0;
+    constexpr Rgb() = default;
+    constexpr explicit Rgb(float v) : r(v), g(v), b(v) {}
+    constexpr Rgb(float r_, float g_, float b_) : r(r_), g(g_), b(b_) {}
+
+    constexpr float operator[](int i) const { return i == 0 ? r : (i == 1 ? g : b); }
+    constexpr Rgb operator+(Rgb o) const { return {r + o.r, g + o.g, b + o.b}; }
+    constexpr Rgb operator-(Rgb o) const { return {r - o.r, g - o.g, b - o.b}; }
+    constexpr Rgb operator*(Rgb o) const { return {r * o.r, g * o.g, b * o.b}; }
+    constexpr Rgb operator*(float s) const { return {r * s, g * s, b * s}; }
+    constexpr Rgb operator/(float s) const { return {r / s, g / s, b / s}; }
+    constexpr Rgb& operator+=(Rgb o) { return *this = *this + o; }
+    constexpr Rgb& operator*=(float s) { return *this = *this * s; }
+    constexpr bool operator==(const Rgb&) const = default;
+
+    constexpr bool is_black() const { return r == 0 && g == 0 && b == 0; }
+    constexpr float max_component() const { return std::max(r, std::max(g, b)); }
+    constexpr float average() const { return (r + g + b) / 3.0f; }
+    // Rec. 709 / sRGB luminance weights.
+    constexpr float luminance() const { return 0.2126f * r + 0.7152f * g + 0.0722f * b; }
+    bool is_finite() const { return std::isfinite(r) && std::isfinite(g) && std::isfinite(b); }
+};
+
+constexpr Rgb operator*(float s, Rgb c) { return c * s; }
+
+} // namespace lumis
