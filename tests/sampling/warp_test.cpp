@@ -18,8 +18,8 @@
 namespace lumis {
 namespace {
 
-// uniform hemisphere, uniform sphere, cosine, 3 cones, 4 power-cosine lobes, concentric disk.
-constexpr int kChi2Tests = 11;
+// uniform hemisphere, uniform sphere, cosine, 3 cones, 6 power-cosine lobes, concentric disk.
+constexpr int kChi2Tests = 13;
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
 // A grid of u over [0,1)² including both edges (0 and the largest float below 1).
@@ -110,14 +110,15 @@ INSTANTIATE_TEST_SUITE_P(Warp, UniformCone, ::testing::Values(-0.5f, 0.5f, 0.999
 // ---------------------------------------------------------------------------------------------
 // Power-cosine lobes. A lobe cosⁿθ has angular width ~1/√n (0.03 rad for n = 1000), far below a
 // 4.5° cell of the whole-sphere grid; so the grid is restricted to the cap that holds all but
-// 1e-6 of the lobe (θmax = 9.5° for n = 1000), giving 40 rings across the lobe. The tail beyond
-// goes to the outside cell.
+// 1e-6 of the lobe (θmax = 9.5° for n = 1000, 0.95° for n = 100 000), giving 40 rings across the
+// lobe. The tail beyond goes to the outside cell. n = 100 000 is beyond the sharpest lobe of
+// the built-in scenes (80 000), where cos θ is within ~200 float steps of 1.
 
 class PowerCosine : public ::testing::TestWithParam<float> {};
 
 TEST_P(PowerCosine, Chi2AndIntegral) {
     const float n = GetParam();
-    const auto pdf = [n](Vec3 w) { return power_cosine_pdf(w.z, n); };
+    const auto pdf = [n](Vec3 w) { return power_cosine_pdf(w, n); };
     stats::SphereChi2Config cfg = config(40 + uint64_t(n));
     if (n > 1) cfg.theta_max = lobe_theta_max(n);
     EXPECT_NEAR(stats::pdf_integral_sphere(pdf, cfg), 1.0, 1e-5);
@@ -128,29 +129,71 @@ TEST_P(PowerCosine, Chi2AndIntegral) {
     EXPECT_EQ(r.lost, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Warp, PowerCosine, ::testing::Values(1.0f, 10.0f, 100.0f, 1000.0f));
+INSTANTIATE_TEST_SUITE_P(Warp, PowerCosine,
+                         ::testing::Values(1.0f, 10.0f, 100.0f, 1000.0f, 10000.0f, 100000.0f));
 
 // The cap grid resolves the narrow lobe: a 5 % error in the exponent (a lobe 2.5 % too wide)
-// is caught.
+// is caught, at n = 1000 and at n = 100 000.
 TEST(Warp, NarrowLobeGridCatchesAWrongExponent) {
-    stats::SphereChi2Config cfg = config(45);
-    cfg.theta_max = lobe_theta_max(1000);
-    const auto r = stats::chi2_sphere_test(
-        [](Vec2 u, float) -> std::optional<Vec3> { return sample_power_cosine(u, 1000.0f); },
-        [](Vec3 w) { return power_cosine_pdf(w.z, 1050.0f); }, cfg);
-    EXPECT_LT(r.p_value, 1e-6) << r.message;
+    for (float n : {1000.0f, 100000.0f}) {
+        stats::SphereChi2Config cfg = config(45);
+        cfg.theta_max = lobe_theta_max(n);
+        const auto r = stats::chi2_sphere_test(
+            [n](Vec2 u, float) -> std::optional<Vec3> { return sample_power_cosine(u, n); },
+            [n](Vec3 w) { return power_cosine_pdf(w, 1.05f * n); }, cfg);
+        EXPECT_LT(r.p_value, 1e-6) << r.message;
+    }
+}
+
+// Direction at 1 − cos θ = h and azimuth φ, from double (h exact, not derived from a cos θ).
+Vec3 direction_at(double h, double phi) {
+    const double s = std::sqrt(h * (2 - h));
+    return {float(s * std::cos(phi)), float(s * std::sin(phi)), float(1 - h)};
 }
 
 TEST(Warp, PowerCosinePdfSpecialCases) {
     for (float c : {0.0f, 0.1f, 0.5f, 0.9f, 1.0f}) {
         // n = 0 is the uniform hemisphere, n = 1 the cosine lobe.
-        EXPECT_NEAR(power_cosine_pdf(c, 0.0f), c > 0 ? uniform_hemisphere_pdf() : 0.0f, 1e-7);
-        EXPECT_NEAR(power_cosine_pdf(c, 1.0f), cosine_hemisphere_pdf(c), 1e-7);
+        EXPECT_NEAR(power_cosine_pdf_one_minus_cos(1.0 - c, 0.0f),
+                    c > 0 ? uniform_hemisphere_pdf() : 0.0f, 1e-7);
+        EXPECT_NEAR(power_cosine_pdf_one_minus_cos(1.0 - c, 1.0f), cosine_hemisphere_pdf(c), 1e-7);
+        const Vec3 w = direction_at(1.0 - c, 0.7);
+        EXPECT_NEAR(power_cosine_pdf(w, 1.0f), cosine_hemisphere_pdf(c), 1e-7);
     }
-    EXPECT_EQ(power_cosine_pdf(-0.3f, 10.0f), 0.0f);
+    EXPECT_EQ(power_cosine_pdf_one_minus_cos(1.3, 10.0f), 0.0f);
+    EXPECT_EQ(power_cosine_pdf(Vec3(0.3f, 0.1f, -0.9486833f), 10.0f), 0.0f);
     EXPECT_EQ(cosine_hemisphere_pdf(-0.3f), 0.0f);
     // The mode of a lobe: (n + 1)/(2π).
-    EXPECT_NEAR(power_cosine_pdf(1.0f, 1000.0f), 1001.0 / (2 * stats::kPiD), 1e-3);
+    EXPECT_NEAR(power_cosine_pdf(Vec3(0, 0, 1), 1000.0f), 1001.0 / (2 * stats::kPiD), 1e-3);
+    EXPECT_NEAR(power_cosine_pdf(Vec3(0, 0, 1), 1e5f), 100001.0 / (2 * stats::kPiD), 1e-3);
+}
+
+// A sharp lobe to 1e-6 relative, where a pdf of the float cos θ would be off by up to n·3e-8
+// (0.3 % at n = 100 000). The reference is (n+1)/(2π)(1 − h)ⁿ in long double, with h exact (for
+// the scalar form) or the exact 1 − cos θ of the float vector (for the direction form), also of
+// one whose length is off by 4e-7, as a rounded float "unit" vector may be.
+TEST(Warp, SharpPowerCosinePdfIsPrecise) {
+    const long double inv_2pi = 1 / (2 * (long double)stats::kPiD);
+    for (float n : {80000.0f, 100000.0f}) {
+        auto reference = [n, inv_2pi](long double h) {
+            return (n + 1.0L) * inv_2pi * std::pow(1.0L - h, (long double)n);
+        };
+        auto reference_of = [&](Vec3 w) {
+            const long double x = w.x, y = w.y, z = w.z;
+            return reference(1 - z / std::sqrt(x * x + y * y + z * z));
+        };
+        for (double nh : {0.0, 0.01, 0.3, 1.0, 2.7, 7.0, 20.0, 60.0}) {
+            const double h = nh / n;
+            const double ref = double(reference(h));
+            EXPECT_NEAR(power_cosine_pdf_one_minus_cos(h, n), ref, 1e-6 * ref)
+                << "n = " << n << ", n·h = " << nh;
+            for (const Vec3 w : {direction_at(h, 1.3), direction_at(h, 4.0) * (1.0f + 4e-7f)}) {
+                const double ref_w = double(reference_of(w));
+                EXPECT_NEAR(power_cosine_pdf(w, n), ref_w, 1e-6 * ref_w)
+                    << "n = " << n << ", n·h = " << nh << ", |w| − 1 = " << length(w) - 1;
+            }
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -200,7 +243,7 @@ TEST(Warp, DirectionsAreUnitAndInTheirDomain) {
         check("cosine hemisphere", sample_cosine_hemisphere(u), u, 0.0f);
         for (float c : {-0.5f, 0.5f, 0.999f})
             check("cone", sample_uniform_cone(u, 1.0f - c), u, c - 1e-6f);
-        for (float n : {1.0f, 10.0f, 100.0f, 1000.0f})
+        for (float n : {1.0f, 10.0f, 100.0f, 1000.0f, 80000.0f, 100000.0f})
             check("power cosine", sample_power_cosine(u, n), u, 0.0f);
     }
 }

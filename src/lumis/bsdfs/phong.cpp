@@ -15,9 +15,9 @@ Phong::Phong(Spectrum specular, float exponent) : specular_(specular), n_(expone
         throw Error(fmt::format("Phong exponent must be finite and >= 0, got {}", exponent));
 }
 
-float Phong::cos_alpha(Vec3 wo, Vec3 wi) const {
-    const Vec3 mirror(-wo.x, -wo.y, wo.z); // reflection of wo about the normal +z
-    return std::max(0.0f, dot(mirror, wi));
+double Phong::one_minus_cos_alpha(Vec3 wo, Vec3 wi) {
+    const Vec3 mirror(-wo.x, -wo.y, wo.z); // reflection of wo about the normal +z (exact)
+    return one_minus_cos_angle(mirror, wi);
 }
 
 // f = ρs (n+2)/(2π) cosⁿα = ρs (n+2)/(n+1) · p(wi), with p the lobe's sampling density, so each
@@ -31,7 +31,10 @@ BsdfEval Phong::eval_pdf(Vec3 wo, Vec3 wi) const {
 
 std::optional<BsdfSample> Phong::sample(Vec3 wo, float, Vec2 u) const {
     if (cos_theta(wo) <= 0) return std::nullopt;
-    // Draw around +z with p ∝ cosⁿ, then rotate +z onto the mirror direction.
+    // Draw around +z with p ∝ cosⁿ, then rotate +z onto the mirror direction. The float
+    // rotation moves wi by ~1e-7 rad, which changes the density by up to ~1e-4 at n = 1e5 (4e-6
+    // on average), so the pdf returned is pdf() of the rounded wi, not the warp's density of
+    // the unrounded draw: MIS recomputes pdf(wo, wi) and must see the same number.
     const Frame lobe(Vec3(-wo.x, -wo.y, wo.z));
     const Vec3 wi = lobe.to_world(sample_power_cosine(u, n_));
     if (cos_theta(wi) <= 0) return std::nullopt; // the lobe reaches below the horizon: lost
@@ -42,7 +45,7 @@ std::optional<BsdfSample> Phong::sample(Vec3 wo, float, Vec2 u) const {
 
 float Phong::pdf(Vec3 wo, Vec3 wi) const {
     if (cos_theta(wo) <= 0 || cos_theta(wi) <= 0) return 0;
-    return power_cosine_pdf(cos_alpha(wo, wi), n_);
+    return power_cosine_pdf_one_minus_cos(one_minus_cos_alpha(wo, wi), n_);
 }
 
 std::string Phong::describe() const {

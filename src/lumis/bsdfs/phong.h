@@ -7,6 +7,15 @@
 // energy for any exponent n. Sampling draws wi exactly in proportion to cosⁿα around the mirror
 // direction (pdf = (n+1)/(2π) cosⁿα); draws that land below the horizon are lost (sample()
 // returns nullopt), so pdf() integrates to less than 1 over the hemisphere at grazing wo.
+//
+// Precision. Exponents reach 80 000 (a built-in scene), where cosⁿα turns an error δ of cos α
+// into a relative error nδ. The float dot product cos α = mirror·wi is off by ~6e-8 (its own
+// rounding plus the norms of the float "unit" vectors), 0.5 % of the pdf, and differently for
+// eval() at a light sample than for the BSDF sample's f/pdf, which is exact: light sampling and
+// BSDF sampling then estimate different integrals. So Phong never forms cos α: it takes
+// 1 − cos α = |mirror − wi|²/2 (one_minus_cos_angle, math/vec.h, exact for rounded vectors too)
+// and cosⁿα = exp(n log1p(−(1 − cos α))) in double (power_cosine_pdf_one_minus_cos), in every
+// method; sample() returns pdf() of the float direction it returns, so the two agree exactly.
 #pragma once
 
 #include "lumis/bsdfs/bsdf.h"
@@ -25,8 +34,8 @@ class Phong final : public Bsdf {
     float exponent() const { return n_; }
 
   private:
-    // cos α between wi and the mirror direction of wo, clamped at 0 outside the lobe.
-    float cos_alpha(Vec3 wo, Vec3 wi) const;
+    // 1 − cos α between wi and the mirror direction of wo, without cancellation.
+    static double one_minus_cos_alpha(Vec3 wo, Vec3 wi);
     // f = ρs (n+2)/(n+1) · p: the value is the sampling density times a constant.
     Spectrum f_from_pdf(float pdf) const { return specular_ * ((n_ + 2.0f) / (n_ + 1.0f) * pdf); }
     Spectrum specular_;

@@ -62,6 +62,24 @@ constexpr Vec3 max(Vec3 a, Vec3 b) {
 // Mirror reflection of w about n (both pointing away from the surface).
 constexpr Vec3 reflect(Vec3 w, Vec3 n) { return 2.0f * dot(w, n) * n - w; }
 
+// 1 − cos of the angle between the directions a and b, unit up to float rounding (|a|², |b|²
+// = 1 + ε with |ε| ≲ 1e-6), in double and without cancellation. 1 − a·b is useless near the lobe
+// of a sharp BSDF: at an angle of 3e-3 rad it is 5e-6, while a float dot product carries an
+// absolute error of ~6e-8 and float "unit" vectors are unit only to ~6e-8, together ~1 % of
+// 1 − cos. Instead the law of cosines, |a − b|² = (|a| − |b|)² + 2|a||b|(1 − cos), gives
+//   1 − cos = (|a − b|² − (|a| − |b|)²) / (2|a||b|)  ≈  |a − b|²/2 · (2 − (|a|² + |b|²)/2),
+// where the approximation drops terms of order ε² (~1e-14): 1/(|a||b|) = 1 − (ε_a + ε_b)/2 +
+// O(ε²) and (|a| − |b|)² = O(ε²). Nothing cancels: in double, a − b of two floats is exact and
+// the squares lose ~1e-16, so this is 1 − cos of the vectors as given (rounding and all) to
+// ~1e-13 relative, without the square roots and division of the exact form (a third of the
+// cost of Phong's pdf).
+inline double one_minus_cos_angle(Vec3 a, Vec3 b) {
+    const double dx = double(a.x) - b.x, dy = double(a.y) - b.y, dz = double(a.z) - b.z;
+    const double a2 = double(a.x) * a.x + double(a.y) * a.y + double(a.z) * a.z;
+    const double b2 = double(b.x) * b.x + double(b.y) * b.y + double(b.z) * b.z;
+    return (dx * dx + dy * dy + dz * dz) * (1.0 - 0.25 * (a2 + b2));
+}
+
 // sqrt that clamps tiny negative arguments from rounding to zero.
 inline float safe_sqrt(float x) { return std::sqrt(std::max(0.0f, x)); }
 inline float safe_acos(float x) { return std::acos(std::clamp(x, -1.0f, 1.0f)); }

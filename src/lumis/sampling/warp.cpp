@@ -54,7 +54,11 @@ float uniform_cone_pdf(float one_minus_cos_max) { return 1.0f / (2.0f * kPi * on
 Vec3 sample_power_cosine(Vec2 u, float exponent) {
     // The cdf of cos θ under p ∝ cosⁿθ sin θ is cos^(n+1) θ; invert it: cos θ = u^(1/(n+1)).
     // For a sharp lobe (n in the thousands) cos θ is within a few ulps of 1, so compute
-    // 1 − cos θ = −expm1(ln u / (n+1)) directly and take sin θ from it without cancellation.
+    // h = 1 − cos θ = −expm1(ln u / (n+1)) directly and take sin θ = √(h(2 − h)) from it without
+    // cancellation. (1 − u instead of u keeps u = 0 inside the domain of ln; 1 − u is exact for
+    // the multiples of 2⁻²⁴ our samplers return below 1.) The float z = 1 − h is rounded, but the
+    // direction's angle lives in x and y: power_cosine_pdf(w) recovers h from the float vector
+    // to ~1e-7, so the density of a sampled direction is known to that precision.
     const double one_minus_cos = -std::expm1(std::log(double(1.0f - u.x)) / (exponent + 1.0));
     const double sin_theta = std::sqrt(std::max(0.0, one_minus_cos * (2.0 - one_minus_cos)));
     const float phi = 2.0f * kPi * u.y;
@@ -62,13 +66,24 @@ Vec3 sample_power_cosine(Vec2 u, float exponent) {
             float(1.0 - one_minus_cos)};
 }
 
-float power_cosine_pdf(float cos_theta, float exponent) {
-    if (cos_theta <= 0) return 0;
-    // cosⁿθ as exp(n ln cos θ), returning 0 once it is far below float's range: for sharp
-    // lobes most directions underflow, and powf's underflow path is many times slower.
-    const float e = exponent * std::log(cos_theta);
-    if (e < -100.0f) return 0;
-    return (exponent + 1.0f) * kInv2Pi * std::exp(e);
+float power_cosine_pdf(Vec3 w, float exponent) {
+    return power_cosine_pdf_one_minus_cos(one_minus_cos_angle(w, Vec3(0, 0, 1)), exponent);
+}
+
+float power_cosine_pdf_one_minus_cos(double one_minus_cos, float exponent) {
+    if (!(one_minus_cos < 1.0)) return 0; // cos θ ≤ 0
+    // cosⁿθ = exp(n ln(1 − h)) = exp(n log1p(−h)): log1p keeps the relative precision of h,
+    // where ln(cos θ) of a rounded cos θ would not. In double, n·log1p(−h) is exact to ~1e-16
+    // relative for any n, so the result is exact to float rounding. Phong's pdf costs about
+    // twice the old float ln/exp of a dot product, ~25 ns against ~10 (BM_PhongEvalPdf in
+    // bench/kernels_bench.cpp); float log1pf would save little, as its latency is log1p's.
+    // Return 0 once cosⁿθ is far below float's range: for sharp lobes most directions are
+    // there, and since log1p(−h) ≤ −h, n·h > 100 tells so before any logarithm.
+    const double n = exponent;
+    if (n * one_minus_cos > 100.0) return 0;
+    const double e = n * std::log1p(-one_minus_cos);
+    if (e < -100.0) return 0;
+    return float((n + 1.0) / (2.0 * 3.14159265358979323846) * std::exp(e));
 }
 
 } // namespace lumis

@@ -38,7 +38,15 @@ float uniform_cone_pdf(float one_minus_cos_max);
 
 // Power-cosine lobe around +z, p(ω) ∝ cosⁿθ: cos θ = u1^(1/(n+1)).
 // pdf = (n+1)/(2π) cosⁿθ (Lafortune & Willems 1994).
+// For a sharp lobe (n = 80 000 in a built-in scene, width ~1/√n = 3.5e-3 rad) cos θ is within a
+// few hundred float steps of 1, and cosⁿ amplifies an error δ of cos θ to a relative error nδ:
+// one float step (6e-8) is 0.5 %. So neither half goes through cos θ. The sampler draws
+// h = 1 − cos θ in double; the pdf takes h (from one_minus_cos_angle, math/vec.h, or from a
+// direction) and evaluates cosⁿθ = exp(n log1p(−h)) in double.
 Vec3 sample_power_cosine(Vec2 u, float exponent);
-float power_cosine_pdf(float cos_theta, float exponent);
+// pdf of a direction w (unit up to float rounding) around +z.
+float power_cosine_pdf(Vec3 w, float exponent);
+// pdf at 1 − cos θ = one_minus_cos (≥ 1: cos θ ≤ 0, outside the lobe, pdf 0).
+float power_cosine_pdf_one_minus_cos(double one_minus_cos, float exponent);
 
 } // namespace lumis
