@@ -9,7 +9,10 @@
 //       Lambert, ρs for Phong at normal incidence — never exceeds them, and f·cos/pdf is an
 //       unbiased estimator of it;
 //   (e) reciprocity, f(wo, wi) = f(wi, wo);
-//   (f) invalid parameters throw lumis::Error.
+//   (f) invalid parameters throw lumis::Error;
+//   (g) sharp Phong lobes (n = 80 000 and 100 000, where cosⁿα amplifies an error of cos α
+//       n-fold): pdf() and eval() against a long-double reference to 1e-4, and the albedo at
+//       normal incidence estimated with a density independent of Phong::pdf.
 //
 // Significance: kChi2Tests chi-square tests (the Chi2 cases below), each at
 // α = sidak_alpha(0.01, kChi2Tests), fixed seeds (tests/stats/chi2.h).
@@ -40,6 +43,8 @@ namespace {
 
 const float kThetaO[] = {0.0f, 30.0f, 60.0f, 80.0f};
 const float kPhongExponents[] = {1.0f, 10.0f, 50.0f, 300.0f, 2000.0f};
+// Sharp lobes: the built-in scenes use n = 80 000; 100 000 is beyond it.
+const float kSharpExponents[] = {80000.0f, 100000.0f};
 
 struct Case {
     std::string name;
@@ -57,7 +62,8 @@ Vec3 direction_deg(float theta_deg, float phi_deg) {
 
 Vec3 mirror(Vec3 wo) { return {-wo.x, -wo.y, wo.z}; }
 
-// Lambert ×4 θo, Phong 5 exponents ×4 θo, mixture ×4 θo; φo varies from case to case.
+// Lambert ×4 θo, Phong 5 exponents ×4 θo, mixture ×4 θo, sharp Phong 2 exponents ×4 θo (last,
+// so that the earlier cases keep their φo and seeds); φo varies from case to case.
 std::vector<Case> all_cases() {
     std::vector<Case> cases;
     int k = 0;
@@ -80,10 +86,17 @@ std::vector<Case> all_cases() {
         const float phi = phi_for();
         cases.push_back({fmt::format("mixture_t{}_p{}", t, phi), mixture, t, phi, 0, 0.3 + 0.5});
     }
+    for (float n : kSharpExponents) {
+        const auto phong = std::make_shared<Phong>(Spectrum(0.8f), n);
+        for (float t : kThetaO) {
+            const float phi = phi_for();
+            cases.push_back({fmt::format("phong{}_t{}_p{}", n, t, phi), phong, t, phi, n, 0.8});
+        }
+    }
     return cases;
 }
 
-const int kChi2Tests = int(all_cases().size()); // 28
+const int kChi2Tests = int(all_cases().size()); // 36
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
 // The grid: the whole sphere around the normal for broad lobes; for Phong lobes with n ≥ 50
@@ -123,9 +136,8 @@ TEST_P(BsdfCase, Chi2SampleMatchesPdf) {
     static_cast<stats::SphereGrid&>(cfg) = grid_for(c());
     cfg.samples = 500'000;
     cfg.seed = 1000 + GetParam();
-    // cosⁿα amplifies the float rounding of wo (|wo| = 1 ± 6e-8) n-fold in pdf()'s
-    // normalization: forgive n·1e-7 of it (stats/sphere_chi2.h); (c) checks ∫pdf separately.
-    cfg.normalization_slack = c().phong_exponent * 1e-7;
+    // No normalization slack: pdf() takes 1 − cos α without cancellation (bsdfs/phong.h), so the
+    // float rounding of wo and wi is no longer amplified n-fold, even at n = 100 000.
     const auto r = stats::chi2_sphere_test(
         [&](Vec2 u, float ue) -> std::optional<Vec3> {
             const auto s = bsdf.sample(wo, ue, u);
@@ -290,6 +302,101 @@ TEST(Phong, MirrorDirectionIsTheLobeMaximum) {
     EXPECT_NEAR(p.eval(wo, r).r, 0.8f * 302.0f / (2 * kPi), 1e-3f);
     EXPECT_NEAR(p.pdf(wo, r), 301.0f / (2 * kPi), 1e-3f);
     EXPECT_LT(p.eval(wo, direction_deg(37, 75)).r, p.eval(wo, r).r);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sharp lobes (the built-in scenes use n = 80 000). cosⁿα amplifies any error in 1 − cos α
+// n-fold, so pdf() and eval() are checked point by point against a reference computed by another
+// route, and the albedo is estimated with a density that does not come from Phong::pdf (Phong's
+// own f/pdf is a constant, blind to an error both share).
+
+// wo at normal incidence as the renderer hands it: to_local(−ray.d) is unit only to float
+// precision, here z = 1 − 6e-8.
+const Vec3 kNormalRounded(0.0f, 0.0f, 0x1.fffffep-1f);
+
+// The Phong density of wi in long double, by another route than phong.cpp: cos α = m·w/(|m||w|)
+// of the float vectors as given (normalized here: a float "unit" vector is unit to ~6e-8 only),
+// and cosⁿα by powl. Long double's 64-bit mantissa leaves 1 − cos α ≈ 1e-5 with a relative error
+// of ~1e-14, far below the 1e-4 the tests ask for.
+long double phong_pdf_reference(Vec3 wo, Vec3 wi, long double n) {
+    if (wo.z <= 0 || wi.z <= 0) return 0;
+    const long double mx = -(long double)wo.x, my = -(long double)wo.y, mz = wo.z;
+    const long double wx = wi.x, wy = wi.y, wz = wi.z;
+    const long double c = (mx * wx + my * wy + mz * wz) /
+                          std::sqrt((mx * mx + my * my + mz * mz) * (wx * wx + wy * wy + wz * wz));
+    if (c <= 0) return 0;
+    return (n + 1) / (2 * (long double)stats::kPiD) * std::pow(c, n);
+}
+
+double relative_error(double value, long double reference) {
+    return double(std::abs((long double)value - reference) / reference);
+}
+
+TEST(Phong, SharpLobePdfAndEvalMatchAPreciseReference) {
+    const float rho = 0.8f;
+    const Vec3 wos[] = {direction_deg(0, 0),    kNormalRounded,         direction_deg(30, 37),
+                        direction_deg(60, 200), direction_deg(80, 300), direction_deg(45, 123)};
+    for (float n : kSharpExponents) {
+        const Phong phong(Spectrum(rho), n);
+        for (const Vec3 wo : wos) {
+            Pcg32 rng(mix_bits(uint64_t(n) + uint64_t(1000 * wo.z)), 17);
+            double worst = 0;
+            Vec3 worst_wi;
+            auto check = [&](Vec3 wi, double value, long double reference) {
+                const double e = relative_error(value, reference);
+                if (e > worst) worst = e, worst_wi = wi;
+            };
+            for (int k = 0; k < 20000; ++k) {
+                // Directions sample() draws, and directions of the cap 1 − cos α ≤ 50/n around
+                // the lobe (its tail, down to cosⁿα ≈ e⁻⁵⁰).
+                const float ue = rng.next_float();
+                const Vec2 u(rng.next_float(), rng.next_float());
+                const auto s = phong.sample(wo, ue, u);
+                const Vec3 wi = k % 2 == 0 && s
+                                    ? s->wi
+                                    : Frame(mirror(wo)).to_world(sample_uniform_cone(u, 50.0f / n));
+                const long double p_ref = phong_pdf_reference(wo, wi, n);
+                if (p_ref <= 0) continue; // below the horizon
+                const long double f_ref = rho * (n + 2.0L) / (n + 1.0L) * p_ref;
+                if (k % 2 == 0 && s) {
+                    check(wi, s->pdf, p_ref);
+                    check(wi, s->f.r, f_ref);
+                }
+                check(wi, phong.pdf(wo, wi), p_ref);
+                check(wi, phong.eval(wo, wi).r, f_ref);
+                const BsdfEval e = phong.eval_pdf(wo, wi);
+                check(wi, e.pdf, p_ref);
+                check(wi, e.f.r, f_ref);
+            }
+            EXPECT_LE(worst, 1e-4) << "n = " << n << ", wo = (" << wo.x << ", " << wo.y << ", "
+                                   << wo.z << "): worst relative error " << worst << " at wi = ("
+                                   << worst_wi.x << ", " << worst_wi.y << ", " << worst_wi.z << ")";
+        }
+    }
+}
+
+// Unbiasedness at normal incidence: ∫ f cos θi dωi = ρs. Estimated with the power-cosine warp
+// around the normal, weighted by its density computed in long double (phong_pdf_reference with
+// the lobe axis as wo), so an error of eval() shows instead of cancelling against pdf(). The
+// weight f·cos/p is nearly constant, so the standard error is tiny and a bias of 1e-4 stands out.
+TEST(Phong, SharpLobeAlbedoAtNormalIncidenceIsUnbiased) {
+    const float rho = 0.8f;
+    for (float n : kSharpExponents)
+        for (const Vec3 wo : {Vec3(0, 0, 1), kNormalRounded}) {
+            const Phong phong(Spectrum(rho), n);
+            Pcg32 rng(mix_bits(uint64_t(n) + (wo.z == 1.0f)), 23);
+            stats::RunningStats weight;
+            for (int k = 0; k < 200000; ++k) {
+                const Vec3 wi = sample_power_cosine({rng.next_float(), rng.next_float()}, n);
+                const long double p = phong_pdf_reference(Vec3(0, 0, 1), wi, n);
+                const double cos_i = wi.z / std::sqrt(double(wi.x) * wi.x + double(wi.y) * wi.y +
+                                                      double(wi.z) * wi.z);
+                weight.add(double(phong.eval(wo, wi).r * cos_i / p));
+            }
+            EXPECT_TRUE(
+                stats::within_z(weight.mean(), weight.standard_error(), rho, 4.0, 1e-5 * rho))
+                << "n = " << n << ", wo.z = 1 − " << 1.0 - wo.z;
+        }
 }
 
 TEST(Phong, InvalidExponentThrows) {
