@@ -1,10 +1,13 @@
 // Kernel throughput: samples per second of the warps, BSDF sampling and light sampling.
 // Whole-render speed against raw Embree is `lumis bench` (apps/lumis/bench_command.cpp).
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
 #include "lumis/bsdfs/lambert.h"
 #include "lumis/bsdfs/phong.h"
 #include "lumis/lights/sphere_light.h"
+#include "lumis/math/frame.h"
 #include "lumis/sampling/rng.h"
 #include "lumis/sampling/warp.h"
 
@@ -32,7 +35,27 @@ void BM_PhongSample(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_PhongSample)->Arg(10)->Arg(1000);
+BENCHMARK(BM_PhongSample)->Arg(10)->Arg(1000)->Arg(80000);
+
+// eval_pdf at directions inside the lobe, as MIS calls it at a light sample (the directions are
+// drawn beforehand, so that only eval_pdf is timed).
+void BM_PhongEvalPdf(benchmark::State& state) {
+    const float n = float(state.range(0));
+    const Phong phong(Spectrum(0.5f), n);
+    const Vec3 wo = normalize(Vec3(0.3f, 0.1f, 0.9f));
+    const Frame lobe(Vec3(-wo.x, -wo.y, wo.z));
+    Pcg32 rng;
+    std::vector<Vec3> wis(1024);
+    for (Vec3& wi : wis)
+        wi = lobe.to_world(sample_power_cosine({rng.next_float(), rng.next_float()}, n));
+    size_t k = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(phong.eval_pdf(wo, wis[k]));
+        k = (k + 1) % wis.size();
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PhongEvalPdf)->Arg(10)->Arg(1000)->Arg(80000);
 
 void BM_SphereLightSample(benchmark::State& state) {
     const AreaSampling mode = state.range(0) ? AreaSampling::solid_angle : AreaSampling::area;
