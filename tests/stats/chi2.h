@@ -67,10 +67,13 @@
 //   resolve the lobe's shape (the warp tests catch a 5 % error in a Phong exponent of 1000).
 // - Float rounding is real and the test sees it. With N = 1e6 the lost cell detects a pdf
 //   normalization error of ~3e-5. Float directions quantize cos θ near the pole by 6e-8, and a
-//   cosⁿ lobe amplifies the 6e-8 norm error of a float unit vector n-fold (1.2e-4 at n = 2000).
-//   Where such an error is inherent, forgive it explicitly with cfg.normalization_slack (a
-//   fitted scale within ±slack, one nuisance parameter) and say why; where it is a defect of the
-//   code (an avoidable cancellation, say), fix the code rather than loosen the test.
+//   cosⁿ lobe computed from a float cos θ amplifies that, and the 6e-8 norm error of a float
+//   unit vector, n-fold (1.2e-4 at n = 2000, 0.5 % at 80 000). Where such an error is inherent,
+//   forgive it explicitly with cfg.normalization_slack (a fitted scale within ±slack, one
+//   nuisance parameter) and say why; where it is a defect of the code (an avoidable
+//   cancellation, say), fix the code rather than loosen the test — as lumis's power-cosine and
+//   Phong pdfs do, taking 1 − cos θ without cancellation (sampling/warp.h), so that their tests
+//   need no slack up to n = 100 000.
 // - Keep N·(cells) balanced: with 3200 cells and N = 1e6 the average cell holds ~300 samples.
 //   A harness call costs ~0.1–0.3 s in Release for N = 1e6.
 // - LUMIS_STATS_VERBOSE=1 prints a one-line summary of every harness call, passing or not.

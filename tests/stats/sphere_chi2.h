@@ -52,8 +52,9 @@ struct SphereChi2Config : SphereGrid {
     // Relative error of the pdf's normalization to forgive (default: none). The lost cell makes
     // the test sensitive to ∫pdf at the level of 1/√N: with N = 1e6 a pdf that integrates to
     // 1 − 3e-5 while nothing is lost fails. That is right for logic errors but not for float
-    // rounding, which a cosⁿ lobe amplifies n-fold: a float unit vector is off by up to 6e-8,
-    // so a Phong pdf with n = 2000 is off by up to 1.2e-4. With a slack s, the expected counts
+    // rounding, which a cosⁿ lobe computed from a float cos θ amplifies n-fold: a float unit
+    // vector is off by up to 6e-8, so such a pdf with n = 2000 is off by up to 1.2e-4 (lumis's
+    // Phong avoids it, bsdfs/phong.h). With a slack s, the expected counts
     // are scaled by the c ∈ [1 − s, 1 + s] closest to (observed kept fraction)/∫pdf — one
     // fitted parameter, negligible against the dof. Check ∫pdf separately (pdf_integral_sphere).
     double normalization_slack = 0.0;
@@ -131,8 +132,9 @@ inline double deg(double rad) { return rad * 180.0 / kPiD; }
 
 // ∫ f(ω) dω over the whole sphere, on the grid's cells (refined adaptively) plus the region
 // θ > theta_max. Each cell is refined to rel_tolerance·|its value| + abs_tolerance/cells. A pdf
-// evaluated in float carries a relative noise of ~1e-7 (cosⁿ lobes: n·6e-8, since cos θ itself
-// is rounded), which no quadrature can get below; asking for less only burns the region budget.
+// evaluated in float carries a relative noise of ~1e-7 (cosⁿ lobes taken from a float cos θ:
+// n·6e-8, since cos θ itself is rounded), which no quadrature can get below; asking for less
+// only burns the region budget.
 // Likewise a support boundary near the pole is quantized by the float spacing of z (6e-8): a
 // cone with 1 − cos θmax = 1e-3 integrates to 1 ± 3e-5 whatever the quadrature does.
 inline IntegralEstimate integrate_sphere(const DirectionPdf& f, const SphereGrid& grid = {},
