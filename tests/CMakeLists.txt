@@ -16,3 +16,10 @@ foreach(layer ${LUMIS_TEST_LAYERS})
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# The allocation counter (apps/lumis/allocation_counter.cpp) replaces the global operator new of
+# the executable that links it. test_apps otherwise runs the CLI as a child process and links no
+# apps/ sources, so it compiles that one file itself to test it in-process; its other tests then
+# run on the replaced operator new too, which only forwards to malloc and free.
+target_sources(test_apps PRIVATE ${CMAKE_SOURCE_DIR}/apps/lumis/allocation_counter.cpp)
+target_include_directories(test_apps PRIVATE ${CMAKE_SOURCE_DIR}/apps/lumis)
