@@ -17,6 +17,7 @@
 #include <chrono>
 #include <memory>
 
+#include "allocation_counter.h"
 #include "commands.h"
 #include "lumis/math/error.h"
 #include "render_setup.h"
@@ -132,6 +133,24 @@ int run_bench(const BenchArgs& a) {
     logging.ray_log = &log;
     Film scratch(scene->camera().width(), scene->camera().height());
     const uint64_t ray_count = render(*scene, integrator, *sampler, scratch, logging).rays;
+    uint64_t shading_points = 0; // rays that can end at a vertex: camera and BSDF rays
+    for (const auto& tile : log)
+        for (const TracedRay& r : tile) shading_points += r.kind != RayKind::shadow;
+
+    // Heap allocations: a render's fixed set-up (film, thread state, the first samples growing
+    // the scratch buffers) is the same at 1 spp and at --spp; what grows with the sample count is
+    // what shading allocates.
+    RenderOptions one_spp = options;
+    one_spp.spp = 1;
+    start_counting_allocations();
+    timed_render(*scene, integrator, *sampler, one_spp);
+    const uint64_t allocs_one = stop_counting_allocations();
+    start_counting_allocations();
+    timed_render(*scene, integrator, *sampler, options);
+    const uint64_t allocs = stop_counting_allocations();
+    const double per_shading_point = s.spp > 1 ? (double(allocs) - double(allocs_one)) /
+                                                     (double(shading_points) * (s.spp - 1) / s.spp)
+                                               : 0.0;
 
     // The three timings alternate, so that load from elsewhere on the machine falls on all of
     // them alike; the best of each counts.
@@ -153,6 +172,8 @@ int run_bench(const BenchArgs& a) {
     const double ratio = render_rate / raw_rate, scaling = one_seconds / render_seconds;
     // The part of the render not spent in the traversal the renderer itself asks for.
     const double outside = std::max(0.0, 1.0 - batched_seconds / render_seconds);
+    const double camera_samples =
+        double(scene->camera().width()) * scene->camera().height() * s.spp;
     if (a.json) {
         nlohmann::json j = {{"scene", s.scene},
                             {"spp", s.spp},
@@ -167,13 +188,19 @@ int run_bench(const BenchArgs& a) {
                             {"batched_raw_rays_per_second", batched_rate},
                             {"render_time_outside_traversal", outside},
                             {"one_thread_seconds", one_seconds},
-                            {"thread_scaling", scaling}};
+                            {"thread_scaling", scaling},
+                            {"camera_samples_per_second", camera_samples / render_seconds},
+                            {"allocations_per_render", allocs},
+                            {"allocations_per_render_at_1_spp", allocs_one},
+                            {"allocations_per_shading_point", per_shading_point}};
         fmt::print("{}\n", j.dump(2));
         return 0;
     }
     fmt::print("scene {}  {}x{}  {} spp  {}\n", s.scene, scene->camera().width(),
                scene->camera().height(), s.spp, integrator.describe());
     fmt::print("rays traced            {:>12}\n", ray_count);
+    fmt::print("camera samples/s        {:>9.0f} k  ({} threads)\n",
+               camera_samples / render_seconds * 1e-3, threads);
     fmt::print("renderer ({} threads)   {:>9.2f} Mrays/s  ({:.3f} s)\n", threads,
                render_rate * 1e-6, render_seconds);
     fmt::print("raw Embree ({} threads) {:>9.2f} Mrays/s  ({:.3f} s)\n", threads, raw_rate * 1e-6,
@@ -186,6 +213,9 @@ int run_bench(const BenchArgs& a) {
                one_seconds);
     fmt::print("{} threads / 1 thread    {:>9.3f}x  (target >= 1.8 on 2 threads)\n", threads,
                scaling);
+    fmt::print("heap allocations        {:>9}   per render ({} at 1 spp: set-up)\n", allocs,
+               allocs_one);
+    fmt::print("  per shading point     {:>9.2g}   (target 0)\n", per_shading_point);
     return 0;
 }
 

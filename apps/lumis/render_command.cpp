@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "lumis/math/error.h"
 #include "lumis/render/interrupt.h"
 #include "render_setup.h"
 
@@ -17,13 +18,54 @@ struct RenderArgs {
     std::string output = "out/render.exr";
     float exposure = 0;
     bool technique_layers = false;
+    std::string pixel; // "X,Y": print that pixel's samples instead of rendering
 };
+
+// `--pixel X,Y`: every camera sample of one pixel, drawn exactly as the renderer draws it, with
+// its filter weight and each technique's term, then their weighted mean: for debugging an
+// estimator one sample at a time.
+int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integrator,
+              const RenderOptions& options) {
+    int x = 0, y = 0;
+    char extra = 0;
+    if (std::sscanf(a.pixel.c_str(), "%d,%d%c", &x, &y, &extra) != 2 || x < 0 || y < 0 ||
+        x >= scene.camera().width() || y >= scene.camera().height())
+        throw Error(fmt::format("--pixel: expected X,Y inside the {}x{} image, got '{}'",
+                                scene.camera().width(), scene.camera().height(), a.pixel));
+    const auto sampler = make_sampler(a.setup);
+    const BoxFilter box;
+    const Filter& filter = options.filter ? *options.filter : box;
+    const std::vector<std::string> names = integrator.technique_names();
+    Film film(1, 1, names);
+    TraceContext ctx;
+    fmt::print("pixel ({}, {}) of {}, {} samples, {}\n", x, y, a.setup.scene, options.spp,
+               integrator.describe());
+    for (int i = 0; i < options.spp; ++i) {
+        CameraSample cs;
+        const float w =
+            make_camera_sample(scene.camera(), filter, *sampler, {x, y}, uint32_t(i), cs);
+        const SampleValue v = integrator.li(scene, cs.ray, *sampler, ctx);
+        std::string terms;
+        for (size_t t = 0; t < names.size(); ++t)
+            terms += fmt::format("  {} {:.6g} {:.6g} {:.6g}", names[t], v.techniques[t].r,
+                                 v.techniques[t].g, v.techniques[t].b);
+        fmt::print("sample {:>4}  weight {:.4g}  L {:.6g} {:.6g} {:.6g}{}{}\n", i, w, v.value.r,
+                   v.value.g, v.value.b, terms, v.value.is_finite() ? "" : "  NOT FINITE");
+        film.add({0, 0}, v, w);
+    }
+    const Rgb m = film.mean().at(0, 0), var = film.variance_of_mean().at(0, 0);
+    fmt::print("mean {:.6g} {:.6g} {:.6g}  variance of the mean {:.3g} {:.3g} {:.3g}  ({} rays)\n",
+               m.r, m.g, m.b, var.r, var.g, var.b, ctx.rays);
+    return 0;
+}
 
 int run_render(const RenderArgs& a) {
     // Every option is checked before the render starts, so a typo costs no render time.
     const auto integrator = make_integrator(a.setup);
     const RenderOptions options = render_options(a.setup);
+    const std::vector<Aov> aovs = aov_list(a.setup);
     const auto scene = load_scene(a.setup);
+    if (!a.pixel.empty()) return run_pixel(a, *scene, *integrator, options);
     const auto sampler = make_sampler(a.setup);
     // out/ is where the documentation sends every image, so it is made when missing; any other
     // directory must exist (a typo in a path should not silently create a tree).
@@ -31,22 +73,32 @@ int run_render(const RenderArgs& a) {
         std::filesystem::create_directories("out");
     check_output_path(a.output);
     Film film(scene->camera().width(), scene->camera().height(),
-              a.technique_layers ? integrator->technique_names() : std::vector<std::string>{});
+              a.technique_layers ? integrator->technique_names() : std::vector<std::string>{},
+              aovs);
 
     install_interrupt_handler();
     const RenderStats stats = render(*scene, *integrator, *sampler, film, options);
 
-    write_film(a.output, film, a.exposure);
+    write_film(a.output, film, a.exposure, options.crop);
 
     if (!a.setup.quiet) {
-        fmt::print(stderr, "{}: {}x{}, {} spp, {}\n", a.output, film.width(), film.height(),
+        const PixelBounds& c = options.crop;
+        fmt::print(stderr, "{}: {}x{}{}, {} spp, {}\n", a.output,
+                   c.empty() ? film.width() : c.x1 - c.x0, c.empty() ? film.height() : c.y1 - c.y0,
+                   c.empty() ? "" : fmt::format(" (crop of {}x{})", film.width(), film.height()),
                    options.spp, integrator->describe());
         fmt::print(stderr, "{:.2f} s, {:.2f} M rays/s{}\n", stats.seconds,
                    mega_rays_per_second(stats),
                    stats.interrupted ? ", interrupted: wrote the samples finished so far" : "");
-        if (film.dropped_samples() > 0)
-            fmt::print(stderr, "warning: {} samples were NaN or infinite and were dropped\n",
-                       film.dropped_samples());
+        if (film.dropped_samples() > 0) {
+            std::string where;
+            for (const PixelCoord p : film.pixels_with_dropped_samples(5))
+                where += fmt::format(" ({}, {})", p.x, p.y);
+            fmt::print(stderr,
+                       "warning: {} samples were NaN or infinite and were dropped; first at "
+                       "pixels{} (see them with --pixel X,Y)\n",
+                       film.dropped_samples(), where);
+        }
     }
     return stats.interrupted ? kExitInterrupted : 0;
 }
@@ -65,6 +117,9 @@ Run add_render_command(CLI::App& app) {
     cmd->add_flag("--technique-layers", args->technique_layers,
                   "write each technique's weighted contribution as EXR layers "
                   "(emitted, light, bsdf); they sum to the image");
+    cmd->add_option("--pixel", args->pixel,
+                    "render only pixel X,Y and print each of its samples with its techniques' "
+                    "terms (writes no image)");
     add_render_options(*cmd, args->setup);
     return [cmd, args]() -> int { return *cmd ? run_render(*args) : -1; };
 }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -69,6 +70,19 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
                    "scale sample values down to at most this (0: off); biased, it trades "
                    "fireflies' energy for less noise")
         ->capture_default_str();
+    cmd.add_option("--filter", s.filter,
+                   "pixel filter: box|triangle|gaussian|mitchell, by filter importance sampling")
+        ->capture_default_str();
+    cmd.add_option("--filter-radius", s.filter_radius,
+                   "filter radius in pixels (0: the filter's default: box 0.5, triangle 1, "
+                   "gaussian 1.5, mitchell 2)")
+        ->capture_default_str();
+    cmd.add_option("--crop", s.crop,
+                   "render only the pixels X0 <= x < X1, Y0 <= y < Y1, given as X0,X1,Y0,Y1; "
+                   "the image written is that window");
+    cmd.add_option("--aov", s.aov,
+                   "first-hit channels written as EXR layers, comma-separated: "
+                   "albedo,normal,depth,position");
     cmd.add_flag("-q,--quiet", s.quiet, "no progress bar or summary");
 }
 
@@ -150,9 +164,23 @@ RenderOptions render_options(const RenderSetup& s) {
     if (s.spp <= 0) throw Error(fmt::format("--spp must be >= 1, got {}", s.spp));
     if (s.threads < 0 || s.threads > 1024)
         throw Error(fmt::format("--threads must be in 0..1024, got {}", s.threads));
+    RenderOptions o;
+    if (!s.crop.empty()) {
+        PixelBounds& b = o.crop;
+        char extra = 0;
+        if (std::sscanf(s.crop.c_str(), "%d,%d,%d,%d%c", &b.x0, &b.x1, &b.y0, &b.y1, &extra) != 4 ||
+            b.x0 < 0 || b.y0 < 0 || b.empty())
+            throw Error(fmt::format("--crop: expected X0,X1,Y0,Y1 with 0 <= X0 < X1 and "
+                                    "0 <= Y0 < Y1 (e.g. 10,50,20,40), got '{}'",
+                                    s.crop));
+    }
+    if (!(s.filter_radius >= 0) || !std::isfinite(s.filter_radius))
+        throw Error(fmt::format("--filter-radius must be finite and >= 0 (0: the filter's "
+                                "default), got {}",
+                                s.filter_radius));
+    o.filter = make_filter(s.filter, s.filter_radius);
     if (!(s.clamp >= 0) || !std::isfinite(s.clamp))
         throw Error(fmt::format("--clamp must be finite and >= 0 (0: off), got {}", s.clamp));
-    RenderOptions o;
     o.clamp = s.clamp;
     o.spp = s.spp;
     o.threads = s.threads;
@@ -160,10 +188,35 @@ RenderOptions render_options(const RenderSetup& s) {
     return o;
 }
 
-void write_film(const std::string& path, const Film& film, float exposure) {
-    std::vector<NamedLayer> layers = {{"variance", film.variance_of_mean()}};
-    for (auto& l : film.technique_layers()) layers.push_back(std::move(l));
-    write_image(path, film.mean(), layers, exposure);
+std::vector<Aov> aov_list(const RenderSetup& s) {
+    std::vector<Aov> out;
+    for (size_t start = 0; start < s.aov.size();) {
+        const size_t comma = std::min(s.aov.find(',', start), s.aov.size());
+        const Aov a = aov_from_name(s.aov.substr(start, comma - start));
+        if (std::find(out.begin(), out.end(), a) != out.end())
+            throw Error(fmt::format("--aov: '{}' is given twice", aov_name(a)));
+        out.push_back(a);
+        start = comma + 1;
+    }
+    return out;
+}
+
+namespace {
+Image crop_image(const Image& image, const PixelBounds& b) {
+    if (b.empty()) return image;
+    Image out(b.x1 - b.x0, b.y1 - b.y0);
+    for (int y = b.y0; y < b.y1; ++y)
+        for (int x = b.x0; x < b.x1; ++x) out.at(x - b.x0, y - b.y0) = image.at(x, y);
+    return out;
+}
+} // namespace
+
+void write_film(const std::string& path, const Film& film, float exposure,
+                const PixelBounds& crop) {
+    std::vector<NamedLayer> layers = {{"variance", crop_image(film.variance_of_mean(), crop)}};
+    for (auto& l : film.technique_layers()) layers.push_back({l.name, crop_image(l.image, crop)});
+    for (auto& l : film.aov_layers()) layers.push_back({l.name, crop_image(l.image, crop)});
+    write_image(path, crop_image(film.mean(), crop), layers, exposure);
 }
 
 double mega_rays_per_second(const RenderStats& stats) {

@@ -31,6 +31,10 @@ struct RenderSetup {
     int rr_depth = 1;
     std::string env_constant; // "R,G,B", empty for none
     float clamp = 0;
+    std::string filter = "box";
+    float filter_radius = 0; // 0: the filter's own default
+    std::string crop;        // "X0,X1,Y0,Y1", empty for the whole image
+    std::string aov;         // "albedo,normal,...", empty for none
     bool quiet = false;
 };
 
@@ -47,9 +51,13 @@ std::unique_ptr<Integrator> make_integrator(const RenderSetup& s);
 std::unique_ptr<Sampler> make_sampler(const RenderSetup& s);
 RenderOptions render_options(const RenderSetup& s);
 
+// The AOVs --aov names.
+std::vector<Aov> aov_list(const RenderSetup& s);
+
 // Writes the film's mean to `path`; an EXR also gets the `variance` layer and the film's
-// technique layers.
-void write_film(const std::string& path, const Film& film, float exposure = 0);
+// technique and AOV layers. With a crop window only that window is written.
+void write_film(const std::string& path, const Film& film, float exposure = 0,
+                const PixelBounds& crop = {});
 
 // Millions of rays per second of a finished render.
 double mega_rays_per_second(const RenderStats& stats);

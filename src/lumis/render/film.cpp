@@ -3,12 +3,25 @@
 #include <cmath>
 
 #include "lumis/math/error.h"
+#include "lumis/math/names.h"
 
 namespace lumis {
 
-Film::Film(int width, int height, std::vector<std::string> technique_names)
+namespace {
+const NameTable<Aov> kAovs("AOV", {{"albedo", Aov::albedo},
+                                   {"normal", Aov::normal},
+                                   {"depth", Aov::depth},
+                                   {"position", Aov::position}});
+} // namespace
+
+Aov aov_from_name(std::string_view name) { return kAovs.parse(name); }
+
+std::string_view aov_name(Aov a) { return kAovs.name(a); }
+
+Film::Film(int width, int height, std::vector<std::string> technique_names, std::vector<Aov> aovs)
     : w_(width), h_(height), names_(std::move(technique_names)), px_(size_t(width) * height),
-      technique_sums_(px_.size() * names_.size()) {
+      technique_sums_(px_.size() * names_.size()), aovs_(std::move(aovs)),
+      aov_sums_(px_.size() * aovs_.size()) {
     if (width <= 0 || height <= 0) throw Error("film resolution must be positive");
     if (names_.size() > kMaxTechniques) throw Error("too many technique channels");
 }
@@ -37,6 +50,16 @@ void Film::add(PixelCoord p, const SampleValue& s, float weight, const SampledWa
         const Rgb c = to_rgb(s.techniques[t], lambda);
         for (int k = 0; k < 3; ++k) sums[t][k] += w * c[k];
     }
+    TechniqueSums* aov = aov_sums_.data() + index(p) * aovs_.size();
+    for (size_t a = 0; a < aovs_.size(); ++a)
+        for (int k = 0; k < 3; ++k) aov[a][k] += w * s.aov[size_t(aovs_[a])][k];
+}
+
+std::vector<PixelCoord> Film::pixels_with_dropped_samples(size_t max) const {
+    std::vector<PixelCoord> out;
+    for (size_t i = 0; i < px_.size() && out.size() < max; ++i)
+        if (px_[i].dropped > 0) out.push_back({int(i % size_t(w_)), int(i / size_t(w_))});
+    return out;
 }
 
 uint64_t Film::total_samples() const {
@@ -82,19 +105,31 @@ Image Film::variance_of_mean() const {
     return img;
 }
 
+Image Film::weighted_mean(const std::vector<TechniqueSums>& sums, size_t count,
+                          size_t which) const {
+    Image img(w_, h_);
+    for (size_t i = 0; i < px_.size(); ++i) {
+        const Pixel& p = px_[i];
+        if (p.n == 0 || p.w == 0) continue;
+        const double inv = 1.0 / p.w;
+        const TechniqueSums& s = sums[i * count + which];
+        img.pixels()[i] = Rgb(float(s[0] * inv), float(s[1] * inv), float(s[2] * inv));
+    }
+    return img;
+}
+
 std::vector<NamedLayer> Film::technique_layers() const {
     std::vector<NamedLayer> layers;
-    for (size_t t = 0; t < names_.size(); ++t) {
-        Image img(w_, h_);
-        for (size_t i = 0; i < px_.size(); ++i) {
-            const Pixel& p = px_[i];
-            if (p.n == 0 || p.w == 0) continue;
-            const double inv = 1.0 / p.w;
-            const TechniqueSums& s = technique_sums_[i * names_.size() + t];
-            img.pixels()[i] = Rgb(float(s[0] * inv), float(s[1] * inv), float(s[2] * inv));
-        }
-        layers.push_back({names_[t], std::move(img)});
-    }
+    for (size_t t = 0; t < names_.size(); ++t)
+        layers.push_back({names_[t], weighted_mean(technique_sums_, names_.size(), t)});
+    return layers;
+}
+
+std::vector<NamedLayer> Film::aov_layers() const {
+    std::vector<NamedLayer> layers;
+    for (size_t a = 0; a < aovs_.size(); ++a)
+        layers.push_back(
+            {std::string(aov_name(aovs_[a])), weighted_mean(aov_sums_, aovs_.size(), a)});
     return layers;
 }
 

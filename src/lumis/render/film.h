@@ -17,9 +17,11 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lumis/image/image.h"
+#include "lumis/math/rgb.h"
 #include "lumis/math/spectrum.h"
 #include "lumis/math/wavelengths.h"
 #include "lumis/samplers/sampler.h"
@@ -28,10 +30,24 @@ namespace lumis {
 
 inline constexpr int kMaxTechniques = 3;
 
-// What one camera sample brings: the radiance estimate and its split by technique.
+// First-hit channels (arbitrary output variables), for denoisers and debugging: what the camera
+// ray's first hit is, averaged over the pixel's samples like the image. Zero where it escapes.
+//   albedo    the BSDF's directional albedo, estimated by the first direction's f|cos|/p
+//   normal    the shading normal (render space = world axes)
+//   depth     the distance from the camera
+//   position  the hit point in world space
+enum class Aov { albedo, normal, depth, position };
+inline constexpr int kAovCount = 4;
+// Names as on the command line; throws lumis::Error listing the valid ones on a typo.
+Aov aov_from_name(std::string_view name);
+std::string_view aov_name(Aov a);
+
+// What one camera sample brings: the radiance estimate, its split by technique, and the first
+// hit's channels.
 struct SampleValue {
     Spectrum value;
     std::array<Spectrum, kMaxTechniques> techniques{};
+    std::array<Rgb, kAovCount> aov{};
 
     // A technique's contribution counts in its channel and in the value.
     void add(int technique, Spectrum c) {
@@ -42,7 +58,8 @@ struct SampleValue {
 
 class Film {
   public:
-    Film(int width, int height, std::vector<std::string> technique_names = {});
+    Film(int width, int height, std::vector<std::string> technique_names = {},
+         std::vector<Aov> aovs = {});
 
     // Only one thread adds to a given pixel at a time (tiles own their pixels). `weight` is the
     // filter's f/p for this sample (1 for the box filter).
@@ -61,6 +78,10 @@ class Film {
     // expected squared error of that pixel. 0 where a pixel has fewer than two samples.
     Image variance_of_mean() const;
     std::vector<NamedLayer> technique_layers() const;
+    // One layer per AOV asked for, named as on the command line.
+    std::vector<NamedLayer> aov_layers() const;
+    // Pixels where samples were dropped, the first `max` in scanline order.
+    std::vector<PixelCoord> pixels_with_dropped_samples(size_t max) const;
     const std::vector<std::string>& technique_names() const { return names_; }
 
   private:
@@ -79,6 +100,10 @@ class Film {
     std::vector<std::string> names_;
     std::vector<Pixel> px_;
     std::vector<TechniqueSums> technique_sums_; // names_.size() per pixel, only when asked for
+    std::vector<Aov> aovs_;
+    std::vector<TechniqueSums> aov_sums_; // aovs_.size() per pixel
+    // The weighted means of `sums` (count per pixel), as an image.
+    Image weighted_mean(const std::vector<TechniqueSums>& sums, size_t count, size_t which) const;
 };
 
 } // namespace lumis

@@ -227,14 +227,22 @@ bool PathIntegrator::sample_directions(const Path& path, const SurfaceHit& hit, 
     return goes_on;
 }
 
+void PathIntegrator::record_first_hit(const Scene& scene, const SurfaceHit& hit,
+                                      SampleValue& value) const {
+    const Vec3 n = hit.si.ns, p = scene.to_world(hit.si.p);
+    value.aov[size_t(Aov::normal)] = Rgb(n.x, n.y, n.z);
+    value.aov[size_t(Aov::depth)] = Rgb(hit.si.t * length(hit.si.wo));
+    value.aov[size_t(Aov::position)] = Rgb(p.x, p.y, p.z);
+}
+
 bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<SurfaceHit>& hit,
                             Sampler& sampler, PathWorkspace& ws, SampleValue& value) const {
     add_emission(scene, path, path.ray, hit, value);
+    if (hit && path.depth == 0) record_first_hit(scene, *hit, value);
     if (!hit || path.depth >= opt_.max_depth) return false;
     ws.scratch.reset();
-    const Bsdf* bsdf = hit->material
-                           ? hit->material->bsdf(hit->si, SampledWavelengths::rgb(), ws.scratch)
-                           : nullptr;
+    const SampledWavelengths lambda = SampledWavelengths::rgb();
+    const Bsdf* bsdf = hit->material ? hit->material->bsdf(hit->si, lambda, ws.scratch) : nullptr;
     if (!bsdf) return false; // a surface that reflects nothing
     const Frame frame(hit->si.ns);
     const Shading sh{bsdf, frame, frame.to_local(hit->si.wo)};
@@ -245,6 +253,8 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     // The extra directions' emission is part of this vertex's estimate; the path itself goes on
     // only if the next vertex would add something: at max_depth it only counts emission.
     if (!goes_on) return false;
+    // The first direction's f|cos|/p, before roulette: an estimate of the albedo.
+    if (path.depth == 0) value.aov[size_t(Aov::albedo)] = to_rgb(next.beta, lambda);
     if (next.depth >= opt_.max_depth && next.rule == EmissionRule::none && !next.specular_bounce)
         return false;
     // Russian roulette on β·η² (η² undoes the radiance scaling of refraction, which says nothing

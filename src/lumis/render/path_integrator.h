@@ -110,6 +110,8 @@ class PathIntegrator : public Integrator {
                 Sampler& sampler, PathWorkspace& ws, SampleValue& value) const;
     // The emission a ray from the path's last vertex finds at `hit` (or, escaping, from the
     // infinite lights), weighted by the path's rule, added to `value`.
+    // The first hit's AOVs (film.h) but the albedo, which the first direction gives.
+    void record_first_hit(const Scene& scene, const SurfaceHit& hit, SampleValue& value) const;
     void add_emission(const Scene& scene, const Path& path, const Ray& ray,
                       const std::optional<SurfaceHit>& hit, SampleValue& value) const;
     void sample_lights(const Scene& scene, const Path& path, const SurfaceHit& hit,

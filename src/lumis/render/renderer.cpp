@@ -20,11 +20,11 @@ struct Tile {
     int x0, y0, x1, y1;
 };
 
-std::vector<Tile> make_tiles(int w, int h) {
+std::vector<Tile> make_tiles(const PixelBounds& b) {
     std::vector<Tile> tiles;
-    for (int y = 0; y < h; y += kTileSize)
-        for (int x = 0; x < w; x += kTileSize)
-            tiles.push_back({x, y, std::min(x + kTileSize, w), std::min(y + kTileSize, h)});
+    for (int y = b.y0; y < b.y1; y += kTileSize)
+        for (int x = b.x0; x < b.x1; x += kTileSize)
+            tiles.push_back({x, y, std::min(x + kTileSize, b.x1), std::min(y + kTileSize, b.y1)});
     return tiles;
 }
 
@@ -46,8 +46,9 @@ struct ThreadState {
     std::unique_ptr<Sampler> sampler;
     std::unique_ptr<Integrator::Workspace> workspace;
     TraceContext trace;
-    // One sample index of a tile: its camera samples and their values.
+    // One sample index of a tile: its camera samples, their filter weights and values.
     std::vector<CameraSample> samples;
+    std::vector<float> weights;
     std::vector<SampleValue> values;
 };
 
@@ -63,43 +64,60 @@ void clamp_value(SampleValue& v, float clamp) {
 
 // Sample `index` of every pixel of a tile: the camera rays are drawn first, then the integrator
 // estimates them together (tracing them as a batch), and each pixel receives its value.
-void render_tile_sample(const Scene& scene, const Integrator& integrator, const Tile& tile,
-                        uint32_t index, Film& film, float clamp, ThreadState& ts) {
-    ts.samples.clear();
+void render_tile_sample(const Scene& scene, const Integrator& integrator, const Filter& filter,
+                        const Tile& tile, uint32_t index, Film& film, float clamp,
+                        ThreadState& ts) {
+    const size_t n = size_t(tile.x1 - tile.x0) * size_t(tile.y1 - tile.y0);
+    ts.samples.resize(n);
+    ts.weights.resize(n);
+    size_t k = 0;
     for (int y = tile.y0; y < tile.y1; ++y)
-        for (int x = tile.x0; x < tile.x1; ++x) {
-            ts.sampler->start_pixel_sample({x, y}, index);
-            const Vec2 u = ts.sampler->get_pixel2d();
-            ts.samples.push_back(
-                {scene.camera().generate_ray({float(x) + u.x, float(y) + u.y}), {x, y}, index});
-        }
-    ts.values.resize(ts.samples.size());
+        for (int x = tile.x0; x < tile.x1; ++x, ++k)
+            ts.weights[k] = make_camera_sample(scene.camera(), filter, *ts.sampler, {x, y}, index,
+                                               ts.samples[k]);
+    ts.values.resize(n);
     integrator.li_batch(scene, ts.samples, scene.camera().sample_dimensions(), *ts.sampler,
                         *ts.workspace, ts.values, ts.trace);
-    for (size_t k = 0; k < ts.samples.size(); ++k) {
+    for (k = 0; k < n; ++k) {
         clamp_value(ts.values[k], clamp);
-        film.add(ts.samples[k].pixel, ts.values[k]);
+        film.add(ts.samples[k].pixel, ts.values[k], ts.weights[k]);
     }
 }
 
 } // namespace
+
+float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, Sampler& sampler,
+                         PixelCoord pixel, uint32_t index, CameraSample& out) {
+    sampler.start_pixel_sample(pixel, index);
+    const FilterSample fs = filter.sample(sampler.get_pixel2d());
+    out.ray = camera.generate_ray({float(pixel.x) + 0.5f + fs.p.x, float(pixel.y) + 0.5f + fs.p.y});
+    out.pixel = pixel;
+    out.index = index;
+    return fs.weight;
+}
 
 RenderStats render(const Scene& scene, const Integrator& integrator, const Sampler& sampler,
                    Film& film, const RenderOptions& options) {
     if (options.spp <= 0) throw Error("samples per pixel must be >= 1");
     if (film.width() != scene.camera().width() || film.height() != scene.camera().height())
         throw Error("film and camera resolutions differ");
-    const std::vector<Tile> tiles = make_tiles(film.width(), film.height());
+    const PixelBounds all{0, film.width(), 0, film.height()};
+    const PixelBounds crop = options.crop.empty() ? all : options.crop;
+    if (crop.x0 < 0 || crop.y0 < 0 || crop.x1 > film.width() || crop.y1 > film.height())
+        throw Error("the crop window reaches outside the image");
+    const std::vector<Tile> tiles = make_tiles(crop);
+    const BoxFilter box;
+    const Filter& filter = options.filter ? *options.filter : box;
     const std::vector<int> passes = make_passes(options.spp);
     if (options.ray_log) options.ray_log->assign(tiles.size(), {});
 
     const int threads =
         options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(threads);
-    tbb::enumerable_thread_specific<ThreadState> state([&] {
-        return ThreadState{sampler.clone(), integrator.make_workspace(), {}, {}, {}};
-    });
-    Progress progress(uint64_t(film.width()) * film.height() * options.spp, options.progress);
+    tbb::enumerable_thread_specific<ThreadState> state(
+        [&] { return ThreadState{sampler.clone(), integrator.make_workspace(), {}, {}, {}, {}}; });
+    Progress progress(uint64_t(crop.x1 - crop.x0) * (crop.y1 - crop.y0) * options.spp,
+                      options.progress);
     std::atomic<bool> stopped{false};
 
     const auto start = std::chrono::steady_clock::now();
@@ -115,8 +133,8 @@ RenderStats render(const Scene& scene, const Integrator& integrator, const Sampl
                 ts.trace.log = options.ray_log ? &(*options.ray_log)[t] : nullptr;
                 const Tile& tile = tiles[t];
                 for (int i = first_index; i < first_index + pass_spp; ++i)
-                    render_tile_sample(scene, integrator, tile, uint32_t(i), film, options.clamp,
-                                       ts);
+                    render_tile_sample(scene, integrator, filter, tile, uint32_t(i), film,
+                                       options.clamp, ts);
                 progress.advance(uint64_t(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * pass_spp);
             });
         });

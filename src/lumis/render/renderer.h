@@ -8,14 +8,27 @@
 #include <vector>
 
 #include "lumis/render/film.h"
+#include "lumis/render/filter.h"
 #include "lumis/render/integrator.h"
 #include "lumis/samplers/sampler.h"
 #include "lumis/scene/scene.h"
 
 namespace lumis {
 
+// A window of pixels, pbrt's pixel bounds: x0 ≤ x < x1, y0 ≤ y < y1.
+struct PixelBounds {
+    int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    bool contains(PixelCoord p) const { return p.x >= x0 && p.x < x1 && p.y >= y0 && p.y < y1; }
+};
+
 struct RenderOptions {
     int spp = 16;
+    // The pixel filter the film positions are drawn from (filter importance sampling); null for
+    // the box of radius 0.5, the pixel itself.
+    std::shared_ptr<const Filter> filter;
+    // Only these pixels are rendered (empty: the whole image).
+    PixelBounds crop;
     int threads = 0; // 0: all hardware threads
     bool progress = false;
     // Sample values whose largest channel exceeds this are scaled down to it (0: off). Biased:
@@ -33,6 +46,12 @@ struct RenderStats {
 };
 
 inline constexpr int kTileSize = 16;
+
+// Camera sample `index` of `pixel`, as the renderer draws it: the sampler is started at (pixel,
+// index), get_pixel2d() draws the filter offset p and its weight w = f/p (render/filter.h), and
+// the ray leaves through raster position pixel + (0.5, 0.5) + p. Returns the weight.
+float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, Sampler& sampler,
+                         PixelCoord pixel, uint32_t index, CameraSample& out);
 
 RenderStats render(const Scene& scene, const Integrator& integrator, const Sampler& sampler,
                    Film& film, const RenderOptions& options);
