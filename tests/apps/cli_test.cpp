@@ -203,7 +203,36 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"UnknownLightSampling",
                      render_args({"--light-sampling", "foo"}),
                      {"foo", "area", "solid-angle"}},
-        BadInputCase{"UnknownIntegrator", render_args({"--integrator", "foo"}), {"foo"}},
+        BadInputCase{"UnknownIntegrator",
+                     render_args({"--integrator", "foo"}),
+                     {"foo", "direct", "path", "normals", "albedo", "depth"}},
+        BadInputCase{"MaxDepthBelowMinusOne",
+                     render_args({"--integrator", "path", "--max-depth", "-2"}),
+                     {"--max-depth", "-2"}},
+        BadInputCase{"NegativeRrDepth", render_args({"--rr-depth", "-1"}), {"--rr-depth"}},
+        BadInputCase{"UnknownFilter",
+                     render_args({"--filter", "gauss"}),
+                     {"gauss", "box", "triangle", "gaussian", "mitchell"}},
+        BadInputCase{
+            "NegativeFilterRadius", render_args({"--filter-radius", "-1"}), {"--filter-radius"}},
+        BadInputCase{"HugeFilterRadius",
+                     render_args({"--filter", "mitchell", "--filter-radius", "100"}),
+                     {"100"}},
+        BadInputCase{"MalformedEnvConstant",
+                     render_args({"--env-constant", "1,2"}),
+                     {"--env-constant", "R,G,B", "1,2"}},
+        BadInputCase{
+            "NegativeEnvConstant", render_args({"--env-constant", "1,-2,3"}), {"--env-constant"}},
+        BadInputCase{"UnknownLightSelection",
+                     render_args({"--light-selection", "random"}),
+                     {"random", "uniform", "power"}},
+        BadInputCase{"MalformedCrop", render_args({"--crop", "1,2,3"}), {"--crop", "X0,X1,Y0,Y1"}},
+        BadInputCase{
+            "CropOutsideTheImage", render_args({"--crop", "0,5000,0,4"}), {"crop", "outside"}},
+        BadInputCase{"UnknownAov", render_args({"--aov", "albedo,foo"}), {"foo", "normal"}},
+        BadInputCase{
+            "PixelOutsideTheImage", render_args({"--pixel", "9999,0"}), {"--pixel", "9999,0"}},
+        BadInputCase{"NegativeClamp", render_args({"--clamp", "-1"}), {"--clamp"}},
         BadInputCase{"BenchZeroRepeats",
                      {"bench", "builtin:veach-mis", "--resolution", "16x10", "--repeats", "0"},
                      {"--repeats", "1 to 1000"}},
@@ -592,6 +621,39 @@ TEST_F(CliTest, BenchJsonHasPositiveRates) {
     EXPECT_GE(outside, 0.0);
     EXPECT_LT(outside, 1.0);
     EXPECT_TRUE(listing().empty()) << "bench wrote a file";
+}
+
+// --crop writes just the window; --aov adds one layer per channel; --pixel prints one line per
+// sample and their mean, which equals that pixel of a full render with the same seed.
+TEST_F(CliTest, CropAovsAndOnePixel) {
+    const ProcessResult r =
+        lumis({"render", "builtin:cornell-box", "--integrator", "path", "--resolution", "32x32",
+               "--spp", "4", "--crop", "8,20,4,12", "--aov", "albedo,normal,depth,position", "-o",
+               file("crop.exr"), "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const Image im = read_image(file("crop.exr"));
+    EXPECT_EQ(im.width(), 12);
+    EXPECT_EQ(im.height(), 8);
+    std::vector<std::string> names;
+    for (const NamedLayer& l : read_exr_layers(file("crop.exr"))) names.push_back(l.name);
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"albedo", "depth", "normal", "position", "variance"}));
+
+    const ProcessResult full =
+        lumis({"render", "builtin:cornell-box", "--integrator", "path", "--resolution", "32x32",
+               "--spp", "3", "-o", file("full.pfm"), "--quiet"});
+    ASSERT_EQ(full.exit_code, 0) << describe(full);
+    const ProcessResult px = lumis({"render", "builtin:cornell-box", "--integrator", "path",
+                                    "--resolution", "32x32", "--spp", "3", "--pixel", "17,20"});
+    ASSERT_EQ(px.exit_code, 0) << describe(px);
+    EXPECT_NE(px.out.find("sample    2"), std::string::npos) << px.out;
+    EXPECT_EQ(px.out.find("sample    3"), std::string::npos) << px.out;
+    const size_t at = px.out.find("mean ");
+    ASSERT_NE(at, std::string::npos) << px.out;
+    float m[3];
+    ASSERT_EQ(std::sscanf(px.out.c_str() + at, "mean %f %f %f", &m[0], &m[1], &m[2]), 3);
+    const Rgb expected = read_image(file("full.pfm")).at(17, 20);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[c], expected[c], 1e-5f * (1 + expected[c])) << c;
 }
 
 TEST_F(CliTest, DemoWritesEveryStrategyAndAMontage) {
