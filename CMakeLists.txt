@@ -23,17 +23,80 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
-# The library: one folder per concept of the lecture (see DESIGN.md).
-file(GLOB_RECURSE LUMIS_SOURCES CONFIGURE_DEPENDS src/lumis/*.cpp)
-add_library(lumis STATIC ${LUMIS_SOURCES})
-target_include_directories(lumis PUBLIC src)
-target_link_libraries(lumis PUBLIC embree TBB::tbb OpenEXR::OpenEXR Imath::Imath PNG::PNG
-                      fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+# The library: one target per layer, i.e. per folder of src/lumis/ (DESIGN.md, "The data path").
+# cmake/lumis_layers.cmake holds the table of which layer may use which; lumis_add_layer refuses a
+# link the table does not allow, so the link graph cannot drift from the rule. Each layer links
+# PUBLIC only the layers below it that it uses (their headers are in its headers), and PRIVATE the
+# packages only its .cpp files include: a static library still passes those on to the final link,
+# but their include directories stay out of the layers above (Embree stays inside geometry).
+include(cmake/lumis_layers.cmake)
 
+# lumis_add_layer(<layer> [LAYERS <layer>...] [PUBLIC <lib>...] [PRIVATE <lib>...])
+# Builds lumis_<layer> from src/lumis/<layer>/**/*.cpp: a static library, or an INTERFACE library
+# if the folder holds headers only.
+function(lumis_add_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LAYERS;PUBLIC;PRIVATE")
+  if(NOT layer IN_LIST LUMIS_LAYERS)
+    message(FATAL_ERROR "lumis_add_layer(${layer}): not a layer of cmake/lumis_layers.cmake")
+  endif()
+  foreach(below IN LISTS arg_LAYERS)
+    if(NOT below IN_LIST LUMIS_LAYER_ALLOWS_${layer})
+      string(REPLACE ";" " " allowed "${LUMIS_LAYER_ALLOWS_${layer}}")
+      message(FATAL_ERROR "lumis_add_layer(${layer}): may not use layer '${below}' "
+                          "(allowed: ${allowed}); see cmake/lumis_layers.cmake")
+    endif()
+    if(NOT TARGET lumis_${below})
+      message(FATAL_ERROR "lumis_add_layer(${layer}): declare layer '${below}' before it")
+    endif()
+  endforeach()
+  list(TRANSFORM arg_LAYERS PREPEND lumis_)
+
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/lumis/${layer}/*.cpp)
+  if(sources)
+    add_library(lumis_${layer} STATIC ${sources})
+    set(scope PUBLIC)
+    target_link_libraries(lumis_${layer} PRIVATE ${arg_PRIVATE})
+  else()
+    add_library(lumis_${layer} INTERFACE)
+    set(scope INTERFACE)
+    if(arg_PRIVATE)
+      message(FATAL_ERROR "lumis_add_layer(${layer}): a header-only layer has no PRIVATE links")
+    endif()
+  endif()
+  # All layers share the include root src/ ("lumis/<layer>/x.h"), so the include directory alone
+  # does not keep a layer from seeing the headers above it: the CTest test `layering` does that.
+  target_include_directories(lumis_${layer} ${scope} ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(lumis_${layer} ${scope} ${arg_LAYERS} ${arg_PUBLIC})
+endfunction()
+
+lumis_add_layer(math)
+lumis_add_layer(sampling  LAYERS math)
+lumis_add_layer(samplers  LAYERS math sampling)
+# metrics.h puts nlohmann::json in its interface, hence PUBLIC.
+lumis_add_layer(image     LAYERS math
+                          PUBLIC nlohmann_json::nlohmann_json
+                          PRIVATE OpenEXR::OpenEXR Imath::Imath PNG::PNG fmt::fmt)
+# Only geometry/*.cpp include Embree (embree_scene.h declares the handles itself).
+lumis_add_layer(geometry  LAYERS math sampling PRIVATE embree fmt::fmt)
+lumis_add_layer(bsdfs     LAYERS math sampling PRIVATE fmt::fmt)
+lumis_add_layer(materials LAYERS math bsdfs geometry PRIVATE fmt::fmt)
+lumis_add_layer(lights    LAYERS math sampling geometry PRIVATE fmt::fmt)
+lumis_add_layer(scene     LAYERS math bsdfs geometry materials lights PRIVATE fmt::fmt)
+lumis_add_layer(render    LAYERS math sampling samplers image scene
+                          PRIVATE TBB::tbb fmt::fmt Threads::Threads)
+
+# Convenience target: every layer, for code that sits above them all (bench/, the apps tests).
+add_library(lumis INTERFACE)
+list(TRANSFORM LUMIS_LAYERS PREPEND lumis_ OUTPUT_VARIABLE lumis_layer_targets)
+target_link_libraries(lumis INTERFACE ${lumis_layer_targets})
+
+# The CLI links the layers it includes, and the packages its own files include.
 file(GLOB LUMIS_APP_SOURCES CONFIGURE_DEPENDS apps/lumis/*.cpp)
 add_executable(lumis_cli ${LUMIS_APP_SOURCES})
 set_target_properties(lumis_cli PROPERTIES OUTPUT_NAME lumis)
-target_link_libraries(lumis_cli PRIVATE lumis CLI11::CLI11)
+target_link_libraries(lumis_cli PRIVATE lumis_math lumis_samplers lumis_image lumis_scene
+                      lumis_render CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
+                      Threads::Threads)
 
 enable_testing()
 add_subdirectory(tests)
