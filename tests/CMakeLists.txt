@@ -1,21 +1,54 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per layer, so a layer's tests build without the layers after it.
-set(LUMIS_TEST_LAYERS math sampling samplers bsdfs lights geometry scene render image apps)
-foreach(layer ${LUMIS_TEST_LAYERS})
+# Test helpers, header-only. support/ (temporary directories) needs only GoogleTest; stats/ (the
+# chi-square and estimate kit) includes math, sampling and fmt, so only the tests of sampling and
+# the layers above it can use it.
+add_library(lumis_test_support INTERFACE)
+target_include_directories(lumis_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lumis_test_support INTERFACE GTest::gtest)
+add_library(lumis_test_stats INTERFACE)
+target_link_libraries(lumis_test_stats INTERFACE lumis_test_support lumis_math lumis_sampling
+                      fmt::fmt)
+
+# One test executable per layer, linked to its own layer (which brings the layers below it) and
+# never to `lumis`: a layer's tests then build, and link, without the layers after it. The CTest
+# test `layering` checks the same for the #include lines (cmake/check_layers.cmake).
+# Each entry: the folder, then what its tests link besides GoogleTest. Packages a test includes
+# itself are listed too (a layer's PRIVATE packages do not hand their include directories on).
+set(LUMIS_TEST_LINKS_math      lumis_math)
+set(LUMIS_TEST_LINKS_sampling  lumis_sampling lumis_test_stats fmt::fmt)
+set(LUMIS_TEST_LINKS_samplers  lumis_samplers lumis_test_stats)
+set(LUMIS_TEST_LINKS_image     lumis_image lumis_test_support OpenEXR::OpenEXR Imath::Imath PNG::PNG)
+set(LUMIS_TEST_LINKS_geometry  lumis_geometry)
+set(LUMIS_TEST_LINKS_bsdfs     lumis_bsdfs lumis_test_stats fmt::fmt)
+set(LUMIS_TEST_LINKS_materials lumis_materials)
+set(LUMIS_TEST_LINKS_lights    lumis_lights lumis_test_stats fmt::fmt)
+set(LUMIS_TEST_LINKS_scene     lumis_scene)
+set(LUMIS_TEST_LINKS_render    lumis_render lumis_test_stats fmt::fmt)
+# apps/ tests the CLI, above every layer; it runs it as a child process and reads its outputs.
+set(LUMIS_TEST_LINKS_apps      lumis lumis_test_support nlohmann_json::nlohmann_json
+                               Threads::Threads)
+
+foreach(layer ${LUMIS_LAYERS} apps)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${layer}/*_test.cpp)
   if(layer_sources)
+    if(NOT DEFINED LUMIS_TEST_LINKS_${layer})
+      message(FATAL_ERROR "tests/${layer}: say in tests/CMakeLists.txt what its tests link")
+    endif()
     add_executable(test_${layer} ${layer_sources})
     target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(test_${layer} PRIVATE lumis GTest::gtest GTest::gtest_main)
+    target_link_libraries(test_${layer} PRIVATE ${LUMIS_TEST_LINKS_${layer}}
+                          GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${layer} PRIVATE
-      LUMIS_CLI_PATH="$<TARGET_FILE:lumis_cli>"
       LUMIS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
-    add_dependencies(test_${layer} lumis_cli)
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# Only the apps tests run the CLI, so only they know its path and wait for it to be built.
+target_compile_definitions(test_apps PRIVATE LUMIS_CLI_PATH="$<TARGET_FILE:lumis_cli>")
+add_dependencies(test_apps lumis_cli)
 
 # The allocation counter (apps/lumis/allocation_counter.cpp) replaces the global operator new of
 # the executable that links it. test_apps otherwise runs the CLI as a child process and links no
@@ -23,3 +56,9 @@ endforeach()
 # run on the replaced operator new too, which only forwards to malloc and free.
 target_sources(test_apps PRIVATE ${CMAKE_SOURCE_DIR}/apps/lumis/allocation_counter.cpp)
 target_include_directories(test_apps PRIVATE ${CMAKE_SOURCE_DIR}/apps/lumis)
+
+# The layering rule itself: no #include up a layer or sideways, no Embree outside geometry/*.cpp.
+# It reads the sources, so it needs no build and runs in well under a second.
+add_test(NAME layering
+         COMMAND ${CMAKE_COMMAND} -DLUMIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
