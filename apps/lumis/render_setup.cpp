@@ -11,6 +11,7 @@
 #include "lumis/math/error.h"
 #include "lumis/render/progress.h"
 #include "lumis/samplers/independent.h"
+#include "lumis/scene/scene_loader.h"
 
 namespace lumis::cli {
 
@@ -113,18 +114,7 @@ std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
     options.light_sampling = area_sampling_from_name(s.light_sampling);
     options.light_selection = light_selection_from_name(s.light_selection);
     if (!s.env_constant.empty()) options.environment = parse_rgb("--env-constant", s.env_constant);
-    std::unique_ptr<Scene> scene;
-    const std::string prefix = "builtin:";
-    if (s.scene.rfind(prefix, 0) == 0) {
-        scene = make_builtin_scene(s.scene.substr(prefix.size()), options);
-    } else if (!std::filesystem::exists(s.scene)) {
-        throw Error(fmt::format("cannot open scene '{}': no such file", s.scene));
-    } else {
-        throw Error(fmt::format("cannot read scene '{}': scene files are not supported yet; use "
-                                "builtin:NAME (builtin:veach-mis, builtin:cornell-box, "
-                                "builtin:sphere-over-plane)",
-                                s.scene));
-    }
+    std::unique_ptr<Scene> scene = lumis::load_scene(s.scene, options);
     if (!s.resolution.empty()) {
         int w = 0, h = 0;
         parse_resolution(s.resolution, w, h);
