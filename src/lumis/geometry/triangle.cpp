@@ -20,7 +20,7 @@ ShapeSample Triangle::sample_area(Vec2 u) const {
     const Vec3 b = sample_uniform_triangle(u);
     ShapeSample s;
     s.p = mesh_->point(index_, b.y, b.z, s.p_error);
-    s.n = mesh_->geometric_normal(index_, b.y, b.z);
+    s.n = mesh_->geometric_normal(index_);
     s.pdf = 1.0f / area_;
     return s;
 }
@@ -50,7 +50,7 @@ std::optional<ShapeHit> Triangle::intersect(const Ray& ray) const {
     if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
     Vec3 err;
     return ShapeHit{float(t), m.point(index_, float(b1), float(b2), err),
-                    m.geometric_normal(index_, float(b1), float(b2))};
+                    m.geometric_normal(index_)};
 }
 
 std::string Triangle::describe() const {

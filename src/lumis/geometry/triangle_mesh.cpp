@@ -34,6 +34,7 @@ TriangleMesh TriangleMesh::transformed(const Transform& t) const {
     TriangleMesh m = *this;
     for (Vec3& p : m.positions) p = t.point(p);
     for (Vec3& n : m.normals) n = normalize(t.normal(n));
+    m.face_normals.clear();
     // The determinant of the linear part is negative when the transform mirrors.
     const auto& a = t.matrix().m;
     const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
@@ -58,17 +59,23 @@ Vec3 TriangleMesh::point(uint32_t tri, float b1, float b2, Vec3& p_error) const 
     return p0 * b0 + p1 * b1 + p2 * b2;
 }
 
-Vec3 TriangleMesh::geometric_normal(uint32_t tri, float b1, float b2) const {
+Vec3 TriangleMesh::oriented_normal(uint32_t tri) const {
     const uint32_t i0 = indices[3 * tri], i1 = indices[3 * tri + 1], i2 = indices[3 * tri + 2];
     Vec3 n = normalize(cross(positions[i1] - positions[i0], positions[i2] - positions[i0]));
     if (!normals.empty()) {
         // Vertex normals decide which side is the front (pbrt's convention).
-        const Vec3 ns = normals[i0] * (1 - b1 - b2) + normals[i1] * b1 + normals[i2] * b2;
-        if (dot(n, ns) < 0) n = -n;
+        if (dot(n, normals[i0] + normals[i1] + normals[i2]) < 0) n = -n;
     } else if (reverse_orientation) {
         n = -n;
     }
     return n;
+}
+
+void TriangleMesh::compute_face_normals() {
+    face_normals.clear();
+    std::vector<Vec3> n(triangle_count());
+    for (uint32_t t = 0; t < n.size(); ++t) n[t] = oriented_normal(t);
+    face_normals = std::move(n);
 }
 
 SurfaceInteraction TriangleMesh::interaction(uint32_t tri, float b1, float b2, const Ray& ray,
@@ -79,7 +86,7 @@ SurfaceInteraction TriangleMesh::interaction(uint32_t tri, float b1, float b2, c
     si.t = t;
     si.wo = -normalize(ray.d);
     si.primitive_id = tri;
-    si.ng = geometric_normal(tri, b1, b2);
+    si.ng = geometric_normal(tri);
     const float b0 = 1 - b1 - b2;
 
     // uv: the vertices' own, or pbrt's default (0,0), (1,0), (1,1). ∂p/∂u and ∂p/∂v solve

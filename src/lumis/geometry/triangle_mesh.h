@@ -20,12 +20,14 @@ struct TriangleMesh {
     // Flips the geometric normal of a mesh without vertex normals (pbrt's ReverseOrientation);
     // with vertex normals, they decide the orientation.
     bool reverse_orientation = false;
+    // Each triangle's unit geometric normal, oriented; empty until compute_face_normals().
+    std::vector<Vec3> face_normals;
 
     size_t triangle_count() const { return indices.size() / 3; }
 
     // The quad p0 p1 p2 p3 (in order around its boundary) as two triangles.
     static TriangleMesh quad(Vec3 p0, Vec3 p1, Vec3 p2, Vec3 p3) {
-        return {{p0, p1, p2, p3}, {0, 1, 2, 0, 2, 3}, {}, {}, false};
+        return {{p0, p1, p2, p3}, {0, 1, 2, 0, 2, 3}, {}, {}, false, {}};
     }
 
     // Throws lumis::Error naming what is inconsistent (index out of range, counts that differ).
@@ -39,10 +41,18 @@ struct TriangleMesh {
     // `ray` at distance t.
     SurfaceInteraction interaction(uint32_t triangle, float b1, float b2, const Ray& ray,
                                    float t) const;
-    // The unit geometric normal of a triangle, oriented as interaction() orients it, and the
-    // point at barycentrics (b1, b2) with its error bound.
-    Vec3 geometric_normal(uint32_t triangle, float b1, float b2) const;
+    // Caches every triangle's geometric normal: every hit and every light sample needs it.
+    void compute_face_normals();
+    // The unit geometric normal of a triangle: by the winding p0 → p1 → p2, turned toward the
+    // vertex normals (at the centroid) when there are any, else flipped by reverse_orientation.
+    Vec3 geometric_normal(uint32_t triangle) const {
+        return face_normals.empty() ? oriented_normal(triangle) : face_normals[triangle];
+    }
+    // The point at barycentrics (b1, b2) with its error bound.
     Vec3 point(uint32_t triangle, float b1, float b2, Vec3& p_error) const;
+
+  private:
+    Vec3 oriented_normal(uint32_t triangle) const;
 };
 
 } // namespace lumis

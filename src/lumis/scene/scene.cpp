@@ -38,8 +38,10 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
                      const std::optional<AreaEmission>& emission) {
     if (committed_) throw Error("scene: shapes must be added before commit()");
     mesh.validate();
-    auto m = std::make_shared<const TriangleMesh>(
+    auto transformed = std::make_shared<TriangleMesh>(
         mesh.transformed(render_from_world_ * world_from_object));
+    transformed->compute_face_normals();
+    std::shared_ptr<const TriangleMesh> m = std::move(transformed);
     for (const Vec3& p : m->positions) bounds_.expand(p);
     Geometry g{m, nullptr, std::move(material), kNoLight};
     if (emission) {
