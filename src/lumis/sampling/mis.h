@@ -4,6 +4,13 @@
 // where p_a, p_b are both techniques' pdfs at that sample in the same measure. The estimator
 // is then Σ_a (1/n_a) Σ_i w_a(x_i) f(x_i)/p_a(x_i), unbiased whenever the weights of all
 // techniques sum to 1 at every x (tests/sampling/mis_test.cpp proves it for each heuristic).
+//
+// Delta techniques (the same convention as bsdfs/bsdf.h): a sample from a Dirac delta — a
+// specular BSDF lobe, a point or directional light — cannot be drawn by any other technique, so
+// its weight is 1 and weight() is not called for it; the other techniques' samples give the
+// delta technique density 0 (its pdf() is 0 at every direction), so they keep their own weight
+// against the remaining techniques. A delta's "pdf" in a sample is the coefficient of the delta
+// (times the probability of choosing that lobe), never a density to put into weight().
 #pragma once
 
 #include <string_view>
