@@ -111,6 +111,7 @@ int run_demo(DemoArgs a) {
 Run add_demo_command(CLI::App& app) {
     auto args = std::make_shared<DemoArgs>();
     args->setup.spp = 16;
+    args->setup.integrator = "direct"; // Veach's comparison is of direct-lighting estimators
     CLI::App* cmd = app.add_subcommand(
         "demo", "Veach's MIS comparison: every strategy on builtin:veach-mis, and a montage; "
                 "then the Cornell box, path traced");

@@ -20,7 +20,7 @@ struct RenderSetup {
     uint64_t seed = 0;
     int threads = 0;
     std::string resolution; // "WxH", empty for the scene's own
-    std::string integrator = "direct";
+    std::string integrator = "path";
     std::string strategy = "mis";
     std::string heuristic = "power";
     int light_samples = 1;

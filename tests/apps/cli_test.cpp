@@ -443,7 +443,8 @@ TEST_P(CliLibraryRenderTest, ImageAndLayersMatchTheLibraryBitForBit) {
     const LibraryRenderCase& c = GetParam();
     const int w = 24, h = 16, spp = 3;
     const uint64_t seed = 11;
-    std::vector<std::string> extra = {"--seed", std::to_string(seed), "--technique-layers"};
+    std::vector<std::string> extra = {"--seed", std::to_string(seed), "--technique-layers",
+                                      "--integrator", "direct"};
     extra.insert(extra.end(), c.args.begin(), c.args.end());
     render("cli.exr", extra, std::to_string(w) + "x" + std::to_string(h), std::to_string(spp));
 
