@@ -17,7 +17,10 @@ std::optional<ShapeSample> Shape::sample_by_area(const Receiver& ref, Vec2 u) co
 }
 
 float Shape::pdf_by_area(const Receiver& ref, Vec3 wi) const {
-    const auto hit = intersect(Ray{ref.p, wi});
+    // The ray leaves the receiver as a spawned ray does (past its error bound): a receiver on
+    // this very shape (inside a sphere light) must find the far point wi reaches, not its own
+    // surface at t ≈ 0.
+    const auto hit = intersect(Ray{offset_ray_origin(ref.p, ref.p_error, ref.n, wi), wi});
     if (!hit) return 0;
     const float cos_y = std::abs(dot(hit->n, wi));
     if (!(cos_y > 0)) return 0;
