@@ -6,7 +6,8 @@
 // Sampled by solid angle: a uniform direction in the cone the sphere subtends from the receiver
 // x, sin θmax = r / |x − c|, pdf 1 / (2π(1 − cos θmax)) (Shirley et al. 1996, "Monte Carlo
 // techniques for direct lighting calculations"). Every draw hits the visible cap. A receiver
-// inside the sphere (or so far that float cannot resolve the cone) falls back to area sampling.
+// inside the sphere or on it (or so far that float cannot resolve the cone) falls back to area
+// sampling.
 #pragma once
 
 #include <optional>
@@ -54,6 +55,9 @@ class Sphere final : public Shape {
         bool usable() const { return sin2_max < 1 && one_minus_cos_max > 0; }
     };
     Cone cone(Vec3 p) const;
+    // The receiver is inside the sphere or on it (tested, as pbrt-v4 does, on the receiver
+    // moved off its surface): it sees the sphere from inside, sampled by area.
+    bool sees_inside(const Receiver& ref) const;
     // The point on the sphere at p (near it), moved onto the surface, with its error bound.
     ShapeSample on_surface(Vec3 p) const;
     Vec3 oriented(Vec3 n) const { return reverse_orientation ? -n : n; }
