@@ -194,7 +194,11 @@ bool PathIntegrator::sample_directions(const Path& path, const SurfaceHit& hit, 
         const Vec2 u = sampler.get2d();
         // Draw wi and its pdf by the strategy's technique; f is the BSDF's value there.
         BsdfSample bs;
-        if (opt_.strategy == Strategy::uniform || opt_.strategy == Strategy::cosine) {
+        // A purely specular BSDF is a delta in wi: no density over the hemisphere can draw its
+        // direction, so uniform and cosine directions would all miss it (eval() is 0 there) and
+        // render a mirror black. Its own sampler is the only technique for it.
+        if ((opt_.strategy == Strategy::uniform || opt_.strategy == Strategy::cosine) &&
+            is_non_specular(sh.bsdf->flags())) {
             const bool uniform = opt_.strategy == Strategy::uniform;
             bs.wi = uniform ? sample_uniform_hemisphere(u) : sample_cosine_hemisphere(u);
             bs.pdf = uniform ? uniform_hemisphere_pdf() : cosine_hemisphere_pdf(bs.wi.z);

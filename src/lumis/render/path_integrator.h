@@ -20,7 +20,8 @@
 //                          with the heuristic, count-weighted (Veach sec. 9.2.2):
 //                            w_light = weight(h, n_l·p_light, n_b·p_bsdf), w_bsdf likewise.
 // Specular bounces skip MIS (their density is a delta; bsdf.h) and light sampling is skipped at
-// purely specular vertices.
+// purely specular vertices, where uniform and cosine also draw by the BSDF (no density over the
+// hemisphere can find a delta).
 //
 // Counts. At the first vertex --light-samples n_l and --bsdf-samples n_b keep the meaning they
 // have for direct lighting: n_l light samples and n_b directions; the path continues from the
