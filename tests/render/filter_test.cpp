@@ -25,6 +25,7 @@
 #include "lumis/render/filter.h"
 #include "lumis/sampling/rng.h"
 #include "stats/chi2.h"
+#include "stats/discrete_chi2.h"
 #include "stats/estimate.h"
 #include "stats/grid_chi2.h"
 #include "stats/quadrature.h"
@@ -38,7 +39,7 @@ const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 constexpr double kReject = 1e-6;
 constexpr int kSamples = 1'000'000;
 
-Pcg32 rng_for(uint64_t seed) { return Pcg32(mix_bits(seed), seed); }
+using stats::rng_for;
 
 // ∫ g over [−r, r]² by the kit's adaptive cubature, on a grid of cells (so that the kinks of
 // Mitchell's |f| and the tent's peak are met by many regions).

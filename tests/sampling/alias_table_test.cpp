@@ -16,9 +16,15 @@
 #include "lumis/sampling/alias_table.h"
 #include "lumis/sampling/rng.h"
 #include "stats/chi2.h"
+#include "stats/discrete_chi2.h"
 
 namespace lumis {
 namespace {
+
+using stats::chi2_nonzero;
+using stats::probabilities;
+using stats::report;
+using stats::rng_for;
 
 // Counts of the small table, (index × u_remapped) of the small table, counts of a random table.
 constexpr int kChi2Tests = 3;
@@ -26,34 +32,8 @@ const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 constexpr double kReject = 1e-6;
 constexpr int kSamples = 1'000'000;
 
-Pcg32 rng_for(uint64_t seed) { return Pcg32(mix_bits(seed), seed); }
-
-void report(const char* name, double p) {
-    if (stats::verbose()) fmt::print(stderr, "[stats] {}: p = {:.3g}\n", name, p);
-}
-
 // Zeros (at the start, inside, at the end), a tiny weight, a dominant one.
 const std::vector<float> kWeights = {0, 1, 3, 0.25f, 10, 0, 2, 7, 0.01f, 5, 0};
-
-std::vector<double> probabilities(const std::vector<float>& w) {
-    double sum = 0;
-    for (float v : w) sum += v;
-    std::vector<double> p;
-    for (float v : w) p.push_back(v / sum);
-    return p;
-}
-
-// Pearson's X² over the indices of non-zero probability (the zero ones are checked to be empty).
-stats::Chi2Result chi2_nonzero(const std::vector<double>& observed,
-                               const std::vector<double>& expected) {
-    std::vector<double> o, e;
-    for (size_t i = 0; i < observed.size(); ++i)
-        if (expected[i] > 0) {
-            o.push_back(observed[i]);
-            e.push_back(expected[i]);
-        }
-    return stats::pearson_chi2(o, e);
-}
 
 std::vector<double> counts(const AliasTable& t, uint64_t seed, int n = kSamples) {
     std::vector<double> c(t.size(), 0.0);
@@ -92,21 +72,11 @@ TEST(AliasTable, Chi2RejectsAWrongPmf) {
 // u_remapped must be uniform in [0, 1) given the index: a (index × 16 bins) histogram.
 TEST(AliasTable, RemappedUIsUniformGivenTheIndex) {
     const AliasTable t(kWeights);
-    const std::vector<double> p = probabilities(kWeights);
-    constexpr int kBins = 16;
-    const int n = t.size();
-    std::vector<double> observed(n * kBins, 0.0), expected(n * kBins, 0.0);
-    for (int i = 0; i < n; ++i)
-        for (int b = 0; b < kBins; ++b) expected[i * kBins + b] = kSamples * p[i] / kBins;
-    Pcg32 rng = rng_for(303);
-    for (int k = 0; k < kSamples; ++k) {
-        const DiscreteSample s = t.sample(rng.next_float());
-        ASSERT_TRUE(s.u_remapped >= 0 && s.u_remapped < 1) << s.u_remapped;
-        observed[s.index * kBins + std::min(int(s.u_remapped * kBins), kBins - 1)] += 1;
-    }
-    const auto r = chi2_nonzero(observed, expected);
-    report("AliasTable.RemappedUIsUniformGivenTheIndex", r.p_value);
-    EXPECT_GT(r.p_value, kAlpha) << "X² = " << r.statistic << ", dof = " << r.dof;
+    const auto r = stats::chi2_remapped_uniform([&](float u) { return t.sample(u); },
+                                                probabilities(kWeights), 303, kSamples);
+    EXPECT_EQ(r.outside_unit, 0);
+    report("AliasTable.RemappedUIsUniformGivenTheIndex", r.chi2.p_value);
+    EXPECT_GT(r.chi2.p_value, kAlpha) << "X² = " << r.chi2.statistic << ", dof = " << r.chi2.dof;
 }
 
 // 1000 weights over six orders of magnitude, a third of them zero.

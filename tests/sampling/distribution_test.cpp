@@ -18,10 +18,16 @@
 #include "lumis/sampling/distribution.h"
 #include "lumis/sampling/rng.h"
 #include "stats/chi2.h"
+#include "stats/discrete_chi2.h"
 #include "stats/grid_chi2.h"
 
 namespace lumis {
 namespace {
+
+using stats::chi2_nonzero;
+using stats::probabilities;
+using stats::report;
+using stats::rng_for;
 
 // 1D continuous, 1D discrete, 1D (cell, u_remapped) joint, 2D sub-cell grid, 2D random table.
 constexpr int kChi2Tests = 5;
@@ -29,40 +35,11 @@ const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 constexpr double kReject = 1e-6;
 constexpr int kSamples = 1'000'000;
 
-Pcg32 rng_for(uint64_t seed) { return Pcg32(mix_bits(seed), seed); }
-
 // u over [0, 1) including both ends (0 and the largest float below 1).
 std::vector<float> u_grid(int n = 4097) {
     std::vector<float> us;
     for (int i = 0; i < n; ++i) us.push_back(i == n - 1 ? kOneMinusEpsilon : float(i) / (n - 1));
     return us;
-}
-
-// Pearson's X² over the cells that can hold samples; cells of expected count zero are left out
-// (each test checks separately that they received nothing).
-stats::Chi2Result chi2_nonzero(const std::vector<double>& observed,
-                               const std::vector<double>& expected) {
-    std::vector<double> o, e;
-    for (size_t i = 0; i < observed.size(); ++i)
-        if (expected[i] > 0) {
-            o.push_back(observed[i]);
-            e.push_back(expected[i]);
-        }
-    return stats::pearson_chi2(o, e);
-}
-
-// LUMIS_STATS_VERBOSE=1 prints every p-value, to see how far from the threshold they are.
-void report(const char* name, double p) {
-    if (stats::verbose()) fmt::print(stderr, "[stats] {}: p = {:.3g}\n", name, p);
-}
-
-// The reference distribution of a table: |f_i| / Σ|f|.
-std::vector<double> probabilities(const std::vector<float>& f) {
-    double sum = 0;
-    for (float v : f) sum += std::abs(v);
-    std::vector<double> p;
-    for (float v : f) p.push_back(std::abs(v) / sum);
-    return p;
 }
 
 // A 5 % error in cell `i`, renormalised: what a subtly wrong pdf predicts.
@@ -199,21 +176,11 @@ TEST(PiecewiseConstant1D, DiscreteChi2) {
 // u_remapped must be uniform in [0, 1) given the chosen cell: a (cell × 16 bins) histogram.
 TEST(PiecewiseConstant1D, RemappedUIsUniformGivenTheCell) {
     const PiecewiseConstant1D d(kF1, kMin1, kMax1);
-    const std::vector<double> p = probabilities(kF1);
-    constexpr int kBins = 16;
-    const int n = d.size();
-    std::vector<double> observed(n * kBins, 0.0), expected(n * kBins, 0.0);
-    for (int i = 0; i < n; ++i)
-        for (int b = 0; b < kBins; ++b) expected[i * kBins + b] = kSamples * p[i] / kBins;
-    Pcg32 rng = rng_for(104);
-    for (int k = 0; k < kSamples; ++k) {
-        const DiscreteSample s = d.sample_discrete(rng.next_float());
-        ASSERT_TRUE(s.u_remapped >= 0 && s.u_remapped < 1) << s.u_remapped;
-        observed[s.index * kBins + std::min(int(s.u_remapped * kBins), kBins - 1)] += 1;
-    }
-    const auto r = chi2_nonzero(observed, expected);
-    report("PiecewiseConstant1D.RemappedUIsUniformGivenTheCell", r.p_value);
-    EXPECT_GT(r.p_value, kAlpha) << "X² = " << r.statistic << ", dof = " << r.dof;
+    const auto r = stats::chi2_remapped_uniform([&](float u) { return d.sample_discrete(u); },
+                                                probabilities(kF1), 104, kSamples);
+    EXPECT_EQ(r.outside_unit, 0);
+    report("PiecewiseConstant1D.RemappedUIsUniformGivenTheCell", r.chi2.p_value);
+    EXPECT_GT(r.chi2.p_value, kAlpha) << "X² = " << r.chi2.statistic << ", dof = " << r.chi2.dof;
 }
 
 TEST(PiecewiseConstant1D, InvertIsTheInverseOfSample) {
