@@ -21,6 +21,7 @@
 #include "lumis/render/renderer.h"
 #include "lumis/samplers/independent.h"
 #include "lumis/scene/builtin_scenes.h"
+#include "render/sample_recipe.h"
 
 namespace lumis {
 namespace {
@@ -223,18 +224,8 @@ TEST(PathIntegrator, BatchedRenderIsTheScalarRecipeBitForBit) {
                         mis::heuristic_name(o.heuristic), o.light_samples, o.bsdf_samples,
                         o.max_depth, o.rr_depth);
         const Rendered batched = render_with(*scene, integrator, spp, seed);
-        Film replay(w, h, technique_channel_names());
-        IndependentSampler sampler(seed);
         TraceContext ctx;
-        const PerspectiveCamera& cam = scene->camera();
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x)
-                for (int i = 0; i < spp; ++i) {
-                    sampler.start_pixel_sample({x, y}, uint32_t(i));
-                    const Vec2 u = sampler.get_pixel2d();
-                    const Ray ray = cam.generate_ray({float(x) + u.x, float(y) + u.y});
-                    replay.add({x, y}, integrator.li(*scene, ray, sampler, ctx));
-                }
+        const Film replay = replay_sample_recipe(*scene, integrator, seed, spp, ctx);
         Rendered scalar{replay.mean(), replay.variance_of_mean(), replay.technique_layers(), {}};
         scalar.stats.rays = ctx.rays;
         expect_identical(batched, scalar, what);

@@ -8,6 +8,7 @@
 #include "lumis/render/renderer.h"
 #include "lumis/samplers/independent.h"
 #include "lumis/scene/builtin_scenes.h"
+#include "render/sample_recipe.h"
 
 namespace lumis {
 namespace {
@@ -117,18 +118,8 @@ TEST(Renderer, FilmIsTheDocumentedSampleRecipeBitForBit) {
     const RenderStats stats = render(*scene, integrator, IndependentSampler(seed), film, ro);
     EXPECT_EQ(stats.camera_samples, uint64_t(w) * h * spp);
 
-    Film replay(w, h, technique_channel_names());
-    IndependentSampler sampler(seed);
     TraceContext ctx;
-    const PerspectiveCamera& cam = scene->camera();
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            for (int i = 0; i < spp; ++i) {
-                sampler.start_pixel_sample({x, y}, uint32_t(i));
-                const Vec2 u = sampler.get_pixel2d();
-                const Ray ray = cam.generate_ray({float(x) + u.x, float(y) + u.y});
-                replay.add({x, y}, integrator.li(*scene, ray, sampler, ctx));
-            }
+    const Film replay = replay_sample_recipe(*scene, integrator, seed, spp, ctx);
     EXPECT_TRUE(identical(film.mean(), replay.mean()));
     EXPECT_TRUE(identical(film.variance_of_mean(), replay.variance_of_mean()));
     const auto a = film.technique_layers(), b = replay.technique_layers();
