@@ -332,7 +332,10 @@ void PathIntegrator::li_batch(const Scene& scene, std::span<const CameraSample> 
         ws.next.clear();
         for (size_t k = 0; k < ws.paths.size(); ++k) {
             Path& p = ws.paths[k];
-            sampler.start_pixel_sample(ws.pixels[p.sample], ws.indices[p.sample], p.dimension);
+            // A vertex that only collects emission (an escaped ray, the last bounce) draws
+            // nothing, so its sample need not be resumed.
+            if (ws.hits[k] && p.depth < opt_.max_depth)
+                sampler.start_pixel_sample(ws.pixels[p.sample], ws.indices[p.sample], p.dimension);
             if (vertex(scene, p, ws.hits[k], sampler, ws, values[p.sample])) ws.next.push_back(p);
         }
         std::swap(ws.paths, ws.next);
