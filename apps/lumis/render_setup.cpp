@@ -139,6 +139,7 @@ PathOptions path_options(const RenderSetup& s) {
     o.bsdf_samples = s.bsdf_samples;
     o.max_depth = s.max_depth;
     o.rr_depth = s.rr_depth;
+    o.aovs = !s.aov.empty();
     return o;
 }
 

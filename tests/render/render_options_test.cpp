@@ -123,6 +123,7 @@ TEST(RenderOptions, AovsAreTheFirstHit) {
     scene->commit();
     PathOptions po;
     po.strategy = Strategy::cosine;
+    po.aovs = true;
     const auto integrator = make_integrator("path", po);
     Film film(6, 6, {}, {Aov::albedo, Aov::normal, Aov::depth, Aov::position});
     RenderOptions ro;

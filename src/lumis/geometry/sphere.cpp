@@ -106,18 +106,21 @@ Sphere::Cone Sphere::cone(Vec3 p) const {
     return c;
 }
 
-bool Sphere::sees_inside(const Receiver& ref) const {
+bool Sphere::sees_inside(const Receiver& ref, float distance) const {
     // The receiver moved off its surface toward the centre, as a ray leaving it would be: a point
     // on this sphere (within its error bound) then lies inside, where it belongs, even when its
     // rounded coordinates put it a hair outside (where the cone would be a hemisphere whose near
-    // side is the receiver itself).
+    // side is the receiver itself). Only a receiver within its error bound of the surface can be
+    // misjudged, so the others skip the offset.
+    const float slack = ref.p_error.x + ref.p_error.y + ref.p_error.z;
+    if (distance > radius + 2 * slack) return false;
     const Vec3 o = offset_ray_origin(ref.p, ref.p_error, ref.n, center - ref.p);
     return length_squared(o - center) <= sqr(radius);
 }
 
 std::optional<ShapeSample> Sphere::sample_solid_angle(const Receiver& ref, Vec2 u) const {
     const Cone c = cone(ref.p);
-    if (!c.usable() || sees_inside(ref)) return sample_by_area(ref, u);
+    if (!c.usable() || sees_inside(ref, c.distance)) return sample_by_area(ref, u);
     const Vec3 wi = Frame(c.axis).to_world(sample_uniform_cone(u, c.one_minus_cos_max));
     // Distance to the near side along the float direction wi actually returned: with the
     // centre at distance d, t = d (cos γ − sqrt(sin²θmax − sin²γ)), γ the angle between wi and
@@ -133,7 +136,7 @@ std::optional<ShapeSample> Sphere::sample_solid_angle(const Receiver& ref, Vec2 
 
 float Sphere::pdf_solid_angle(const Receiver& ref, Vec3 wi) const {
     const Cone c = cone(ref.p);
-    if (!c.usable() || sees_inside(ref)) return pdf_by_area(ref, wi);
+    if (!c.usable() || sees_inside(ref, c.distance)) return pdf_by_area(ref, wi);
     // wi reaches the sphere exactly when it lies inside the subtended cone; the test
     // |wi × axis|² ≤ sin²θmax keeps its precision for narrow cones, where cos does not.
     const bool in_cone = dot(wi, c.axis) > 0 && length_squared(cross(wi, c.axis)) <= c.sin2_max;

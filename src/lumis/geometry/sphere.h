@@ -57,7 +57,7 @@ class Sphere final : public Shape {
     Cone cone(Vec3 p) const;
     // The receiver is inside the sphere or on it (tested, as pbrt-v4 does, on the receiver
     // moved off its surface): it sees the sphere from inside, sampled by area.
-    bool sees_inside(const Receiver& ref) const;
+    bool sees_inside(const Receiver& ref, float distance_to_center) const;
     // The point on the sphere at p (near it), moved onto the surface, with its error bound.
     ShapeSample on_surface(Vec3 p) const;
     Vec3 oriented(Vec3 n) const { return reverse_orientation ? -n : n; }

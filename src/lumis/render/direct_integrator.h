@@ -17,13 +17,14 @@ struct DirectOptions {
     mis::Heuristic heuristic = mis::Heuristic::power;
     int light_samples = 1; // n_light per camera sample
     int bsdf_samples = 1;  // n_bsdf per camera sample (also the direction count for uniform/cosine)
+    bool aovs = false;     // fill the first hit's AOVs
 };
 
 class DirectIntegrator final : public PathIntegrator {
   public:
     explicit DirectIntegrator(DirectOptions o)
         : PathIntegrator(
-              PathOptions{o.strategy, o.heuristic, o.light_samples, o.bsdf_samples, 1, 1}) {}
+              PathOptions{o.strategy, o.heuristic, o.light_samples, o.bsdf_samples, 1, 1, o.aovs}) {}
     std::string describe() const override {
         return "direct lighting (" + PathIntegrator::describe() + ")";
     }

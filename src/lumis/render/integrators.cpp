@@ -21,7 +21,7 @@ const NameTable<int>& integrator_table() {
 const Maker kMakers[] = {
     [](const PathOptions& o) -> std::unique_ptr<Integrator> {
         return std::make_unique<DirectIntegrator>(
-            DirectOptions{o.strategy, o.heuristic, o.light_samples, o.bsdf_samples});
+            DirectOptions{o.strategy, o.heuristic, o.light_samples, o.bsdf_samples, o.aovs});
     },
     [](const PathOptions& o) -> std::unique_ptr<Integrator> {
         return std::make_unique<PathIntegrator>(o);

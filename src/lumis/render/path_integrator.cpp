@@ -242,7 +242,7 @@ void PathIntegrator::record_first_hit(const Scene& scene, const SurfaceHit& hit,
 bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<SurfaceHit>& hit,
                             Sampler& sampler, PathWorkspace& ws, SampleValue& value) const {
     add_emission(scene, path, path.ray, hit, value);
-    if (hit && path.depth == 0) record_first_hit(scene, *hit, value);
+    if (opt_.aovs && hit && path.depth == 0) record_first_hit(scene, *hit, value);
     if (!hit || path.depth >= opt_.max_depth) return false;
     ws.scratch.reset();
     const SampledWavelengths lambda = SampledWavelengths::rgb();
@@ -258,7 +258,7 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     // only if the next vertex would add something: at max_depth it only counts emission.
     if (!goes_on) return false;
     // The first direction's f|cos|/p, before roulette: an estimate of the albedo.
-    if (path.depth == 0) value.aov[size_t(Aov::albedo)] = to_rgb(next.beta, lambda);
+    if (opt_.aovs && path.depth == 0) value.aov[size_t(Aov::albedo)] = to_rgb(next.beta, lambda);
     if (next.depth >= opt_.max_depth && next.rule == EmissionRule::none && !next.specular_bounce)
         return false;
     // Russian roulette on β·η² (η² undoes the radiance scaling of refraction, which says nothing

@@ -73,6 +73,7 @@ struct PathOptions {
     int bsdf_samples = 1;  // n_b at the first vertex
     int max_depth = 5;     // −1: unlimited
     int rr_depth = 1;      // roulette from vertices with more bounces than this behind them
+    bool aovs = false;     // fill SampleValue::aov at the first hit (film.h)
 };
 
 class PathIntegrator : public Integrator {

@@ -20,6 +20,7 @@ std::shared_ptr<const Material> material_of(std::shared_ptr<const Bsdf> bsdf) {
 
 Scene::Scene(const PerspectiveCamera& camera)
     : render_from_world_(Transform::translate(-camera.position())),
+      world_from_render_(render_from_world_.inverse()),
       camera_(camera.transformed(render_from_world_)) {}
 
 void Scene::attach(unsigned geometry_id, Geometry g) {

@@ -91,7 +91,7 @@ class Scene {
     void set_resolution(int width, int height) { camera_ = camera_.with_resolution(width, height); }
     Vec3 to_render(Vec3 p_world) const { return render_from_world_.point(p_world); }
     Ray to_render(Ray r) const { return {to_render(r.o), r.d, r.t_min, r.t_max}; }
-    Vec3 to_world(Vec3 p_render) const { return render_from_world_.inverse().point(p_render); }
+    Vec3 to_world(Vec3 p_render) const { return world_from_render_.point(p_render); }
     const Transform& render_from_world() const { return render_from_world_; }
 
     const std::vector<std::shared_ptr<Light>>& lights() const { return lights_; }
@@ -116,7 +116,7 @@ class Scene {
     std::optional<SurfaceHit> surface_hit(const Ray& ray,
                                           const std::optional<GeometryHit>& g) const;
 
-    Transform render_from_world_;
+    Transform render_from_world_, world_from_render_;
     PerspectiveCamera camera_;
     EmbreeScene embree_;
     std::vector<Geometry> geometries_; // indexed by Embree geometry id
