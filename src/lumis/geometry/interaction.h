@@ -3,10 +3,14 @@
 // SurfaceInteraction is what a shape reports about a hit: the point with its floating-point
 // error bound, the geometric normal (the shape's own orientation: outward on a sphere, toward the
 // vertex normals on a mesh that has them, else by the winding p0 → p1 → p2), the shading normal
-// (interpolated vertex normals; in the geometric normal's hemisphere), the surface
-// parametrisation (uv, ∂p/∂u, ∂p/∂v and the normal's derivatives, for textures and bump mapping)
-// and which primitive was hit. Rays leave it through spawn_ray / spawn_ray_to, which offset the
-// origin by the error bound (math/ray.h) instead of a fixed epsilon.
+// (interpolated vertex normals), the surface parametrisation (uv, ∂p/∂u, ∂p/∂v and the normal's
+// derivatives, for textures and bump mapping) and which primitive was hit. Rays leave it through
+// spawn_ray / spawn_ray_to, which offset the origin by the error bound (math/ray.h) instead of a
+// fixed epsilon.
+//
+// The parametrisation costs as much as the rest of the hit and most shading points never read it,
+// so an intersection leaves it out (`parametrised` false) and Scene::parametrise fills it for a
+// material that asks (Material::needs_parametrisation: textures, bump maps).
 #pragma once
 
 #include "lumis/math/ray.h"
@@ -25,7 +29,9 @@ struct SurfaceInteraction {
     Vec3 p;
     Vec3 p_error; // |p − exact point| ≤ p_error, per axis
     Vec3 ng;      // unit geometric normal
-    Vec3 ns;      // unit shading normal, dot(ns, ng) ≥ 0
+    Vec3 ns;      // unit shading normal
+    Vec2 b;       // where on the primitive: a triangle's barycentrics of vertices 1 and 2
+    bool parametrised = false; // uv and the derivatives below are filled in
     Vec2 uv;
     Vec3 dpdu, dpdv, dndu, dndv;
     Vec3 wo; // unit, toward where the ray came from

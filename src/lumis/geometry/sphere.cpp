@@ -66,10 +66,14 @@ SurfaceInteraction Sphere::interaction(const Ray& ray, float t) const {
     si.ng = si.ns = s.n;
     si.t = t;
     si.wo = -normalize(ray.d);
+    return si;
+}
+
+void Sphere::parametrise(SurfaceInteraction& si) const {
     // u = φ / 2π, v = θ / π around +z (PBRT 4th ed., sec. 6.2): ∂p/∂u = 2π (−y, x, 0),
     // ∂p/∂v = π (z cos φ, z sin φ, −r sin θ); on a sphere the normal is (p − c)/r, so its
     // derivatives are those of p divided by r.
-    const Vec3 l = s.p - center;
+    const Vec3 l = si.p - center;
     const float phi_raw = std::atan2(l.y, l.x);
     const float phi = phi_raw < 0 ? phi_raw + 2 * kPi : phi_raw;
     const float cos_theta = std::clamp(l.z / radius, -1.0f, 1.0f);
@@ -82,7 +86,7 @@ SurfaceInteraction Sphere::interaction(const Ray& ray, float t) const {
     const float sign = reverse_orientation ? -1.0f : 1.0f;
     si.dndu = si.dpdu * (sign / radius);
     si.dndv = si.dpdv * (sign / radius);
-    return si;
+    si.parametrised = true;
 }
 
 ShapeSample Sphere::sample_area(Vec2 u) const {

@@ -36,8 +36,10 @@ class Sphere final : public Shape {
     // on the surface to float precision even for a ray that starts far away.
     std::optional<float> intersect_t(const Ray& ray) const;
     std::optional<ShapeHit> intersect(const Ray& ray) const override;
-    // The full description of the hit at distance t along ray.
+    // The hit at distance t along ray, without its parametrisation (interaction.h).
     SurfaceInteraction interaction(const Ray& ray, float t) const;
+    // Fills uv (φ/2π, θ/π around +z), ∂p/∂u, ∂p/∂v, ∂n/∂u and ∂n/∂v of an interaction.
+    void parametrise(SurfaceInteraction& si) const;
 
     ShapeSample sample_area(Vec2 u) const override;
     std::optional<ShapeSample> sample_solid_angle(const Receiver& ref, Vec2 u) const override;

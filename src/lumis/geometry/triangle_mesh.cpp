@@ -80,15 +80,26 @@ void TriangleMesh::compute_face_normals() {
 
 SurfaceInteraction TriangleMesh::interaction(uint32_t tri, float b1, float b2, const Ray& ray,
                                              float t) const {
-    const uint32_t i0 = indices[3 * tri], i1 = indices[3 * tri + 1], i2 = indices[3 * tri + 2];
     SurfaceInteraction si;
     si.p = point(tri, b1, b2, si.p_error);
     si.t = t;
     si.wo = -normalize(ray.d);
     si.primitive_id = tri;
+    si.b = {b1, b2};
     si.ng = geometric_normal(tri);
-    const float b0 = 1 - b1 - b2;
+    si.ns = si.ng;
+    if (!normals.empty()) {
+        const uint32_t i0 = indices[3 * tri], i1 = indices[3 * tri + 1], i2 = indices[3 * tri + 2];
+        const Vec3 ns = normals[i0] * (1 - b1 - b2) + normals[i1] * b1 + normals[i2] * b2;
+        if (length_squared(ns) > 0) si.ns = normalize(ns);
+    }
+    return si;
+}
 
+void TriangleMesh::parametrise(SurfaceInteraction& si) const {
+    const uint32_t tri = si.primitive_id;
+    const uint32_t i0 = indices[3 * tri], i1 = indices[3 * tri + 1], i2 = indices[3 * tri + 2];
+    const float b1 = si.b.x, b2 = si.b.y, b0 = 1 - b1 - b2;
     // uv: the vertices' own, or pbrt's default (0,0), (1,0), (1,1). ∂p/∂u and ∂p/∂v solve
     // p_i − p_2 = (uv_i − uv_2) · [∂p/∂u ∂p/∂v] for i = 0, 1 (PBRT 4th ed., sec. 6.5.3).
     const Vec2 uv0 = uvs.empty() ? Vec2(0, 0) : uvs[i0], uv1 = uvs.empty() ? Vec2(1, 0) : uvs[i1],
@@ -108,19 +119,13 @@ SurfaceInteraction TriangleMesh::interaction(uint32_t tri, float b1, float b2, c
         si.dpdu = f.s;
         si.dpdv = f.t;
     }
-
-    si.ns = si.ng;
-    if (!normals.empty()) {
-        const Vec3 ns = normals[i0] * b0 + normals[i1] * b1 + normals[i2] * b2;
-        if (length_squared(ns) > 0) si.ns = normalize(ns);
-        if (!degenerate_uv) {
-            const Vec3 dn1 = normals[i0] - normals[i2], dn2 = normals[i1] - normals[i2];
-            const float inv = 1 / det;
-            si.dndu = (dn1 * duv12.y - dn2 * duv02.y) * inv;
-            si.dndv = (dn2 * duv02.x - dn1 * duv12.x) * inv;
-        }
+    if (!normals.empty() && !degenerate_uv) {
+        const Vec3 dn1 = normals[i0] - normals[i2], dn2 = normals[i1] - normals[i2];
+        const float inv = 1 / det;
+        si.dndu = (dn1 * duv12.y - dn2 * duv02.y) * inv;
+        si.dndv = (dn2 * duv02.x - dn1 * duv12.x) * inv;
     }
-    return si;
+    si.parametrised = true;
 }
 
 } // namespace lumis

@@ -38,9 +38,11 @@ struct TriangleMesh {
 
     float triangle_area(uint32_t triangle) const;
     // Triangle `triangle` at barycentrics (b1, b2) of vertices 1 and 2 (Embree's u, v), hit by
-    // `ray` at distance t.
+    // `ray` at distance t; without its parametrisation (interaction.h).
     SurfaceInteraction interaction(uint32_t triangle, float b1, float b2, const Ray& ray,
                                    float t) const;
+    // Fills uv, ∂p/∂u, ∂p/∂v, ∂n/∂u and ∂n/∂v of an interaction of this mesh.
+    void parametrise(SurfaceInteraction& si) const;
     // Caches every triangle's geometric normal: every hit and every light sample needs it.
     void compute_face_normals();
     // The unit geometric normal of a triangle: by the winding p0 → p1 → p2, turned toward the

@@ -20,6 +20,9 @@ class Material {
     // where a path ends. The pointer lives until `scratch` is reset.
     virtual const Bsdf* bsdf(const SurfaceInteraction& si, const SampledWavelengths& lambda,
                              ScratchBuffer& scratch) const = 0;
+    // True for a material that reads the hit's uv or derivatives (textures, bump maps): the
+    // integrator then has the scene fill them in before calling bsdf() (interaction.h).
+    virtual bool needs_parametrisation() const { return false; }
     virtual std::string describe() const = 0;
 };
 

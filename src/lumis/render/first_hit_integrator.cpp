@@ -14,8 +14,8 @@ std::unique_ptr<Integrator::Workspace> FirstHitIntegrator::make_workspace() cons
     return std::make_unique<FirstHitWorkspace>();
 }
 
-Spectrum FirstHitIntegrator::view(const std::optional<SurfaceHit>& hit, Sampler& sampler,
-                                  ScratchBuffer& scratch) const {
+Spectrum FirstHitIntegrator::view(const Scene& scene, const std::optional<SurfaceHit>& hit,
+                                  Sampler& sampler, ScratchBuffer& scratch) const {
     const float u_lobe = sampler.get1d();
     const Vec2 u = sampler.get2d();
     if (!hit) return {};
@@ -28,9 +28,7 @@ Spectrum FirstHitIntegrator::view(const std::optional<SurfaceHit>& hit, Sampler&
         return Spectrum(hit->si.t * length(hit->si.wo));
     case FirstHitView::albedo: {
         scratch.reset();
-        const Bsdf* bsdf = hit->material
-                               ? hit->material->bsdf(hit->si, SampledWavelengths::rgb(), scratch)
-                               : nullptr;
+        const Bsdf* bsdf = scene.bsdf(*hit, SampledWavelengths::rgb(), scratch);
         if (!bsdf) return {};
         const Frame frame(hit->si.ns);
         const auto s = bsdf->sample(frame.to_local(hit->si.wo), u_lobe, u);
@@ -55,7 +53,7 @@ void FirstHitIntegrator::li_batch(const Scene& scene, std::span<const CameraSamp
     for (size_t k = 0; k < samples.size(); ++k) {
         sampler.start_pixel_sample(samples[k].pixel, samples[k].index, first_dimension);
         values[k] = {};
-        values[k].value = view(ws.hits[k], sampler, ws.scratch);
+        values[k].value = view(scene, ws.hits[k], sampler, ws.scratch);
     }
 }
 
@@ -64,7 +62,7 @@ SampleValue FirstHitIntegrator::li(const Scene& scene, const Ray& ray, Sampler& 
     ctx.record(ray, RayKind::camera);
     ScratchBuffer scratch;
     SampleValue v;
-    v.value = view(scene.intersect(ray), sampler, scratch);
+    v.value = view(scene, scene.intersect(ray), sampler, scratch);
     return v;
 }
 

@@ -28,7 +28,7 @@ class FirstHitIntegrator final : public Integrator {
   private:
     struct FirstHitWorkspace;
     // Draws get1d() and get2d() (albedo's BSDF sample) whatever it finds.
-    Spectrum view(const std::optional<SurfaceHit>& hit, Sampler& sampler,
+    Spectrum view(const Scene& scene, const std::optional<SurfaceHit>& hit, Sampler& sampler,
                   ScratchBuffer& scratch) const;
     FirstHitView view_;
 };

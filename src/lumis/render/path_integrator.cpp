@@ -246,7 +246,7 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     if (!hit || path.depth >= opt_.max_depth) return false;
     ws.scratch.reset();
     const SampledWavelengths lambda = SampledWavelengths::rgb();
-    const Bsdf* bsdf = hit->material ? hit->material->bsdf(hit->si, lambda, ws.scratch) : nullptr;
+    const Bsdf* bsdf = scene.bsdf(*hit, lambda, ws.scratch);
     if (!bsdf) return false; // a surface that reflects nothing
     const Frame frame(hit->si.ns);
     const Shading sh{bsdf, frame, frame.to_local(hit->si.wo)};

@@ -39,8 +39,8 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
                      const std::optional<AreaEmission>& emission) {
     if (committed_) throw Error("scene: shapes must be added before commit()");
     mesh.validate();
-    auto transformed = std::make_shared<TriangleMesh>(
-        mesh.transformed(render_from_world_ * world_from_object));
+    auto transformed =
+        std::make_shared<TriangleMesh>(mesh.transformed(render_from_world_ * world_from_object));
     transformed->compute_face_normals();
     std::shared_ptr<const TriangleMesh> m = std::move(transformed);
     for (const Vec3& p : m->positions) bounds_.expand(p);
@@ -111,6 +111,25 @@ std::optional<SurfaceHit> Scene::surface_hit(const Ray& ray,
         h.light = lights_[h.light_index].get();
     }
     return h;
+}
+
+void Scene::parametrise(SurfaceInteraction& si) const {
+    if (si.parametrised) return;
+    const Geometry& geo = geometries_[si.geometry_id];
+    if (geo.mesh)
+        geo.mesh->parametrise(si);
+    else
+        geo.sphere->parametrise(si);
+}
+
+const Bsdf* Scene::bsdf(const SurfaceHit& hit, const SampledWavelengths& lambda,
+                        ScratchBuffer& scratch) const {
+    if (!hit.material) return nullptr;
+    if (!hit.material->needs_parametrisation() || hit.si.parametrised)
+        return hit.material->bsdf(hit.si, lambda, scratch);
+    SurfaceInteraction si = hit.si;
+    parametrise(si);
+    return hit.material->bsdf(si, lambda, scratch);
 }
 
 std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {

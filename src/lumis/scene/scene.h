@@ -77,6 +77,12 @@ class Scene {
     void commit(LightSelection selection = LightSelection::uniform);
 
     std::optional<SurfaceHit> intersect(const Ray& ray) const;
+    // Fills an interaction's uv and derivatives (interaction.h), once.
+    void parametrise(SurfaceInteraction& si) const;
+    // The BSDF at a hit, by its material (null where nothing reflects), parametrised first when
+    // the material asks for it. It lives until `scratch` is reset.
+    const Bsdf* bsdf(const SurfaceHit& hit, const SampledWavelengths& lambda,
+                     ScratchBuffer& scratch) const;
     // The same for a batch of rays, traced together (see EmbreeScene).
     void intersect_batch(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits,
                          RayCoherence coherence) const;
