@@ -96,11 +96,14 @@ void Scene::commit(LightSelection selection) {
     committed_ = true;
 }
 
-std::optional<SurfaceHit> Scene::surface_hit(const Ray& ray,
-                                             const std::optional<GeometryHit>& g) const {
-    if (!g) return std::nullopt;
+void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
+                        std::optional<SurfaceHit>& out) const {
+    if (!g) {
+        out.reset();
+        return;
+    }
     const Geometry& geo = geometries_[g->geometry_id];
-    SurfaceHit h;
+    SurfaceHit& h = out.emplace();
     h.si = geo.mesh ? geo.mesh->interaction(g->primitive_id, g->u, g->v, ray, g->t)
                     : geo.sphere->interaction(ray, g->t);
     h.si.geometry_id = g->geometry_id;
@@ -110,7 +113,6 @@ std::optional<SurfaceHit> Scene::surface_hit(const Ray& ray,
         h.light_index = geo.first_light + (geo.mesh ? g->primitive_id : 0);
         h.light = lights_[h.light_index].get();
     }
-    return h;
 }
 
 void Scene::parametrise(SurfaceInteraction& si) const {
@@ -133,7 +135,9 @@ const Bsdf* Scene::bsdf(const SurfaceHit& hit, const SampledWavelengths& lambda,
 }
 
 std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
-    return surface_hit(ray, embree_.intersect(ray));
+    std::optional<SurfaceHit> hit;
+    surface_hit(ray, embree_.intersect(ray), hit);
+    return hit;
 }
 
 void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits,
@@ -144,7 +148,7 @@ void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<S
     for (size_t start = 0; start < rays.size(); start += kRayStreamChunk) {
         const size_t n = std::min(kRayStreamChunk, rays.size() - start);
         embree_.intersect_batch(rays.subspan(start, n), std::span(g).first(n), coherence);
-        for (size_t i = 0; i < n; ++i) hits[start + i] = surface_hit(rays[start + i], g[i]);
+        for (size_t i = 0; i < n; ++i) surface_hit(rays[start + i], g[i], hits[start + i]);
     }
 }
 

@@ -119,8 +119,9 @@ class Scene {
     };
     void attach(unsigned geometry_id, Geometry g);
     uint32_t add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e);
-    std::optional<SurfaceHit> surface_hit(const Ray& ray,
-                                          const std::optional<GeometryHit>& g) const;
+    // The surface hit of a geometry hit, written in place (a hit is a few hundred bytes).
+    void surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
+                     std::optional<SurfaceHit>& out) const;
 
     Transform render_from_world_, world_from_render_;
     PerspectiveCamera camera_;
