@@ -47,7 +47,7 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
         ->capture_default_str();
     if (strategy == StrategyOptions::registered) {
         cmd.add_option("--strategy", s.strategy,
-                       "direct-lighting estimator: uniform|cosine|bsdf|light|mis")
+                       "estimator of direct light at every vertex: uniform|cosine|bsdf|light|mis")
             ->capture_default_str();
         cmd.add_option("--heuristic", s.heuristic, "MIS heuristic: balance|power|max|cutoff")
             ->capture_default_str();
@@ -59,8 +59,10 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
                    "BSDF (or uniform/cosine) directions at the first vertex; the path goes on "
                    "from the first, deeper vertices take one")
         ->capture_default_str();
-    cmd.add_option("--light-sampling", s.light_sampling,
-                   "how area lights are sampled: area|solid-angle")
+    cmd.add_option(
+           "--light-sampling", s.light_sampling,
+           "how area lights are sampled: area|solid-angle (spheres by their cone; triangles by "
+           "area for now)")
         ->capture_default_str();
     cmd.add_option("--light-selection", s.light_selection,
                    "which light a light sample goes to: uniform|power (in proportion to power)")
