@@ -149,3 +149,33 @@ TEST(RenderOptions, AovsAreTheFirstHit) {
 
 } // namespace
 } // namespace lumis
+
+namespace lumis {
+namespace {
+
+// Filter importance sampling keeps every sample in its own pixel, so a render with any filter is
+// the same for any number of threads.
+TEST(RenderOptions, FilteredImageIsTheSameForAnyThreadCount) {
+    auto scene = make_cornell_box_scene({});
+    scene->set_resolution(40, 24);
+    const auto integrator = make_integrator("path", PathOptions{});
+    for (const char* name : {"triangle", "mitchell"}) {
+        Film one(40, 24), two(40, 24);
+        RenderOptions ro;
+        ro.spp = 3;
+        ro.filter = make_filter(name, 0);
+        ro.threads = 1;
+        render(*scene, *integrator, IndependentSampler(4), one, ro);
+        ro.threads = 2;
+        render(*scene, *integrator, IndependentSampler(4), two, ro);
+        const Image a = one.mean(), b = two.mean();
+        const Image va = one.variance_of_mean(), vb = two.variance_of_mean();
+        for (size_t i = 0; i < a.pixels().size(); ++i) {
+            ASSERT_EQ(a.pixels()[i], b.pixels()[i]) << name << " pixel " << i;
+            ASSERT_EQ(va.pixels()[i], vb.pixels()[i]) << name << " pixel " << i;
+        }
+    }
+}
+
+} // namespace
+} // namespace lumis
