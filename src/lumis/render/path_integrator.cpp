@@ -256,7 +256,7 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     const float u_rr = sampler.get1d();
     // The extra directions' emission is part of this vertex's estimate; the path itself goes on
     // only if the next vertex would add something: at max_depth it only counts emission.
-    if (!goes_on) return false;
+    if (!goes_on || next.beta.is_black()) return false; // (β underflows on very long paths)
     // The first direction's f|cos|/p, before roulette: an estimate of the albedo.
     if (opt_.aovs && path.depth == 0) value.aov[size_t(Aov::albedo)] = to_rgb(next.beta, lambda);
     if (next.depth >= opt_.max_depth && next.rule == EmissionRule::none && !next.specular_bounce)
