@@ -179,3 +179,48 @@ TEST(RenderOptions, FilteredImageIsTheSameForAnyThreadCount) {
 
 } // namespace
 } // namespace lumis
+
+namespace lumis {
+namespace {
+
+// Mitchell's negative lobes must keep their sign in the film: beside the edge of an emitter that
+// fills half the view, a pixel is the filter's share of the emitting half, ∫_{t < d} k / ∫ k
+// along the axis across the edge (k the filter's 1D profile, d the pixel centre's distance from
+// the edge), which overshoots 1 on the bright side and undershoots 0 on the dark one.
+TEST(RenderOptions, MitchellWeightsKeepTheirSign) {
+    auto scene = std::make_unique<Scene>(
+        PerspectiveCamera(Transform::look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}), 20.0f, 16, 8));
+    scene->add_mesh(TriangleMesh::quad({0, -50, -5}, {50, -50, -5}, {50, 50, -5}, {0, 50, -5}),
+                    kBlack, Transform(), AreaEmission{Rgb(1.0f), AreaSampling::area, true});
+    scene->commit();
+    const auto integrator = make_integrator("direct", PathOptions{});
+    const std::shared_ptr<const Filter> filter = make_filter("mitchell", 0);
+    // The expected share by quadrature of the filter along x (its y factor cancels).
+    const auto share = [&](float d) {
+        double lit = 0, all = 0;
+        for (int i = 0; i < 20000; ++i) {
+            const float x = -2 + 4 * (i + 0.5f) / 20000;
+            const double f = filter->eval({x, 0});
+            all += f;
+            if (x < d) lit += f;
+        }
+        return lit / all;
+    };
+    Film film(16, 8);
+    RenderOptions ro;
+    ro.spp = 4096;
+    ro.filter = filter;
+    render(*scene, *integrator, IndependentSampler(7), film, ro);
+    const Image img = film.mean();
+    // Pixel 6's centre is 1.5 pixels left of the edge at x = 8 (lit side), pixel 9's 1.5 right.
+    const double bright = share(1.5f), dark = share(-1.5f);
+    ASSERT_GT(bright, 1.0);
+    ASSERT_LT(dark, 0.0);
+    for (int y = 0; y < 8; ++y) {
+        EXPECT_NEAR(img.at(6, y).g, bright, 0.004) << y;
+        EXPECT_NEAR(img.at(9, y).g, dark, 0.004) << y;
+    }
+}
+
+} // namespace
+} // namespace lumis
