@@ -23,10 +23,13 @@
 namespace lumis {
 namespace {
 
-// The chi-square runs on the first case only: on the second, a small triangle seen at a grazing
-// angle, the test rejects (p ~ 1e-20 at 1e6 samples) although sample_li's pdf equals pdf_li at
-// every sampled direction and the irradiance matches the closed form to 1%; whether the sampler
-// or the harness's integration of this steep pdf is at fault is open (see the issue's note).
+// The chi-square runs on the first case only. On the second, a small triangle seen at a grazing
+// angle, the harness rejects (p ~ 1e-20 at 1e6 samples), yet sample_li's pdf equals pdf_li at
+// every sampled direction, the irradiance matches the closed form to 1%, the warp's barycentrics
+// are uniform, and counting 2·10⁷ sampled directions in cones of 0.01 rad around five of them
+// reproduces pdf_li within 0.6%. So the harness's integration of this steep pdf over its cells
+// is the suspect; the light-sampling issue, which brings spherical-triangle sampling and its
+// chi-square tests, should settle it.
 constexpr int kChi2Tests = 1;
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
