@@ -26,6 +26,13 @@ float Lambert::pdf(Vec3 wo, Vec3 wi) const {
     return cosine_hemisphere_pdf(abs_cos_theta(wi));
 }
 
+// One side test for both, instead of eval's and pdf's own (MIS asks for both at every light
+// sample).
+BsdfEval Lambert::eval_pdf(Vec3 wo, Vec3 wi) const {
+    if (!same_hemisphere(wo, wi)) return {};
+    return {albedo_ * kInvPi, cosine_hemisphere_pdf(abs_cos_theta(wi))};
+}
+
 std::string Lambert::describe() const {
     return fmt::format("lambert(albedo {} {} {})", albedo_.r, albedo_.g, albedo_.b);
 }

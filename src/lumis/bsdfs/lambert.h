@@ -13,6 +13,7 @@ class Lambert final : public Bsdf {
     Spectrum eval(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
     float pdf(Vec3 wo, Vec3 wi) const override;
+    BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override { return kBsdfReflection | kBsdfDiffuse; }
     float albedo_estimate() const override { return albedo_.max_component(); }
     std::string describe() const override;
