@@ -59,7 +59,7 @@ struct PathIntegrator::PathWorkspace : Integrator::Workspace {
     ShadowBatch shadows;
     std::vector<Pending> extra;
     // The batched loop's paths, their rays and hits (live paths are compacted each bounce).
-    std::vector<Path> paths, next;
+    std::vector<Path> paths;
     std::vector<Ray> rays;
     std::vector<std::optional<SurfaceHit>> hits;
     std::vector<PixelCoord> pixels;
@@ -210,7 +210,10 @@ bool PathIntegrator::sample_directions(const Path& path, const SurfaceHit& hit, 
             bs = *s;
         }
         if (!(bs.pdf > 0) || bs.f.is_black()) continue;
-        Path p = path;
+        // The path goes on from the first direction, built in place; the others only look for
+        // emission, filed with the rays traced at the end.
+        Path& p = j == 0 ? next : ws.extra.emplace_back().path;
+        p = path;
         p.beta = path.beta * bs.f * (abs_cos_theta(bs.wi) / bs.pdf);
         p.depth = path.depth + 1;
         p.specular_bounce = bs.specular();
@@ -221,12 +224,7 @@ bool PathIntegrator::sample_directions(const Path& path, const SurfaceHit& hit, 
         p.prev = hit.si.receiver();
         if (is_transmission(bs.flags)) p.eta_scale *= sqr(bs.eta);
         p.ray = hit.si.spawn_ray(sh.frame.to_world(bs.wi));
-        if (j == 0) {
-            next = p;
-            goes_on = true;
-        } else {
-            ws.extra.push_back({p});
-        }
+        goes_on |= j == 0;
     }
     return goes_on;
 }
@@ -329,16 +327,21 @@ void PathIntegrator::li_batch(const Scene& scene, std::span<const CameraSample> 
         ws.hits.resize(ws.rays.size());
         scene.intersect_batch(ws.rays, ws.hits,
                               camera ? RayCoherence::coherent : RayCoherence::incoherent);
-        ws.next.clear();
+        // The live paths are compacted in place: path k moves to slot `live` ≤ k, which has been
+        // processed already.
+        size_t live = 0;
         for (size_t k = 0; k < ws.paths.size(); ++k) {
             Path& p = ws.paths[k];
             // A vertex that only collects emission (an escaped ray, the last bounce) draws
             // nothing, so its sample need not be resumed.
             if (ws.hits[k] && p.depth < opt_.max_depth)
                 sampler.start_pixel_sample(ws.pixels[p.sample], ws.indices[p.sample], p.dimension);
-            if (vertex(scene, p, ws.hits[k], sampler, ws, values[p.sample])) ws.next.push_back(p);
+            if (vertex(scene, p, ws.hits[k], sampler, ws, values[p.sample])) {
+                if (live != k) ws.paths[live] = p;
+                ++live;
+            }
         }
-        std::swap(ws.paths, ws.next);
+        ws.paths.resize(live);
     }
     resolve(scene, ws, values, ctx);
 }
