@@ -3,14 +3,15 @@
 // A render asks for sample `index` of pixel `pixel` with start_pixel_sample(), then draws
 // dimensions in order: get_pixel2d() for the position inside the pixel (dimensions 0 and 1),
 // then get1d()/get2d() as the integrator needs them (the order is written down once, in
-// render/direct_integrator.h). A value depends only on (seed, pixel, sample index, dimension) —
+// render/path_integrator.h). A value depends only on (seed, pixel, sample index, dimension) —
 // never on the thread or the tile order — so an image is bit-identical for any thread count and
 // one pixel can be re-rendered alone. Samplers are cheap to copy: each thread clones its own.
 //
 // start_pixel_sample(pixel, index, dimension) resumes a sample at a given dimension, as if the
 // dimensions before it had been drawn (pbrt-v4's StartPixelSample has the same third argument).
 // The renderer uses it to draw every camera position of a tile first, trace those rays together,
-// and then come back to each sample for the integrator's dimensions.
+// and then the path integrator comes back to each sample at each vertex of its path, at the
+// dimension that vertex starts at.
 #pragma once
 
 #include <cstdint>
@@ -35,7 +36,8 @@ class Sampler {
     // The film position inside the pixel, in [0,1)^2. A separate call so that samplers with
     // structure (stratified, Sobol', …) can give the pixel its best-distributed dimensions.
     virtual Vec2 get_pixel2d() = 0;
-    // The number of dimensions get_pixel2d() takes: where the integrator's dimensions start.
+    // The number of dimensions get_pixel2d() takes. The camera counts them among its own
+    // (PerspectiveCamera::sample_dimensions), after which the integrator's start.
     static constexpr uint32_t kPixelDimensions = 2;
 
     virtual std::unique_ptr<Sampler> clone() const = 0;
