@@ -47,7 +47,7 @@ double replay_raw(const Scene& scene, const std::vector<std::vector<TracedRay>>&
         tbb::parallel_for(size_t(0), log.size(), [&](size_t t) {
             unsigned sink = 0;
             for (const TracedRay& tr : log[t])
-                sink += tr.kind == RayKind::shadow ? unsigned(embree.raw_occluded(tr.ray))
+                sink += tr.kind == RayKind::shadow ? unsigned(embree.occluded(tr.ray))
                                                    : embree.raw_intersect(tr.ray);
             // Keep the queries from being optimised away.
             if (sink == 0xdeadbeefu) fmt::print(stderr, " ");

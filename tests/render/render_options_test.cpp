@@ -79,11 +79,14 @@ TEST(RenderOptions, CropRendersOnlyItsWindowAndTheSameValues) {
     render(*scene, *integrator, IndependentSampler(5), full, ro);
     ro.crop = {10, 27, 3, 20};
     render(*scene, *integrator, IndependentSampler(5), crop, ro);
+    const Image full_mean = full.mean(), crop_mean = crop.mean();
     for (int y = 0; y < 24; ++y)
         for (int x = 0; x < 40; ++x) {
             const bool inside = ro.crop.contains({x, y});
             ASSERT_EQ(crop.samples({x, y}), inside ? 2u : 0u) << x << "," << y;
-            if (inside) ASSERT_EQ(crop.mean().at(x, y), full.mean().at(x, y)) << x << "," << y;
+            if (inside) {
+                ASSERT_EQ(crop_mean.at(x, y), full_mean.at(x, y)) << x << "," << y;
+            }
         }
     ro.crop = {0, 41, 0, 24};
     EXPECT_THROW(render(*scene, *integrator, IndependentSampler(5), crop, ro), Error);
@@ -99,10 +102,11 @@ TEST(RenderOptions, ClampBoundsEverySampleAndTheTechniquesStillSum) {
     ro.clamp = 0.05f;
     render(*scene, *integrator, IndependentSampler(2), film, ro);
     const auto layers = film.technique_layers();
+    const Image mean = film.mean();
     bool clamped_somewhere = false;
     for (int y = 0; y < 20; ++y)
         for (int x = 0; x < 32; ++x) {
-            const Rgb m = film.mean().at(x, y);
+            const Rgb m = mean.at(x, y);
             ASSERT_LE(m.max_component(), 0.05f * (1 + 1e-5f));
             clamped_somewhere |= m.max_component() > 0.0499f;
             const Rgb sum =

@@ -89,7 +89,9 @@ TEST(Parametrisation, AMaterialThatAsksGetsIt) {
         ScratchBuffer scratch;
         ASSERT_NE(scene.bsdf(*hit, SampledWavelengths::rgb(), scratch), nullptr);
         EXPECT_EQ(material->seen.parametrised, wants);
-        if (wants) EXPECT_NEAR(material->seen.uv.x, 0.75f, 1e-5f);
+        if (wants) {
+            EXPECT_NEAR(material->seen.uv.x, 0.75f, 1e-5f);
+        }
     }
 }
 

@@ -233,6 +233,4 @@ unsigned EmbreeScene::raw_intersect(const Ray& ray) const {
     return rh.hit.geomID;
 }
 
-bool EmbreeScene::raw_occluded(const Ray& ray) const { return occluded(ray); }
-
 } // namespace lumis

@@ -49,10 +49,9 @@ class EmbreeScene {
 
     std::optional<GeometryHit> intersect(const Ray& ray) const;
     bool occluded(const Ray& ray) const;
-    // The bare Embree queries, one ray each, nothing converted: what the benchmark compares the
-    // renderer against. Return the hit geometry id (or ~0u) and the occlusion.
+    // The bare closest-hit query, nothing converted: what the benchmark compares the renderer
+    // against (with occluded(), already bare). Returns the hit geometry id, or ~0u.
     unsigned raw_intersect(const Ray& ray) const;
-    bool raw_occluded(const Ray& ray) const;
     // The same two queries for a batch of rays, traced as one Embree stream (rtcIntersect1M /
     // rtcOccluded1M). Coherent rays (similar origins and directions: a tile's camera rays, its
     // shadow rays toward one light) are traversed as SIMD packets, several times faster per ray

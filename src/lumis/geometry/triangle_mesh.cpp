@@ -72,10 +72,8 @@ Vec3 TriangleMesh::oriented_normal(uint32_t tri) const {
 }
 
 void TriangleMesh::compute_face_normals() {
-    face_normals.clear();
-    std::vector<Vec3> n(triangle_count());
-    for (uint32_t t = 0; t < n.size(); ++t) n[t] = oriented_normal(t);
-    face_normals = std::move(n);
+    face_normals.resize(triangle_count());
+    for (uint32_t t = 0; t < face_normals.size(); ++t) face_normals[t] = oriented_normal(t);
 }
 
 SurfaceInteraction TriangleMesh::interaction(uint32_t tri, float b1, float b2, const Ray& ray,

@@ -25,7 +25,7 @@ Spectrum FirstHitIntegrator::view(const Scene& scene, const std::optional<Surfac
         return Spectrum(0.5f * (n.x + 1), 0.5f * (n.y + 1), 0.5f * (n.z + 1));
     }
     case FirstHitView::depth:
-        return Spectrum(hit->si.t * length(hit->si.wo));
+        return Spectrum(hit->si.t); // camera rays have unit directions
     case FirstHitView::albedo: {
         scratch.reset();
         const Bsdf* bsdf = scene.bsdf(*hit, SampledWavelengths::rgb(), scratch);

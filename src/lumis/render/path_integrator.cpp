@@ -43,11 +43,6 @@ struct PathIntegrator::Path {
     uint32_t dimension = 0; // the sampler dimension the next vertex starts at
 };
 
-// An extra direction of the first vertex (n_b > 1): its ray only looks for emission.
-struct PathIntegrator::Pending {
-    Path path;
-};
-
 struct PathIntegrator::Shading {
     const Bsdf* bsdf;
     Frame frame; // around the shading normal, not turned toward the viewer (bsdf.h)
@@ -57,7 +52,7 @@ struct PathIntegrator::Shading {
 struct PathIntegrator::PathWorkspace : Integrator::Workspace {
     ScratchBuffer scratch;
     ShadowBatch shadows;
-    std::vector<Pending> extra;
+    std::vector<Path> extra; // the first vertex's other directions: they only look for emission
     // The batched loop's paths, their rays and hits (live paths are compacted each bounce).
     std::vector<Path> paths;
     std::vector<Ray> rays;
@@ -112,8 +107,9 @@ uint32_t PathIntegrator::vertex_dimensions(int depth) const {
     return uint32_t(3 * light_count(depth) + 3 * direction_count(depth) + 1);
 }
 
-void PathIntegrator::add_emission(const Scene& scene, const Path& path, const Ray& ray,
+void PathIntegrator::add_emission(const Scene& scene, const Path& path,
                                   const std::optional<SurfaceHit>& hit, SampleValue& value) const {
+    const Ray& ray = path.ray;
     const SampledWavelengths lambda = SampledWavelengths::rgb();
     const int technique = path.depth == 0 ? kEmitted : kBsdfTechnique;
     // Weighs the emission le of light `index` found along the ray.
@@ -212,7 +208,7 @@ bool PathIntegrator::sample_directions(const Path& path, const SurfaceHit& hit, 
         if (!(bs.pdf > 0) || bs.f.is_black()) continue;
         // The path goes on from the first direction, built in place; the others only look for
         // emission, filed with the rays traced at the end.
-        Path& p = j == 0 ? next : ws.extra.emplace_back().path;
+        Path& p = j == 0 ? next : ws.extra.emplace_back();
         p = path;
         p.beta = path.beta * bs.f * (abs_cos_theta(bs.wi) / bs.pdf);
         p.depth = path.depth + 1;
@@ -233,13 +229,13 @@ void PathIntegrator::record_first_hit(const Scene& scene, const SurfaceHit& hit,
                                       SampleValue& value) const {
     const Vec3 n = hit.si.ns, p = scene.to_world(hit.si.p);
     value.aov[size_t(Aov::normal)] = Rgb(n.x, n.y, n.z);
-    value.aov[size_t(Aov::depth)] = Rgb(hit.si.t * length(hit.si.wo));
+    value.aov[size_t(Aov::depth)] = Rgb(hit.si.t); // camera rays have unit directions
     value.aov[size_t(Aov::position)] = Rgb(p.x, p.y, p.z);
 }
 
 bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<SurfaceHit>& hit,
                             Sampler& sampler, PathWorkspace& ws, SampleValue& value) const {
-    add_emission(scene, path, path.ray, hit, value);
+    add_emission(scene, path, hit, value);
     if (opt_.aovs && hit && path.depth == 0) record_first_hit(scene, *hit, value);
     if (!hit || path.depth >= opt_.max_depth) return false;
     ws.scratch.reset();
@@ -280,15 +276,15 @@ void PathIntegrator::resolve(const Scene& scene, PathWorkspace& ws, std::span<Sa
     if (!ws.extra.empty()) {
         ws.rays.resize(ws.extra.size());
         for (size_t k = 0; k < ws.extra.size(); ++k) {
-            ws.rays[k] = ws.extra[k].path.ray;
+            ws.rays[k] = ws.extra[k].ray;
             ctx.record(ws.rays[k], RayKind::bsdf);
         }
         ws.hits.resize(ws.rays.size());
         scene.intersect_batch(ws.rays, ws.hits, RayCoherence::incoherent);
         for (size_t k = 0; k < ws.extra.size(); ++k) {
-            const Path& p = ws.extra[k].path;
+            const Path& p = ws.extra[k];
             if (p.sample >= values.size()) throw Error("a ray for a sample outside the batch");
-            add_emission(scene, p, p.ray, ws.hits[k], values[p.sample]);
+            add_emission(scene, p, ws.hits[k], values[p.sample]);
         }
         ws.extra.clear();
     }

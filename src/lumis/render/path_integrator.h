@@ -93,7 +93,6 @@ class PathIntegrator : public Integrator {
 
     // The state of one path between two vertices (see the .cpp).
     struct Path;
-    struct Pending;
 
   private:
     // How the emission that a path's ray finds counts.
@@ -110,12 +109,12 @@ class PathIntegrator : public Integrator {
     // the next direction drawn. Returns false when the path ends here.
     bool vertex(const Scene& scene, Path& path, const std::optional<SurfaceHit>& hit,
                 Sampler& sampler, PathWorkspace& ws, SampleValue& value) const;
-    // The emission a ray from the path's last vertex finds at `hit` (or, escaping, from the
-    // infinite lights), weighted by the path's rule, added to `value`.
     // The first hit's AOVs (film.h) but the albedo, which the first direction gives.
     void record_first_hit(const Scene& scene, const SurfaceHit& hit, SampleValue& value) const;
-    void add_emission(const Scene& scene, const Path& path, const Ray& ray,
-                      const std::optional<SurfaceHit>& hit, SampleValue& value) const;
+    // The emission the path's ray finds at `hit` (or, escaping, from the infinite lights),
+    // weighted by the path's rule, added to `value`.
+    void add_emission(const Scene& scene, const Path& path, const std::optional<SurfaceHit>& hit,
+                      SampleValue& value) const;
     void sample_lights(const Scene& scene, const Path& path, const SurfaceHit& hit,
                        const Shading& sh, Sampler& sampler, PathWorkspace& ws) const;
     bool sample_directions(const Path& path, const SurfaceHit& hit, const Shading& sh,
