@@ -130,10 +130,6 @@ PathOptions path_options(const RenderSetup& s) {
         throw Error(fmt::format("--light-samples must be in 0..4096, got {}", s.light_samples));
     if (s.bsdf_samples < 0 || s.bsdf_samples > 4096)
         throw Error(fmt::format("--bsdf-samples must be in 0..4096, got {}", s.bsdf_samples));
-    if (s.max_depth < -1 || s.max_depth > 100000)
-        throw Error(
-            fmt::format("--max-depth must be in -1..100000 (-1: unlimited), got {}", s.max_depth));
-    if (s.rr_depth < 0) throw Error(fmt::format("--rr-depth must be >= 0, got {}", s.rr_depth));
     PathOptions o;
     o.strategy = strategy_from_name(s.strategy);
     o.heuristic = mis::heuristic_from_name(s.heuristic);

@@ -73,9 +73,9 @@ PathIntegrator::PathIntegrator(PathOptions o) : opt_(o) {
             fmt::format("--strategy {} needs --bsdf-samples >= 1", strategy_name(opt_.strategy)));
     if (opt_.strategy == Strategy::mis && opt_.light_samples + opt_.bsdf_samples == 0)
         throw Error("--strategy mis needs at least one light or BSDF sample");
-    if (opt_.max_depth < -1)
-        throw Error(
-            fmt::format("--max-depth must be >= -1 (-1: unlimited), got {}", opt_.max_depth));
+    if (opt_.max_depth < -1 || opt_.max_depth > kUnlimitedDepth)
+        throw Error(fmt::format("--max-depth must be in -1..{} (-1: unlimited), got {}",
+                                kUnlimitedDepth, opt_.max_depth));
     if (opt_.rr_depth < 0)
         throw Error(fmt::format("--rr-depth must be >= 0, got {}", opt_.rr_depth));
     if (opt_.max_depth < 0) opt_.max_depth = kUnlimitedDepth;
