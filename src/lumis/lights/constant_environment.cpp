@@ -4,16 +4,12 @@
 
 #include <fmt/format.h>
 
-#include "lumis/math/error.h"
 #include "lumis/sampling/warp.h"
 
 namespace lumis {
 
 ConstantEnvironment::ConstantEnvironment(Rgb radiance) : radiance_(radiance) {
-    for (int c = 0; c < 3; ++c)
-        if (!(radiance[c] >= 0) || !std::isfinite(radiance[c]))
-            throw Error(fmt::format("environment radiance must be finite and >= 0, got {} {} {}",
-                                    radiance.r, radiance.g, radiance.b));
+    check_radiance(radiance, "environment radiance");
 }
 
 std::optional<LightSample> ConstantEnvironment::sample_li(const Receiver&, Vec2 u,

@@ -13,10 +13,7 @@ DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radia
     : shape_(std::move(shape)), radiance_(radiance), sampling_(sampling), two_sided_(two_sided),
       scale_(scale) {
     if (!shape_) throw Error("an area light needs a shape");
-    for (int c = 0; c < 3; ++c)
-        if (!(radiance[c] >= 0) || !std::isfinite(radiance[c]))
-            throw Error(fmt::format("area light radiance must be finite and >= 0, got {} {} {}",
-                                    radiance.r, radiance.g, radiance.b));
+    check_radiance(radiance, "area light radiance");
     if (!(scale >= 0) || !std::isfinite(scale))
         throw Error(fmt::format("area light scale must be finite and >= 0, got {}", scale));
 }

@@ -1,5 +1,10 @@
 #include "lumis/lights/light.h"
 
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lumis/math/error.h"
 #include "lumis/math/names.h"
 
 namespace lumis {
@@ -10,6 +15,13 @@ const NameTable<AreaSampling> kAreaSampling("light sampling",
                                              {"solid-angle", AreaSampling::solid_angle},
                                              {"solid_angle", AreaSampling::solid_angle}});
 } // namespace
+
+void check_radiance(Rgb radiance, const char* what) {
+    for (int c = 0; c < 3; ++c)
+        if (!(radiance[c] >= 0) || !std::isfinite(radiance[c]))
+            throw Error(fmt::format("{} must be finite and >= 0, got {} {} {}", what, radiance.r,
+                                    radiance.g, radiance.b));
+}
 
 AreaSampling area_sampling_from_name(std::string_view name) { return kAreaSampling.parse(name); }
 

@@ -26,6 +26,7 @@
 
 #include "lumis/geometry/interaction.h"
 #include "lumis/math/bounds.h"
+#include "lumis/math/rgb.h"
 #include "lumis/math/spectrum.h"
 #include "lumis/math/vec.h"
 #include "lumis/math/wavelengths.h"
@@ -65,6 +66,10 @@ class Light {
     virtual bool is_infinite() const { return false; }
     virtual std::string describe() const = 0;
 };
+
+// Throws lumis::Error, naming `what` ("area light radiance", …), unless every channel of an
+// emitted radiance is finite and >= 0.
+void check_radiance(Rgb radiance, const char* what);
 
 // Names as on the command line: area, solid-angle. Throws lumis::Error on a typo.
 AreaSampling area_sampling_from_name(std::string_view name);
