@@ -98,11 +98,12 @@ double replay_batched(const Scene& scene, const std::vector<std::vector<TracedRa
 // more than half the machine's memory: past that the kernel's OOM killer, not an error message,
 // would end the run.
 void check_log_fits(const Scene& scene, const RenderSetup& s) {
-    // The first vertex's rays, and for a path two per further vertex, of which a path of
-    // roulette makes a handful on average (8 assumed).
+    // The first vertex's rays, and for a path two per further vertex, of which a path under
+    // roulette makes a handful on average: 8 assumed.
+    constexpr double kFurtherVertices = 8;
     const bool path = s.integrator == "path";
-    const double rays_per_sample = 1.0 + s.light_samples + s.bsdf_samples +
-                                   (path ? 2.0 * std::min(std::max(s.max_depth, 8), 8) : 0.0);
+    const double rays_per_sample =
+        1.0 + s.light_samples + s.bsdf_samples + (path ? 2.0 * kFurtherVertices : 0.0);
     const int spp = s.spp;
 
     const double bytes = double(scene.camera().width()) * scene.camera().height() * spp *
