@@ -1,2 +1,4 @@
-add_executable(lumis_bench_kernels kernels_bench.cpp)
+# One Google Benchmark executable for the kernels; each topic adds its own bench/<topic>_bench.cpp.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+add_executable(lumis_bench_kernels ${bench_sources})
 target_link_libraries(lumis_bench_kernels PRIVATE lumis benchmark::benchmark benchmark::benchmark_main)
