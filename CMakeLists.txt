@@ -18,6 +18,16 @@ find_package(TBB REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(Imath REQUIRED)
 find_package(PNG REQUIRED)
+# OpenImageIO, found by hand: Debian's CMake package config of it refers to the command-line tools
+# of openimageio-tools (/usr/bin/iconvert, …), which pull in Qt; the library alone is enough.
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
+find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_library(OpenImageIO::OpenImageIO UNKNOWN IMPORTED)
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
+  IMPORTED_LOCATION ${OIIO_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${OIIO_INCLUDE_DIR}
+  INTERFACE_LINK_LIBRARIES ${OIIO_UTIL_LIBRARY})
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -75,7 +85,7 @@ lumis_add_layer(samplers  LAYERS math sampling)
 # metrics.h puts nlohmann::json in its interface, hence PUBLIC.
 lumis_add_layer(image     LAYERS math
                           PUBLIC nlohmann_json::nlohmann_json
-                          PRIVATE OpenEXR::OpenEXR Imath::Imath PNG::PNG fmt::fmt)
+                          PRIVATE OpenEXR::OpenEXR Imath::Imath PNG::PNG OpenImageIO::OpenImageIO fmt::fmt)
 # Only geometry/*.cpp include Embree (embree_scene.h declares the handles itself).
 lumis_add_layer(geometry  LAYERS math sampling PRIVATE embree fmt::fmt)
 lumis_add_layer(bsdfs     LAYERS math sampling PRIVATE fmt::fmt)

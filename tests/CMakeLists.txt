@@ -19,7 +19,8 @@ target_link_libraries(lumis_test_stats INTERFACE lumis_test_support lumis_math l
 set(LUMIS_TEST_LINKS_math      lumis_math)
 set(LUMIS_TEST_LINKS_sampling  lumis_sampling lumis_test_stats fmt::fmt)
 set(LUMIS_TEST_LINKS_samplers  lumis_samplers lumis_test_stats)
-set(LUMIS_TEST_LINKS_image     lumis_image lumis_test_support OpenEXR::OpenEXR Imath::Imath PNG::PNG)
+set(LUMIS_TEST_LINKS_image     lumis_image lumis_test_support OpenEXR::OpenEXR Imath::Imath PNG::PNG
+                               OpenImageIO::OpenImageIO)
 set(LUMIS_TEST_LINKS_geometry  lumis_geometry)
 set(LUMIS_TEST_LINKS_bsdfs     lumis_bsdfs lumis_test_stats fmt::fmt)
 set(LUMIS_TEST_LINKS_materials lumis_materials)

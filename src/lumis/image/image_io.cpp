@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "lumis/image/exr_io.h"
+#include "lumis/image/oiio_io.h"
 #include "lumis/image/pfm_io.h"
 #include "lumis/image/png_io.h"
 #include "lumis/math/error.h"
@@ -21,9 +22,9 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-[[noreturn]] void unsupported(const std::string& direction, const std::string& path) {
-    throw Error("unsupported " + direction + " format '" + lower_extension(path) + "' for '" +
-                path + "' (expected .exr, .pfm or .png)");
+[[noreturn]] void unsupported_output(const std::string& path) {
+    throw Error("unsupported output format '" + lower_extension(path) + "' for '" + path +
+                "' (expected .exr, .pfm or .png)");
 }
 
 } // namespace
@@ -34,7 +35,7 @@ void write_image(const std::string& path, const Image& image, const std::vector<
     if (ext == ".exr") return write_exr(path, image, layers);
     if (ext == ".pfm") return write_pfm(path, image);
     if (ext == ".png") return write_png(path, image, exposure_stops);
-    unsupported("output", path);
+    unsupported_output(path);
 }
 
 Image read_image(const std::string& path) {
@@ -42,7 +43,7 @@ Image read_image(const std::string& path) {
     if (ext == ".exr") return read_exr(path);
     if (ext == ".pfm") return read_pfm(path);
     if (ext == ".png") return read_png(path);
-    unsupported("input", path);
+    return read_image_oiio(path);
 }
 
 } // namespace lumis
