@@ -85,12 +85,22 @@ lumis_add_layer(samplers  LAYERS math sampling)
 # metrics.h puts nlohmann::json in its interface, hence PUBLIC.
 lumis_add_layer(image     LAYERS math
                           PUBLIC nlohmann_json::nlohmann_json
-                          PRIVATE OpenEXR::OpenEXR Imath::Imath PNG::PNG OpenImageIO::OpenImageIO fmt::fmt)
+                          PRIVATE OpenEXR::OpenEXR Imath::Imath PNG::PNG fmt::fmt ${CMAKE_DL_LIBS})
+# OpenImageIO sits in a module of its own, loaded only when an image needs it (src/plugins/
+# oiio_reader.h says why).
+add_library(lumis_oiio MODULE src/plugins/oiio_reader.cpp)
+target_include_directories(lumis_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(lumis_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(lumis_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(lumis_image PRIVATE
+  LUMIS_OIIO_PLUGIN_PATH="$<TARGET_FILE:lumis_oiio>"
+  LUMIS_OIIO_PLUGIN_NAME="$<TARGET_FILE_NAME:lumis_oiio>")
+add_dependencies(lumis_image lumis_oiio)
 # Only geometry/*.cpp include Embree (embree_scene.h declares the handles itself).
 lumis_add_layer(geometry  LAYERS math sampling PRIVATE embree fmt::fmt)
 lumis_add_layer(bsdfs     LAYERS math sampling PRIVATE fmt::fmt)
 lumis_add_layer(materials LAYERS math bsdfs geometry PRIVATE fmt::fmt)
-lumis_add_layer(lights    LAYERS math sampling geometry PRIVATE fmt::fmt)
+lumis_add_layer(lights    LAYERS math sampling geometry image PRIVATE fmt::fmt)
 lumis_add_layer(scene     LAYERS math bsdfs geometry materials lights PRIVATE fmt::fmt)
 lumis_add_layer(render    LAYERS math sampling samplers image scene
                           PRIVATE TBB::tbb fmt::fmt Threads::Threads)

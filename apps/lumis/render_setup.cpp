@@ -69,6 +69,21 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
         ->capture_default_str();
     cmd.add_option("--env-constant", s.env_constant,
                    "a constant environment light of radiance R,G,B around the scene");
+    cmd.add_option("--env", s.env,
+                   "an environment map around the scene: any image lumis reads (.exr, .hdr, "
+                   ".pfm, ...); its top looks up (+y of the built-in scenes)");
+    cmd.add_option("--env-scale", s.env_scale, "--env: radiance scale")->capture_default_str();
+    cmd.add_option("--env-rotate", s.env_rotate, "--env: turn the map about the up axis (degrees)")
+        ->capture_default_str();
+    cmd.add_option("--env-layout", s.env_layout,
+                   "--env: latlong|equal-area (pbrt-v4's square octahedral map); auto: "
+                   "equal-area for a square image, else latlong")
+        ->capture_default_str();
+    cmd.add_option("--env-sampling", s.env_sampling,
+                   "--env: how light sampling draws directions: uniform|cosine (about the normal)"
+                   "|image (by the map's radiance)|compensated (the map minus its mean, for "
+                   "--strategy mis only; Karlik et al. 2019)")
+        ->capture_default_str();
     cmd.add_option("--clamp", s.clamp,
                    "scale sample values down to at most this (0: off); biased, it trades "
                    "fireflies' energy for less noise")
@@ -116,6 +131,20 @@ std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
     options.light_sampling = area_sampling_from_name(s.light_sampling);
     options.light_selection = light_selection_from_name(s.light_selection);
     if (!s.env_constant.empty()) options.environment = parse_rgb("--env-constant", s.env_constant);
+    if (!s.env.empty()) {
+        if (options.environment) throw Error("--env and --env-constant: choose one environment");
+        EnvironmentMapOptions env;
+        env.path = s.env;
+        env.scale = s.env_scale;
+        env.rotate_degrees = s.env_rotate;
+        if (s.env_layout != "auto") env.layout = env_layout_from_name(s.env_layout);
+        env.sampling = env_sampling_from_name(s.env_sampling);
+        // Compensation leaves the map's dim part to BSDF sampling: alone it is biased.
+        if (env.sampling == EnvSampling::compensated && s.strategy != "mis")
+            throw Error("--env-sampling compensated needs --strategy mis (alone it never "
+                        "samples the map's dim part)");
+        options.environment_map = env;
+    }
     std::unique_ptr<Scene> scene = lumis::load_scene(s.scene, options);
     if (!s.resolution.empty()) {
         int w = 0, h = 0;

@@ -30,6 +30,11 @@ struct RenderSetup {
     int max_depth = 5;
     int rr_depth = 1;
     std::string env_constant; // "R,G,B", empty for none
+    std::string env;          // an environment map file, empty for none
+    float env_scale = 1;
+    float env_rotate = 0;
+    std::string env_layout = "auto";
+    std::string env_sampling = "image";
     float clamp = 0;
     std::string filter = "box";
     float filter_radius = 0; // 0: the filter's own default

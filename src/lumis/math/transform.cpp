@@ -77,6 +77,22 @@ Transform Transform::scale(Vec3 s) {
     return {m, inv};
 }
 
+Transform Transform::rotate(double angle_degrees, Vec3 axis) {
+    const double len =
+        std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y + double(axis.z) * axis.z);
+    if (!(len > 0) || !std::isfinite(len))
+        throw Error("rotate: the axis must be a non-zero vector");
+    const double x = axis.x / len, y = axis.y / len, z = axis.z / len;
+    const double a = angle_degrees * 3.14159265358979323846 / 180.0;
+    const double c = std::cos(a), s = std::sin(a), t = 1 - c;
+    // Rodrigues' rotation formula as a matrix: R = c I + s [k]× + (1 − c) k kᵀ.
+    Mat4 m = Mat4::identity();
+    m.m[0] = {t * x * x + c, t * x * y - s * z, t * x * z + s * y, 0};
+    m.m[1] = {t * x * y + s * z, t * y * y + c, t * y * z - s * x, 0};
+    m.m[2] = {t * x * z - s * y, t * y * z + s * x, t * z * z + c, 0};
+    return {m, m.transposed()}; // a rotation's inverse is its transpose
+}
+
 Transform Transform::look_at(Vec3 eye, Vec3 target, Vec3 up) {
     // Written as !(x > eps) so that NaN input is rejected too.
     if (!(length(target - eye) > 1e-12f)) throw Error("look-at: the eye and the target coincide");

@@ -27,6 +27,9 @@ class Transform {
 
     static Transform translate(Vec3 d);
     static Transform scale(Vec3 s);
+    // Rotation by `angle_degrees` about `axis` (need not be unit), counter-clockwise looking down
+    // the axis toward the origin (right-handed), as pbrt's Rotate. Throws for a zero axis.
+    static Transform rotate(double angle_degrees, Vec3 axis);
     // Camera-to-world transform of a camera at `eye` looking at `target`; camera space looks
     // down +z with +y up (pbrt's convention).
     static Transform look_at(Vec3 eye, Vec3 target, Vec3 up);

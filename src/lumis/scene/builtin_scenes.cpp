@@ -3,6 +3,7 @@
 #include "lumis/bsdfs/lambert.h"
 #include "lumis/bsdfs/mixture.h"
 #include "lumis/bsdfs/phong.h"
+#include "lumis/image/image_io.h"
 #include "lumis/lights/constant_environment.h"
 #include "lumis/math/error.h"
 
@@ -87,8 +88,25 @@ std::unique_ptr<Scene> make_sphere_over_plane_scene(const SceneOptions& options,
     return scene;
 }
 
+std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& o) {
+    Image image = read_image(o.path);
+    const EnvLayout layout = o.layout                          ? *o.layout
+                             : image.width() == image.height() ? EnvLayout::equal_area
+                                                               : EnvLayout::latlong;
+    try {
+        // Map +z to the scene's +y, then turn about it.
+        const Transform light_to_world =
+            Transform::rotate(o.rotate_degrees, {0, 1, 0}) * Transform::rotate(-90, {1, 0, 0});
+        return std::make_shared<ImageEnvironment>(std::move(image), layout, light_to_world, o.scale,
+                                                  o.sampling);
+    } catch (const Error& e) {
+        throw Error(o.path + ": " + e.what());
+    }
+}
+
 void finish_builtin_scene(Scene& scene, const SceneOptions& o) {
     if (o.environment) scene.add_light(std::make_shared<ConstantEnvironment>(*o.environment));
+    if (o.environment_map) scene.add_light(make_environment(*o.environment_map));
     scene.commit(o.light_selection);
 }
 

@@ -6,11 +6,23 @@
 #include <string>
 #include <vector>
 
+#include "lumis/lights/image_environment.h"
 #include "lumis/lights/light.h"
 #include "lumis/lights/light_sampler.h"
 #include "lumis/scene/scene.h"
 
 namespace lumis {
+
+// An environment map around the scene (lights/image_environment.h). Built-in scenes are y-up:
+// the map's +z (its top row, for lat-long) turns to +y, then the map turns by `rotate_degrees`
+// about that up axis.
+struct EnvironmentMapOptions {
+    std::string path;
+    float scale = 1;
+    float rotate_degrees = 0;
+    std::optional<EnvLayout> layout; // none: equal-area if the image is square, else lat-long
+    EnvSampling sampling = EnvSampling::image;
+};
 
 // Choices that shape how a scene is built rather than how it is rendered.
 struct SceneOptions {
@@ -18,7 +30,11 @@ struct SceneOptions {
     LightSelection light_selection = LightSelection::uniform;
     // A constant environment of this radiance around the scene (none when absent).
     std::optional<Rgb> environment;
+    std::optional<EnvironmentMapOptions> environment_map;
 };
+
+// The environment light the options ask for, or null: reads the map (errors name the file).
+std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& options);
 
 struct BuiltinScene {
     std::string name;

@@ -80,9 +80,8 @@ void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Bsdf> bsdf,
 
 void Scene::add_light(std::shared_ptr<Light> light) {
     if (committed_) throw Error("scene: lights must be added before commit()");
-    if (!light || !light->is_infinite())
-        throw Error("scene: add_light takes infinite lights; shapes emit through AreaEmission");
-    infinite_.push_back(uint32_t(lights_.size()));
+    if (!light) throw Error("scene: add_light takes a light, got none");
+    if (light->is_infinite()) infinite_.push_back(uint32_t(lights_.size()));
     lights_.push_back(std::move(light));
 }
 

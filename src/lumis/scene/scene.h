@@ -71,7 +71,8 @@ class Scene {
                   const std::optional<AreaEmission>& emission = std::nullopt);
     void add_sphere(const Sphere& sphere, std::shared_ptr<const Bsdf> bsdf,
                     const std::optional<AreaEmission>& emission = std::nullopt);
-    // An infinite light (the environment).
+    // A light without a shape: an infinite one (the environment) or a delta light (point, spot,
+    // distant), given in render space (to_render). Shapes emit through AreaEmission instead.
     void add_light(std::shared_ptr<Light> light);
     // Builds the acceleration structure and the light sampler; call once, after the shapes.
     void commit(LightSelection selection = LightSelection::uniform);

@@ -1,0 +1,37 @@
+#include "lumis/lights/point_light.h"
+
+#include <fmt/format.h>
+
+namespace lumis {
+
+std::optional<LightSample> point_light_sample(const Receiver& ref, Vec3 p, Spectrum i) {
+    const Vec3 d = p - ref.p;
+    const float r2 = length_squared(d);
+    if (!(r2 > 0) || i.is_black()) return std::nullopt;
+    LightSample ls;
+    ls.wi = d / std::sqrt(r2);
+    ls.li = i * (1.0f / r2);
+    ls.pdf = 1;
+    ls.p = p;
+    ls.delta = true;
+    return ls;
+}
+
+PointLight::PointLight(Vec3 position, Rgb intensity) : position_(position), intensity_(intensity) {
+    check_radiance(intensity, "point light intensity");
+}
+
+std::optional<LightSample> PointLight::sample_li(const Receiver& ref, Vec2,
+                                                 const SampledWavelengths& lambda) const {
+    return point_light_sample(ref, position_,
+                              to_spectrum(intensity_, lambda, ColorRole::illuminant));
+}
+
+float PointLight::power() const { return 4 * kPi * intensity_.average(); }
+
+std::string PointLight::describe() const {
+    return fmt::format("point light at ({}, {}, {}), I {} {} {}", position_.x, position_.y,
+                       position_.z, intensity_.r, intensity_.g, intensity_.b);
+}
+
+} // namespace lumis
