@@ -1,0 +1,62 @@
+// The Sobol' sequence (Sobol' 1967) as 32 × 32 binary generator matrices, one per dimension,
+// with the direction numbers of Joe & Kuo ("Constructing Sobol sequences with better
+// two-dimensional projections", SIAM J. Sci. Comput. 30, 2008; file new-joe-kuo-6.21201).
+//
+// Dimension d has a primitive polynomial x^s + a_1 x^(s−1) + … + a_(s−1) x + 1 over GF(2) and
+// odd initial numbers m_1 … m_s (m_k < 2^k); the rest follow the recurrence (Bratley & Fox
+// 1988, eq. 2; Joe & Kuo 2008, eq. 1)
+//   m_k = 2 a_1 m_(k−1) ⊕ 2² a_2 m_(k−2) ⊕ … ⊕ 2^(s−1) a_(s−1) m_(k−s+1) ⊕ 2^s m_(k−s) ⊕ m_(k−s),
+// and column k−1 of the generator matrix is the direction number v_k = m_k / 2^k, in 32-bit fixed
+// point m_k << (32 − k). Dimension 0 is the van der Corput sequence (all m_k = 1: the identity
+// matrix read bottom-up, i.e. bit reversal).
+//
+// The point of index i in dimension d is the matrix–vector product over GF(2)
+//   x = C_d · (bits of i)  =  ⊕ of the columns v_k for which bit k−1 of i is set,
+// a 32-bit fixed-point value (bits.h). Each C_d is upper triangular with a unit diagonal (m_k
+// odd), hence invertible: every dimension alone is a (0, 1)-sequence. Dimensions 0 and 1 together
+// are a (0, 2)-sequence: every aligned block of 2^m points is a (0, m, 2)-net.
+//
+// The polynomials and initial numbers are read from Boost.Random's copy of the Joe–Kuo table
+// (boost/random/detail/sobol_table.hpp, Debian's libboost-dev); the matrices are built from it
+// once, on first use.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "lumis/samplers/bits.h"
+#include "lumis/samplers/owen_scramble.h"
+
+namespace lumis {
+
+inline constexpr int kSobolDimensions = 1024;
+inline constexpr int kSobolBits = 32;
+
+// columns[d][k] = v_(k+1) of dimension d, the column that bit k of the index selects.
+struct SobolMatrices {
+    std::array<std::array<uint32_t, kSobolBits>, kSobolDimensions> columns;
+};
+
+// The matrices, built from the Joe–Kuo table on the first call (thread-safe, then read-only).
+const SobolMatrices& sobol_matrices();
+
+// The unrandomized Sobol' point of `index` in `dimension` (< kSobolDimensions), 32-bit fixed
+// point. One xor per set bit of the index; pbrt and Boost enumerate in Gray-code order instead
+// (one xor per point when walking the sequence), which visits the same points in another order.
+inline uint32_t sobol_bits(uint32_t index, int dimension) {
+    const std::array<uint32_t, kSobolBits>& column = sobol_matrices().columns[dimension];
+    uint32_t x = 0;
+    for (int k = 0; index != 0; index >>= 1, ++k)
+        if (index & 1u) x ^= column[k];
+    return x;
+}
+
+// The Sobol' point as a float in [0, 1), through a randomizer of owen_scramble.h (NoRandomizer,
+// XorRandomizer, OwenRandomizer, FastOwenRandomizer). Give each dimension its own seed.
+template <typename Randomizer>
+float sobol_sample(uint32_t index, int dimension, Randomizer randomize) {
+    return to_unit_float(randomize(sobol_bits(index, dimension)));
+}
+
+} // namespace lumis
