@@ -47,8 +47,9 @@ const SobolMatrices& sobol_matrices();
 inline uint32_t sobol_bits(uint32_t index, int dimension) {
     const std::array<uint32_t, kSobolBits>& column = sobol_matrices().columns[dimension];
     uint32_t x = 0;
-    for (int k = 0; index != 0; index >>= 1, ++k)
-        if (index & 1u) x ^= column[k];
+    // Branch-free: the bits of a sequence index are unpredictable, a mispredicted branch per bit
+    // would cost more than the xor. −(index & 1) is all ones or all zeros.
+    for (int k = 0; index != 0; index >>= 1, ++k) x ^= column[k] & (0u - (index & 1u));
     return x;
 }
 
