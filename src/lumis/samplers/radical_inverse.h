@@ -10,11 +10,11 @@
 // so that the dimensions stratify at coprime rates: the first 2^k 3^l points hold one point in
 // each cell of a 2^k × 3^l grid over dimensions 0 and 1.
 //
-// Randomizations (PBRT 4th ed., sec. 8.6.2–8.6.3), each keeping the stratification above:
+// Randomizations (PBRT 4th ed., sec. 8.6.2), each keeping the stratification above:
 // - random digit permutations: digit i of every index goes through its own permutation π_i of
 //   {0, …, b−1} (Braaten & Weller 1979; Faure 1992), Φ(a) = Σ_i π_i(d_i) b^−(i+1), drawn for
 //   every digit position the result resolves (also past the index's last digit, where d_i = 0
-//   is mapped to π_i(0), so the points do not all start with zeros);
+//   is mapped to π_i(0), so that the first b^k points do not all sit on the grid j b^−k);
 // - Owen scrambling (Owen 1995, "nested uniform scrambling"): the permutation of digit i depends
 //   on the digits before it, d_0 … d_{i−1}, i.e. on the elementary interval of width b^−i the
 //   point lies in. The permutations are not stored: each is chosen by a hash of (seed, i, the
