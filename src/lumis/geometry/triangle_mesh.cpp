@@ -76,9 +76,8 @@ void TriangleMesh::compute_face_normals() {
     for (uint32_t t = 0; t < face_normals.size(); ++t) face_normals[t] = oriented_normal(t);
 }
 
-SurfaceInteraction TriangleMesh::interaction(uint32_t tri, float b1, float b2, const Ray& ray,
-                                             float t) const {
-    SurfaceInteraction si;
+void TriangleMesh::interaction(uint32_t tri, float b1, float b2, const Ray& ray, float t,
+                               SurfaceInteraction& si) const {
     si.p = point(tri, b1, b2, si.p_error);
     si.t = t;
     si.wo = -normalize(ray.d);
@@ -91,7 +90,6 @@ SurfaceInteraction TriangleMesh::interaction(uint32_t tri, float b1, float b2, c
         const Vec3 ns = normals[i0] * (1 - b1 - b2) + normals[i1] * b1 + normals[i2] * b2;
         if (length_squared(ns) > 0) si.ns = normalize(ns);
     }
-    return si;
 }
 
 void TriangleMesh::parametrise(SurfaceInteraction& si) const {

@@ -38,9 +38,11 @@ struct TriangleMesh {
 
     float triangle_area(uint32_t triangle) const;
     // Triangle `triangle` at barycentrics (b1, b2) of vertices 1 and 2 (Embree's u, v), hit by
-    // `ray` at distance t; without its parametrisation (interaction.h).
-    SurfaceInteraction interaction(uint32_t triangle, float b1, float b2, const Ray& ray,
-                                   float t) const;
+    // `ray` at distance t; without its parametrisation (interaction.h). Written into `si` in
+    // place (its ids and parametrisation are left to the caller): a scene fills a batch's hits
+    // this way, without copying each one.
+    void interaction(uint32_t triangle, float b1, float b2, const Ray& ray, float t,
+                     SurfaceInteraction& si) const;
     // Fills uv, ∂p/∂u, ∂p/∂v, ∂n/∂u and ∂n/∂v of an interaction of this mesh.
     void parametrise(SurfaceInteraction& si) const;
     // Caches every triangle's geometric normal: every hit and every light sample needs it.

@@ -59,6 +59,9 @@ struct PathIntegrator::PathWorkspace : Integrator::Workspace {
     std::vector<std::optional<SurfaceHit>> hits;
     std::vector<PixelCoord> pixels;
     std::vector<uint32_t> indices;
+    // Each sample's sampler where its last vertex stopped, when the sampler can save it: the next
+    // vertex resumes there instead of starting the sample over at its dimension.
+    std::vector<std::optional<Sampler::State>> saved;
 };
 
 PathIntegrator::PathIntegrator(PathOptions o) : opt_(o) {
@@ -302,6 +305,7 @@ void PathIntegrator::li_batch(const Scene& scene, std::span<const CameraSample> 
     ws.paths.clear();
     ws.pixels.resize(samples.size());
     ws.indices.resize(samples.size());
+    ws.saved.assign(samples.size(), std::nullopt);
     for (size_t k = 0; k < samples.size(); ++k) {
         Path p;
         p.ray = samples[k].ray;
@@ -330,9 +334,17 @@ void PathIntegrator::li_batch(const Scene& scene, std::span<const CameraSample> 
             Path& p = ws.paths[k];
             // A vertex that only collects emission (an escaped ray, the last bounce) draws
             // nothing, so its sample need not be resumed.
-            if (ws.hits[k] && p.depth < opt_.max_depth)
-                sampler.start_pixel_sample(ws.pixels[p.sample], ws.indices[p.sample], p.dimension);
+            if (ws.hits[k] && p.depth < opt_.max_depth) {
+                const std::optional<Sampler::State>& saved = ws.saved[p.sample];
+                if (saved)
+                    sampler.resume(*saved);
+                else
+                    sampler.start_pixel_sample(ws.pixels[p.sample], ws.indices[p.sample],
+                                               p.dimension);
+            }
             if (vertex(scene, p, ws.hits[k], sampler, ws, values[p.sample])) {
+                // The vertex drew all its dimensions: the sampler stands at the next one's.
+                ws.saved[p.sample] = sampler.save();
                 if (live != k) ws.paths[live] = p;
                 ++live;
             }

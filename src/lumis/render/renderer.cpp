@@ -32,6 +32,9 @@ std::vector<Tile> make_tiles(const PixelBounds& b) {
 // everywhere, growing to bound the per-pass overhead.
 std::vector<int> make_passes(int spp) {
     std::vector<int> passes;
+    // Passes of 1, 2, 4, 8 and then 16: at most 5 + spp/16 of them, reserved so that the render
+    // allocates the same at any spp (the bench counts what grows with it).
+    passes.reserve(size_t(spp) / 16 + 5);
     int batch = 1, done = 0;
     while (done < spp) {
         const int n = std::min(batch, spp - done);

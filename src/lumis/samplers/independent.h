@@ -19,6 +19,9 @@ class IndependentSampler final : public Sampler {
         rng_.seed(mix_bits(h ^ 0x6a09e667f3bcc909ULL), h);
         if (dimension > 0) rng_.advance(dimension);
     }
+    // The generator is the whole position: saving it is a copy.
+    std::optional<State> save() const override { return State{{rng_.state(), rng_.increment()}}; }
+    void resume(const State& state) override { rng_.restore(state.words[0], state.words[1]); }
     float get1d() override { return rng_.next_float(); }
     Vec2 get2d() override {
         const float a = rng_.next_float();

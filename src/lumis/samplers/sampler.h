@@ -11,11 +11,13 @@
 // dimensions before it had been drawn (pbrt-v4's StartPixelSample has the same third argument).
 // The renderer uses it to draw every camera position of a tile first, trace those rays together,
 // and then the path integrator comes back to each sample at each vertex of its path, at the
-// dimension that vertex starts at.
+// dimension that vertex starts at (or, cheaper, resumes where the sample's previous vertex
+// stopped: save() and resume()).
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "lumis/math/vec.h"
@@ -31,6 +33,18 @@ class Sampler {
     virtual ~Sampler() = default;
 
     virtual void start_pixel_sample(PixelCoord pixel, uint32_t index, uint32_t dimension = 0) = 0;
+
+    // Where the current sample stands, for a sampler whose position fits in two words: save()
+    // hands it out and resume() continues the sample exactly there, with the values
+    // start_pixel_sample(pixel, index, dimension) would give, without starting the sample over.
+    // The path integrator keeps one per path between two vertices (render/path_integrator.h). A
+    // sampler that cannot save returns nullopt and is resumed by start_pixel_sample.
+    struct State {
+        uint64_t words[2] = {};
+    };
+    virtual std::optional<State> save() const { return std::nullopt; }
+    virtual void resume(const State& state) { (void)state; }
+
     virtual float get1d() = 0;
     virtual Vec2 get2d() = 0;
     // The film position inside the pixel, in [0,1)^2. A separate call so that samplers with

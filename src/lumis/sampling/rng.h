@@ -36,6 +36,14 @@ class Pcg32 {
         return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1p-53;
     }
 
+    // The generator's whole state, its position and its stream, to copy out and back in.
+    uint64_t state() const { return state_; }
+    uint64_t increment() const { return inc_; }
+    void restore(uint64_t state, uint64_t increment) {
+        state_ = state;
+        inc_ = increment;
+    }
+
     // Jumps the generator by `delta` steps in O(log delta) (Brown, "Random Number Generation
     // with Arbitrary Strides", 1994).
     void advance(uint64_t delta) {

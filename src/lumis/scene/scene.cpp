@@ -103,9 +103,11 @@ void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
         return;
     }
     const Geometry& geo = geometries_[g->geometry_id];
-    SurfaceHit& h = out.emplace(
-        SurfaceHit{geo.mesh ? geo.mesh->interaction(g->primitive_id, g->u, g->v, ray, g->t)
-                            : geo.sphere->interaction(ray, g->t)});
+    SurfaceHit& h = out.emplace();
+    if (geo.mesh)
+        geo.mesh->interaction(g->primitive_id, g->u, g->v, ray, g->t, h.si);
+    else
+        h.si = geo.sphere->interaction(ray, g->t);
     h.si.geometry_id = g->geometry_id;
     h.si.primitive_id = g->primitive_id;
     h.material = geo.material.get();
