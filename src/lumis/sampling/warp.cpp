@@ -100,4 +100,10 @@ Vec3 sample_uniform_triangle(Vec2 u) {
     return {b0, b1, 1.0f - b0 - b1};
 }
 
+Vec2 invert_uniform_triangle(Vec3 b) {
+    // The half u.x < u.y gave b0 = u.x/2 < b1 = u.y − u.x/2; the other half b0 ≥ b1.
+    if (b.x < b.y) return {2.0f * b.x, b.x + b.y};
+    return {b.x + b.y, 2.0f * b.y};
+}
+
 } // namespace lumis

@@ -53,5 +53,9 @@ float power_cosine_pdf_one_minus_cos(double one_minus_cos, float exponent);
 // ("A Low-Distortion Map Between Triangle and Square", 2019): area-preserving, so the point
 // p = b0 p0 + b1 p1 + b2 p2 has pdf 1/A per unit area on any triangle.
 Vec3 sample_uniform_triangle(Vec2 u);
+// Its inverse: the u in [0,1]² that sample_uniform_triangle maps to the barycentrics b (b0, b1 ≥
+// 0, b0 + b1 ≤ 1; b2 is not read). Stratified or guided points on a triangle map back to the
+// square through it.
+Vec2 invert_uniform_triangle(Vec3 b);
 
 } // namespace lumis
