@@ -118,6 +118,84 @@ triangle_area_chi2(const std::function<std::optional<Vec3>(Vec2)>& sample,
         triangle_area_density(pdf, a, b, c), cfg);
 }
 
+struct RectangleCase {
+    const char* name;
+    Vec3 s, ex, ey; // corner relative to the point, orthogonal edges
+    std::vector<Vec3> corners() const { return {s, s + ex, s + ex + ey, s + ey}; }
+};
+
+// Orthogonal edges of lengths lx, ly in the plane with normal n (a Frame's s and t).
+inline RectangleCase rectangle(const char* name, Vec3 corner, Vec3 normal, float lx, float ly) {
+    const Frame f(normalize(normal));
+    return {name, corner, lx * f.s, ly * f.t};
+}
+
+// Seen from the origin; solid angles from 1.7e-3 sr (far) to 5.6 sr (big and close).
+inline const RectangleCase kRectangleCases[] = {
+    {"above_centre", {-0.5f, -0.5f, 1.0f}, {1, 0, 0}, {0, 1, 0}},
+    rectangle("near_corner", {0.02f, -0.01f, 0.03f}, {0.2f, 0.1f, 1.0f}, 1.5f, 1.0f),
+    rectangle("far", {-0.4f, 0.3f, 20.0f}, {0.3f, -0.2f, 1.0f}, 1.0f, 0.7f),
+    // 0.02 off the rectangle's plane, beside it: seen edge-on.
+    {"grazing", {1.0f, -0.5f, 0.02f}, {1.0f, 0, 0}, {0, 1.0f, 0}},
+    {"big_close", {-5.0f, -5.0f, 0.3f}, {10.0f, 0, 0}, {0, 10.0f, 0}},
+    rectangle("long_thin", {-1.5f, 0.0f, 1.0f}, {0.0f, 0.3f, 1.0f}, 3.0f, 0.03f),
+};
+
+// Where the ray from the origin along w hits the rectangle, as (x, y) ∈ [0,1]² along ex and ey
+// (in double, from the plane equation: independent of the warp's frame), or nullopt.
+inline std::optional<std::array<double, 2>> ray_rectangle_coords(Vec3 w, const RectangleCase& r,
+                                                                 double slack = 0) {
+    const Vec3 n = cross(r.ex, r.ey);
+    const double dn = dot(w, n);
+    if (dn == 0) return std::nullopt;
+    const double t = dot(r.s, n) / dn;
+    if (!(t > 0)) return std::nullopt;
+    const double q[3] = {t * w.x - r.s.x, t * w.y - r.s.y, t * w.z - r.s.z};
+    const double x = (q[0] * r.ex.x + q[1] * r.ex.y + q[2] * r.ex.z) / length_squared(r.ex);
+    const double y = (q[0] * r.ey.x + q[1] * r.ey.y + q[2] * r.ey.z) / length_squared(r.ey);
+    if (!(x >= -slack && x <= 1 + slack && y >= -slack && y <= 1 + slack)) return std::nullopt;
+    return std::array<double, 2>{x, y};
+}
+
+// As triangle_area_density, for the rectangle's parametrization s + x ex + y ey, (x, y) ∈ [0,1]².
+inline stats::SquareDensity rectangle_area_density(std::function<float(Vec3)> pdf,
+                                                   const RectangleCase& r) {
+    const double area = length(r.ex) * length(r.ey);
+    const Vec3 n = normalize(cross(r.ex, r.ey));
+    return [=](double x, double y) {
+        const double px = r.s.x + x * r.ex.x + y * r.ey.x, py = r.s.y + x * r.ex.y + y * r.ey.y,
+                     pz = r.s.z + x * r.ex.z + y * r.ey.z;
+        const double d2 = px * px + py * py + pz * pz, d = std::sqrt(d2);
+        const Vec3 w(float(px / d), float(py / d), float(pz / d));
+        const double cos_x = std::abs(n.x * px + n.y * py + n.z * pz) / d;
+        return double(pdf(w)) * area * cos_x / d2;
+    };
+}
+
+inline double rectangle_solid_angle_by_quadrature(const RectangleCase& r) {
+    const stats::SquareDensity q = rectangle_area_density([](Vec3) { return 1.0f; }, r);
+    return stats::integrate_adaptive([&](double x, double y) { return q(x, y); }, 0, 1, 0, 1,
+                                     [](double v) { return 1e-9 * v; }, 20000)
+        .value;
+}
+
+inline stats::SquareChi2Result
+rectangle_area_chi2(const std::function<std::optional<Vec3>(Vec2)>& sample,
+                    const std::function<float(Vec3)>& pdf, const RectangleCase& r, uint64_t seed) {
+    stats::SquareChi2Config cfg;
+    cfg.seed = seed;
+    return stats::chi2_square_test(
+        [&](Vec2 u) -> std::optional<Vec2> {
+            const auto w = sample(u);
+            if (!w) return std::nullopt;
+            const auto xy = ray_rectangle_coords(*w, r, 1e-5);
+            if (!xy) return Vec2(-1, -1);
+            return Vec2(std::clamp(float((*xy)[0]), 0.0f, 0x1.fffffep-1f),
+                        std::clamp(float((*xy)[1]), 0.0f, 0x1.fffffep-1f));
+        },
+        rectangle_area_density(pdf, r), cfg);
+}
+
 // Lambert's formula (1760; Arvo 1995, "Applications of irradiance tensors"): for a polygon
 // wholly above the plane of the normal n, ∫ n·ω dω over its solid angle is
 // ½ |Σ_i Θ_i n·Γ̂_i|, Θ_i the angle edge i subtends and Γ̂_i the unit normal of the plane through
