@@ -210,6 +210,20 @@ inline double polygon_projected_solid_angle(const std::vector<Vec3>& v, Vec3 n) 
     return 0.5 * std::abs(sum);
 }
 
+// The part of a convex polygon above the plane through the origin with normal n
+// (Sutherland–Hodgman against one plane), for Lambert's formula on a light that crosses a
+// receiver's horizon.
+inline std::vector<Vec3> clip_above(const std::vector<Vec3>& v, Vec3 n) {
+    std::vector<Vec3> out;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const Vec3 p = v[i], q = v[(i + 1) % v.size()];
+        const float dp = dot(n, p), dq = dot(n, q);
+        if (dp >= 0) out.push_back(p);
+        if ((dp >= 0) != (dq >= 0)) out.push_back(p + (dp / (dp - dq)) * (q - p));
+    }
+    return out;
+}
+
 // A chi-square grid centred on the polygon, over the cap that holds it (the kit's "resolve what
 // you test"), binned in θ: rings of equal width resolve a thin polygon (a sliver, or one seen
 // edge-on) near the pole, where rings of equal solid angle would be wide.
