@@ -24,7 +24,7 @@ struct TriangleCase {
     Vec3 a, b, c; // vertices relative to the point
 };
 
-// Seen from the origin. Solid angles from 1.2e-3 sr (far) to 5.1 sr (big and close).
+// Seen from the origin. Solid angles from 1.6e-3 sr (far) to 5.7 sr (big and close).
 inline const TriangleCase kTriangleCases[] = {
     {"above", {-0.5f, -0.4f, 1.0f}, {0.7f, -0.2f, 1.3f}, {0.1f, 0.8f, 0.9f}},
     // 0.02 from vertex a: the triangle fills a large part of the sky, with a sharp corner at a.
@@ -32,7 +32,7 @@ inline const TriangleCase kTriangleCases[] = {
     {"far", {-0.5f, -0.4f, 20.0f}, {0.7f, -0.2f, 20.3f}, {0.1f, 0.8f, 19.9f}},
     // The point is 0.02 off the triangle's plane (z = 0.02), beside it: seen edge-on.
     {"grazing", {1.0f, -0.3f, 0.02f}, {2.0f, -0.3f, 0.02f}, {1.0f, 0.7f, 0.02f}},
-    // 0.3 above a triangle 10 wide: more than a hemisphere's worth of angle... less 1.2 sr.
+    // 0.3 above a triangle 10 wide: 5.7 sr, close to the hemisphere's 2π.
     {"big_close", {-5.0f, -5.0f, 0.3f}, {5.0f, -5.0f, 0.3f}, {0.0f, 5.0f, 0.3f}},
     // 2 long, 0.03 wide at the far end.
     {"sliver", {-1.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 1.0f}, {0.9f, 0.03f, 1.05f}},
@@ -130,7 +130,7 @@ inline RectangleCase rectangle(const char* name, Vec3 corner, Vec3 normal, float
     return {name, corner, lx * f.s, ly * f.t};
 }
 
-// Seen from the origin; solid angles from 1.7e-3 sr (far) to 5.6 sr (big and close).
+// Seen from the origin; solid angles from 1.6e-3 sr (far) to 5.9 sr (big and close).
 inline const RectangleCase kRectangleCases[] = {
     {"above_centre", {-0.5f, -0.5f, 1.0f}, {1, 0, 0}, {0, 1, 0}},
     rectangle("near_corner", {0.02f, -0.01f, 0.03f}, {0.2f, 0.1f, 1.0f}, 1.5f, 1.0f),
