@@ -131,9 +131,10 @@ std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
     options.light_sampling = area_sampling_from_name(s.light_sampling);
     options.light_selection = light_selection_from_name(s.light_selection);
     if (!s.env_constant.empty()) options.environment = parse_rgb("--env-constant", s.env_constant);
-    if (!s.env.empty()) {
-        if (options.environment) throw Error("--env and --env-constant: choose one environment");
-        EnvironmentMapOptions env;
+    {
+        if (options.environment && !s.env.empty())
+            throw Error("--env and --env-constant: choose one environment");
+        EnvironmentMapOptions& env = options.environment_map;
         env.path = s.env;
         env.scale = s.env_scale;
         env.rotate_degrees = s.env_rotate;
@@ -143,7 +144,6 @@ std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
         if (env.sampling == EnvSampling::compensated && s.strategy != "mis")
             throw Error("--env-sampling compensated needs --strategy mis (alone it never "
                         "samples the map's dim part)");
-        options.environment_map = env;
     }
     std::unique_ptr<Scene> scene = lumis::load_scene(s.scene, options);
     if (!s.resolution.empty()) {

@@ -88,8 +88,9 @@ std::unique_ptr<Scene> make_sphere_over_plane_scene(const SceneOptions& options,
     return scene;
 }
 
-std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& o) {
-    Image image = read_image(o.path);
+std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& o,
+                                        std::optional<Image> given) {
+    Image image = given ? std::move(*given) : read_image(o.path);
     const EnvLayout layout = o.layout                          ? *o.layout
                              : image.width() == image.height() ? EnvLayout::equal_area
                                                                : EnvLayout::latlong;
@@ -100,13 +101,13 @@ std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& o) {
         return std::make_shared<ImageEnvironment>(std::move(image), layout, light_to_world, o.scale,
                                                   o.sampling);
     } catch (const Error& e) {
-        throw Error(o.path + ": " + e.what());
+        throw Error((given ? std::string("environment") : o.path) + ": " + e.what());
     }
 }
 
 void finish_builtin_scene(Scene& scene, const SceneOptions& o) {
     if (o.environment) scene.add_light(std::make_shared<ConstantEnvironment>(*o.environment));
-    if (o.environment_map) scene.add_light(make_environment(*o.environment_map));
+    if (!o.environment_map.path.empty()) scene.add_light(make_environment(o.environment_map));
     scene.commit(o.light_selection);
 }
 
@@ -116,6 +117,13 @@ const std::vector<BuiltinScene>& builtin_scenes() {
          make_veach_mis_scene},
         {"cornell-box", "Bitterli's Cornell box (diffuse walls and boxes, one area light), 256x256",
          make_cornell_box_scene},
+        {"area-light", "a large square light close above a floor: area vs solid-angle sampling",
+         make_area_light_scene},
+        {"env-spheres",
+         "glossy spheres on a floor under a procedural sky with a sun (or --env FILE)",
+         make_env_spheres_scene},
+        {"many-lights", "a floor under 4096 small lights of different powers: light selection",
+         make_many_lights_scene},
         {"sphere-over-plane",
          "closed-form check: Lambertian plane under a sphere light, L = rho L_e (r/d)^2",
          build_sphere_over_plane},

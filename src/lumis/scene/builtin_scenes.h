@@ -17,7 +17,7 @@ namespace lumis {
 // the map's +z (its top row, for lat-long) turns to +y, then the map turns by `rotate_degrees`
 // about that up axis.
 struct EnvironmentMapOptions {
-    std::string path;
+    std::string path; // empty: none (the scenes with a sky of their own use the rest for it)
     float scale = 1;
     float rotate_degrees = 0;
     std::optional<EnvLayout> layout; // none: equal-area if the image is square, else lat-long
@@ -30,11 +30,18 @@ struct SceneOptions {
     LightSelection light_selection = LightSelection::uniform;
     // A constant environment of this radiance around the scene (none when absent).
     std::optional<Rgb> environment;
-    std::optional<EnvironmentMapOptions> environment_map;
+    EnvironmentMapOptions environment_map;
 };
 
-// The environment light the options ask for, or null: reads the map (errors name the file).
-std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& options);
+// The environment light of the options' map, read from its file (errors name the file), or of
+// `image` when one is given.
+std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& options,
+                                        std::optional<Image> image = std::nullopt);
+
+// The lecture's light-sampling scenes (lecture_scenes.cpp).
+std::unique_ptr<Scene> make_area_light_scene(const SceneOptions& options);
+std::unique_ptr<Scene> make_env_spheres_scene(const SceneOptions& options);
+std::unique_ptr<Scene> make_many_lights_scene(const SceneOptions& options);
 
 struct BuiltinScene {
     std::string name;
