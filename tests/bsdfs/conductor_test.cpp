@@ -257,7 +257,8 @@ TEST(Conductor, BoundedHasLowerVarianceThanHeitzAtGrazingAngles) {
             };
             const double heitz = variance(VndfMethod::heitz);
             const double bounded = variance(VndfMethod::bounded);
-            EXPECT_LT(bounded, 0.8 * heitz)
+            // Measured 0.27–0.50 at these settings.
+            EXPECT_LT(bounded, 0.7 * heitz)
                 << "α " << alpha << ", θo " << t << ": variance ratio " << bounded / heitz;
         }
 }
