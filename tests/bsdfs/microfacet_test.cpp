@@ -189,6 +189,23 @@ TEST(Microfacet, BoundedCoversTheHemisphereAndLosesLess) {
         }
 }
 
+// At exact normal incidence (a degenerate basis for Heitz 2018's disk, φo undefined) every
+// method still draws unit upper-hemisphere normals where its pdf is positive.
+TEST(Microfacet, NormalIncidenceIsHandled) {
+    Pcg32 rng(9, 9);
+    for (const Method& mm : kMethods)
+        for (const Alpha a : kAlphas) {
+            const MicrofacetDistribution d(mm.type, a.x, a.y, mm.method);
+            const Vec3 wo(0, 0, 1);
+            for (int k = 0; k < 500; ++k) {
+                const Vec3 m = d.sample_wm(wo, {rng.next_float(), rng.next_float()});
+                ASSERT_NEAR(length(m), 1.0f, 1e-5f) << vndf_method_name(mm.method);
+                ASSERT_GT(m.z, 0.0f);
+                ASSERT_GT(d.pdf_wm(wo, m), 0.0f);
+            }
+        }
+}
+
 // pdf_reflected is pdf_wm times the reflection Jacobian 1/(4 |wo·m|).
 TEST(Microfacet, ReflectedPdfIsTheNormalPdfTimesTheJacobian) {
     Pcg32 rng(5, 5);
