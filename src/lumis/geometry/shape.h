@@ -2,7 +2,8 @@
 // it (pdf 1/A per unit area), a point seen from a receiver with its pdf per unit solid angle at the
 // receiver, and that pdf for a given direction. The default solid-angle pair converts the
 // area density by the Jacobian p_ω = p_A · d² / |cos θ_y| (PBRT 4th ed., eq. 4.9); a shape that
-// can sample its subtended solid angle directly (the sphere's cone) overrides both.
+// can sample its subtended solid angle directly (the sphere's cone, the triangle's spherical
+// triangle) overrides both.
 #pragma once
 
 #include <optional>
@@ -44,6 +45,16 @@ class Shape {
     // The density sample_solid_angle gives direction wi (unit) from ref.p.
     virtual float pdf_solid_angle(const Receiver& ref, Vec3 wi) const {
         return pdf_by_area(ref, wi);
+    }
+
+    // Projected-solid-angle sampling: directions roughly ∝ |cos θ| at the receiver, which the
+    // estimator multiplies by anyway (Hart et al. 2020). By default the solid-angle pair; a
+    // receiver without a normal (in a medium) uses the solid-angle pair too.
+    virtual std::optional<ShapeSample> sample_projected(const Receiver& ref, Vec2 u) const {
+        return sample_solid_angle(ref, u);
+    }
+    virtual float pdf_projected(const Receiver& ref, Vec3 wi) const {
+        return pdf_solid_angle(ref, wi);
     }
 
     // Area sampling seen from a receiver: a uniform point, its density converted to solid angle

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include "lumis/math/error.h"
+#include "lumis/sampling/projected_solid_angle.h"
+#include "lumis/sampling/spherical_triangle.h"
 #include "lumis/sampling/warp.h"
 
 namespace lumis {
@@ -25,7 +27,7 @@ ShapeSample Triangle::sample_area(Vec2 u) const {
     return s;
 }
 
-std::optional<ShapeHit> Triangle::intersect(const Ray& ray) const {
+std::optional<Triangle::Barycentrics> Triangle::barycentrics(const Ray& ray) const {
     // Möller & Trumbore 1997, "Fast, minimum storage ray-triangle intersection", in double so
     // that the density of a direction agrees with the hit Embree found up to the triangle's edge.
     const auto& m = *mesh_;
@@ -48,9 +50,72 @@ std::optional<ShapeHit> Triangle::intersect(const Ray& ray) const {
     if (b2 < 0 || b1 + b2 > 1) return std::nullopt;
     const double t = (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]) * inv;
     if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
+    return Barycentrics{t, b1, b2};
+}
+
+std::optional<ShapeHit> Triangle::intersect(const Ray& ray) const {
+    const auto b = barycentrics(ray);
+    if (!b) return std::nullopt;
     Vec3 err;
-    return ShapeHit{float(t), m.point(index_, float(b1), float(b2), err),
-                    m.geometric_normal(index_)};
+    return ShapeHit{float(b->t), mesh_->point(index_, float(b->b1), float(b->b2), err),
+                    mesh_->geometric_normal(index_)};
+}
+
+void Triangle::relative_vertices(Vec3 p, Vec3& a, Vec3& b, Vec3& c) const {
+    const auto& m = *mesh_;
+    a = m.positions[m.indices[3 * index_]] - p;
+    b = m.positions[m.indices[3 * index_ + 1]] - p;
+    c = m.positions[m.indices[3 * index_ + 2]] - p;
+}
+
+bool Triangle::spherical_ok(Vec3 a, Vec3 b, Vec3 c) const {
+    const double omega = spherical_triangle_solid_angle(a, b, c);
+    return omega >= kSphericalTriangleMinSolidAngle && omega <= kSphericalTriangleMaxSolidAngle;
+}
+
+std::optional<ShapeSample> Triangle::point_along(const Receiver& ref, Vec3 w, float pdf) const {
+    // The warp gives a direction; the shadow ray needs the point, with its error bound.
+    const auto b = barycentrics(Ray{ref.p, w});
+    if (!b) return std::nullopt; // a direction on the very edge that rounding moved off it
+    ShapeSample s;
+    s.p = mesh_->point(index_, float(b->b1), float(b->b2), s.p_error);
+    s.n = mesh_->geometric_normal(index_);
+    s.pdf = pdf;
+    return s;
+}
+
+std::optional<ShapeSample> Triangle::sample_solid_angle(const Receiver& ref, Vec2 u) const {
+    Vec3 a, b, c;
+    relative_vertices(ref.p, a, b, c);
+    if (!spherical_ok(a, b, c)) return sample_by_area(ref, u);
+    const auto s = sample_spherical_triangle(a, b, c, u);
+    if (!s) return std::nullopt;
+    return point_along(ref, s->w, s->pdf);
+}
+
+float Triangle::pdf_solid_angle(const Receiver& ref, Vec3 wi) const {
+    Vec3 a, b, c;
+    relative_vertices(ref.p, a, b, c);
+    if (!spherical_ok(a, b, c)) return pdf_by_area(ref, wi);
+    return spherical_triangle_pdf(a, b, c, wi);
+}
+
+std::optional<ShapeSample> Triangle::sample_projected(const Receiver& ref, Vec2 u) const {
+    if (length_squared(ref.n) == 0) return sample_solid_angle(ref, u);
+    Vec3 a, b, c;
+    relative_vertices(ref.p, a, b, c);
+    if (!spherical_ok(a, b, c)) return sample_by_area(ref, u);
+    const auto s = sample_projected_spherical_triangle(a, b, c, ref.n, u);
+    if (!s) return std::nullopt;
+    return point_along(ref, s->w, s->pdf);
+}
+
+float Triangle::pdf_projected(const Receiver& ref, Vec3 wi) const {
+    if (length_squared(ref.n) == 0) return pdf_solid_angle(ref, wi);
+    Vec3 a, b, c;
+    relative_vertices(ref.p, a, b, c);
+    if (!spherical_ok(a, b, c)) return pdf_by_area(ref, wi);
+    return projected_spherical_triangle_pdf(a, b, c, ref.n, wi);
 }
 
 std::string Triangle::describe() const {

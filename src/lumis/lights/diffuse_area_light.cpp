@@ -25,8 +25,9 @@ Spectrum DiffuseAreaLight::le(Vec3, Vec3 n, Vec2, Vec3 w, const SampledWavelengt
 
 std::optional<LightSample> DiffuseAreaLight::sample_li(const Receiver& ref, Vec2 u,
                                                        const SampledWavelengths& lambda) const {
-    const auto s = sampling_ == AreaSampling::area ? shape_->sample_by_area(ref, u)
-                                                   : shape_->sample_solid_angle(ref, u);
+    const auto s = sampling_ == AreaSampling::area          ? shape_->sample_by_area(ref, u)
+                   : sampling_ == AreaSampling::solid_angle ? shape_->sample_solid_angle(ref, u)
+                                                            : shape_->sample_projected(ref, u);
     if (!s || !(s->pdf > 0)) return std::nullopt;
     const Vec3 to = s->p - ref.p;
     const float d2 = length_squared(to);
@@ -45,8 +46,15 @@ std::optional<LightSample> DiffuseAreaLight::sample_li(const Receiver& ref, Vec2
 }
 
 float DiffuseAreaLight::pdf_li(const Receiver& ref, Vec3 wi) const {
-    return sampling_ == AreaSampling::area ? shape_->pdf_by_area(ref, wi)
-                                           : shape_->pdf_solid_angle(ref, wi);
+    switch (sampling_) {
+    case AreaSampling::area:
+        return shape_->pdf_by_area(ref, wi);
+    case AreaSampling::solid_angle:
+        return shape_->pdf_solid_angle(ref, wi);
+    case AreaSampling::projected:
+        return shape_->pdf_projected(ref, wi);
+    }
+    return 0;
 }
 
 float DiffuseAreaLight::power() const {

@@ -13,7 +13,8 @@ namespace {
 const NameTable<AreaSampling> kAreaSampling("light sampling",
                                             {{"area", AreaSampling::area},
                                              {"solid-angle", AreaSampling::solid_angle},
-                                             {"solid_angle", AreaSampling::solid_angle}});
+                                             {"solid_angle", AreaSampling::solid_angle},
+                                             {"projected", AreaSampling::projected}});
 } // namespace
 
 void check_radiance(Rgb radiance, const char* what) {

@@ -14,10 +14,10 @@
 //                         left the scene (0 for lights at finite distance).
 //   power()               total emitted power (W, the channels' average), for light selection.
 //
-// Area lights take a sampling technique, by area or by solid angle; both give the same
-// expected value and differ only in variance (tests/lights/ prove both). A delta light (point,
-// spot, distant: the light-sampling issue) returns delta = true: no other technique can find
-// it, so MIS gives it weight 1 (mis.h).
+// Area lights take a sampling technique, by area, by solid angle or by projected solid angle
+// (geometry/shape.h); all give the same expected value and differ only in variance (tests/lights/
+// prove both). A delta light (point, spot, distant: the light-sampling issue) returns delta = true:
+// no other technique can find it, so MIS gives it weight 1 (mis.h).
 #pragma once
 
 #include <optional>
@@ -44,7 +44,7 @@ struct LightSample {
     bool delta = false;
 };
 
-enum class AreaSampling { area, solid_angle };
+enum class AreaSampling { area, solid_angle, projected };
 
 class Light {
   public:
@@ -71,7 +71,7 @@ class Light {
 // emitted radiance is finite and >= 0.
 void check_radiance(Rgb radiance, const char* what);
 
-// Names as on the command line: area, solid-angle. Throws lumis::Error on a typo.
+// Names as on the command line: area, solid-angle, projected. Throws lumis::Error on a typo.
 AreaSampling area_sampling_from_name(std::string_view name);
 std::string_view area_sampling_name(AreaSampling s);
 

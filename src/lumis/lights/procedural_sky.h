@@ -12,8 +12,8 @@ namespace lumis {
 struct SkyParameters {
     int width = 512, height = 256;
     Vec3 sun_direction{0.5f, -0.3f, 0.6f}; // toward the sun, map frame (+z up); normalized
-    float sun_angular_radius = 0.03f;        // radians (the real sun: 0.0047)
-    float sun_radiance = 2000;               // per channel average
+    float sun_angular_radius = 0.03f;      // radians (the real sun: 0.0047)
+    float sun_radiance = 2000;             // per channel average
 };
 
 Image make_procedural_sky(const SkyParameters& p = {});

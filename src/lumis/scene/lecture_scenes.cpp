@@ -47,9 +47,9 @@ std::unique_ptr<Scene> make_env_spheres_scene(const SceneOptions& options) {
     // From rough to nearly a mirror: Phong exponents over two decades per step.
     const float exponents[5] = {10, 50, 300, 2000, 20000};
     for (int i = 0; i < 5; ++i) {
-        auto bsdf = std::make_shared<MixtureBsdf>(
-            std::make_shared<Lambert>(Spectrum(0.1f, 0.12f, 0.16f)),
-            std::make_shared<Phong>(Spectrum(0.8f), exponents[i]));
+        auto bsdf =
+            std::make_shared<MixtureBsdf>(std::make_shared<Lambert>(Spectrum(0.1f, 0.12f, 0.16f)),
+                                          std::make_shared<Phong>(Spectrum(0.8f), exponents[i]));
         scene->add_sphere(Sphere({-3.0f + 1.5f * i, 0.6f, 0}, 0.6f), bsdf);
     }
     // With no environment of the user's, the procedural sky, turned and sampled as --env-* say.
@@ -83,7 +83,8 @@ std::unique_ptr<Scene> make_many_lights_scene(const SceneOptions& options) {
     // One emitter per triangle, each its own radiance: one mesh per light.
     for (size_t i = 0; i < radiance.size(); ++i) {
         TriangleMesh one;
-        one.positions.assign(lights.positions.begin() + 3 * i, lights.positions.begin() + 3 * i + 3);
+        one.positions.assign(lights.positions.begin() + 3 * i,
+                             lights.positions.begin() + 3 * i + 3);
         one.indices = {0, 1, 2};
         const float r = radiance[i];
         const Rgb tint = i % 3 == 0 ? Rgb(1, 0.6f, 0.3f) : i % 3 == 1 ? Rgb(0.4f, 0.7f, 1) : Rgb(1);
