@@ -1,10 +1,12 @@
 // `lumis demo`: Veach's MIS comparison (thesis fig. 9.2). The built-in scene rendered with BSDF
 // sampling, light sampling, MIS balance and MIS power at equal samples per pixel, each written
 // as EXR and PNG, and a labeled montage: the four strategies side by side, and below them what
-// each MIS technique carries (its weighted contribution).
+// each MIS technique carries (its weighted contribution). Then the light-sampling comparisons
+// (area light, environment, many lights) as labeled montages, and the Cornell box path traced.
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "commands.h"
@@ -57,6 +59,71 @@ int render_cornell_box(const DemoArgs& a) {
     return stats.interrupted ? kExitInterrupted : 0;
 }
 
+// One technique of a side-by-side comparison: a label and what it changes in the render.
+struct Technique {
+    std::string label;
+    std::function<void(RenderSetup&)> apply;
+};
+
+// Renders `scene` once per technique at equal spp (direct lighting, so that only the technique
+// differs) and writes a labeled montage, one row, to out/<file>.png.
+int compare_techniques(const DemoArgs& a, const std::string& scene_name, const std::string& file,
+                       const std::vector<Technique>& techniques) {
+    std::vector<Image> images;
+    for (const Technique& t : techniques) {
+        RenderSetup s = a.setup;
+        s.scene = scene_name;
+        s.integrator = "direct";
+        t.apply(s);
+        const auto scene = load_scene(s);
+        const auto integrator = make_integrator(s);
+        Film film(scene->camera().width(), scene->camera().height());
+        const RenderStats stats =
+            render(*scene, *integrator, *make_sampler(s), film, render_options(s));
+        if (stats.interrupted) return kExitInterrupted;
+        images.push_back(film.mean());
+    }
+    std::vector<MontageCell> row;
+    for (size_t i = 0; i < images.size(); ++i)
+        row.push_back(
+            {&images[i], fmt::format("{} ({} spp)", techniques[i].label, a.setup.spp), a.exposure});
+    const std::string path = a.output_dir + "/" + file + ".png";
+    write_png8(path, make_montage({row}));
+    if (!a.setup.quiet) fmt::print(stderr, "wrote {}\n", path);
+    return 0;
+}
+
+// The light-sampling lecture's comparisons: an area light by area, solid angle and projected
+// solid angle; an environment by each of its samplers; many lights by each selection.
+int render_light_sampling_comparisons(const DemoArgs& a) {
+    auto light_strategy = [](RenderSetup& s) { s.strategy = "light"; };
+    std::vector<Technique> area;
+    for (const char* mode : {"area", "solid-angle", "projected"})
+        area.push_back({std::string("light sampling by ") + mode, [=](RenderSetup& s) {
+                            light_strategy(s);
+                            s.light_sampling = mode;
+                        }});
+    if (int rc = compare_techniques(a, "builtin:area-light", "area-light", area)) return rc;
+    std::vector<Technique> env;
+    for (const char* mode : {"uniform", "cosine", "image"})
+        env.push_back({std::string("environment by ") + mode, [=](RenderSetup& s) {
+                           light_strategy(s);
+                           s.env_sampling = mode;
+                       }});
+    env.push_back({"MIS, compensated", [](RenderSetup& s) {
+                       s.strategy = "mis";
+                       s.env_sampling = "compensated";
+                   }});
+    if (int rc = compare_techniques(a, "builtin:env-spheres", "env-spheres", env)) return rc;
+    std::vector<Technique> many;
+    for (const char* mode : {"uniform", "power"})
+        many.push_back({std::string("light selection ") + mode, [=](RenderSetup& s) {
+                            s.strategy = "mis";
+                            s.light_selection = mode;
+                        }});
+    return compare_techniques(a, "builtin:many-lights", "many-lights", many);
+}
+
 int run_demo(DemoArgs a) {
     std::filesystem::create_directories(a.output_dir);
     const std::vector<Variant> variants = {
@@ -103,6 +170,7 @@ int run_demo(DemoArgs a) {
     const std::string montage = a.output_dir + "/montage.png";
     write_png8(montage, make_montage({top, bottom}));
     if (!a.setup.quiet) fmt::print(stderr, "wrote {}\n", montage);
+    if (int rc = render_light_sampling_comparisons(a)) return rc;
     return render_cornell_box(a);
 }
 
@@ -114,7 +182,8 @@ Run add_demo_command(CLI::App& app) {
     args->setup.integrator = "direct"; // Veach's comparison is of direct-lighting estimators
     CLI::App* cmd = app.add_subcommand(
         "demo", "Veach's MIS comparison: every strategy on builtin:veach-mis, and a montage; "
-                "then the Cornell box, path traced");
+                "the light-sampling comparisons (area-light, env-spheres, many-lights); then the "
+                "Cornell box, path traced");
     cmd->add_option("--scene", args->setup.scene, "scene to render")->capture_default_str();
     cmd->add_option("--output-dir", args->output_dir, "where the images go")->capture_default_str();
     cmd->add_option("--exposure", args->exposure, "exposure in stops for the PNGs")
