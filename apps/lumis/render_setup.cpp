@@ -85,6 +85,15 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
                    "|image (by the map's radiance)|compensated (the map minus its mean, for "
                    "--strategy mis only; Karlik et al. 2019)")
         ->capture_default_str();
+    cmd.add_option("--plates", s.plates,
+                   "builtin:veach-mis plates: phong (Phong over a dark diffuse base) or ggx (the "
+                   "pbrt-v4 scene's GGX conductors, alpha 0.01 0.05 0.1 0.25)")
+        ->capture_default_str();
+    cmd.add_option("--vndf", s.vndf,
+                   "microfacet visible-normal sampling: full (D cos) | heitz (2018) | caps "
+                   "(Dupuy & Benyoub 2023) | bounded (Eto & Tokuyoshi 2023); caps and bounded "
+                   "are GGX only")
+        ->capture_default_str();
     cmd.add_option("--clamp", s.clamp,
                    "scale sample values down to at most this (0: off); biased, it trades "
                    "fireflies' energy for less noise")
@@ -131,6 +140,10 @@ std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
     SceneOptions options;
     options.light_sampling = area_sampling_from_name(s.light_sampling);
     options.light_selection = light_selection_from_name(s.light_selection);
+    if (s.plates != "phong" && s.plates != "ggx")
+        throw Error("unknown plates '" + s.plates + "' (expected phong or ggx)");
+    options.plates = s.plates == "ggx" ? PlateModel::ggx : PlateModel::phong;
+    options.vndf = vndf_method_from_name(s.vndf);
     if (!s.env_constant.empty()) options.environment = parse_rgb("--env-constant", s.env_constant);
     {
         if (options.environment && !s.env.empty())

@@ -35,6 +35,8 @@ struct RenderSetup {
     float env_rotate = 0;
     std::string env_layout = "auto";
     std::string env_sampling = "image";
+    std::string plates = "phong";
+    std::string vndf = "heitz";
     float clamp = 0;
     std::string filter = "box";
     float filter_radius = 0; // 0: the filter's own default

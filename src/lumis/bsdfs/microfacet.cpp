@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "lumis/math/error.h"
+#include "lumis/math/names.h"
 
 namespace lumis {
 
@@ -12,19 +13,16 @@ std::string_view microfacet_type_name(MicrofacetType type) {
     return type == MicrofacetType::ggx ? "ggx" : "beckmann";
 }
 
-std::string_view vndf_method_name(VndfMethod method) {
-    switch (method) {
-    case VndfMethod::full:
-        return "full";
-    case VndfMethod::heitz:
-        return "heitz";
-    case VndfMethod::caps:
-        return "caps";
-    case VndfMethod::bounded:
-        return "bounded";
-    }
-    return "?";
-}
+namespace {
+const NameTable<VndfMethod> kVndfMethods("VNDF method", {{"full", VndfMethod::full},
+                                                         {"heitz", VndfMethod::heitz},
+                                                         {"caps", VndfMethod::caps},
+                                                         {"bounded", VndfMethod::bounded}});
+} // namespace
+
+std::string_view vndf_method_name(VndfMethod method) { return kVndfMethods.name(method); }
+
+VndfMethod vndf_method_from_name(std::string_view name) { return kVndfMethods.parse(name); }
 
 float roughness_to_alpha(float roughness) { return std::sqrt(std::max(0.0f, roughness)); }
 

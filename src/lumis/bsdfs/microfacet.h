@@ -51,6 +51,8 @@ enum class VndfMethod { full, heitz, caps, bounded };
 
 std::string_view microfacet_type_name(MicrofacetType type);
 std::string_view vndf_method_name(VndfMethod method);
+// Names as on the command line: full, heitz, caps, bounded. Throws lumis::Error on a typo.
+VndfMethod vndf_method_from_name(std::string_view name);
 
 // pbrt-v4's `remaproughness` (TrowbridgeReitzDistribution::RoughnessToAlpha): α = √roughness.
 float roughness_to_alpha(float roughness);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "lumis/bsdfs/microfacet.h"
 #include "lumis/lights/image_environment.h"
 #include "lumis/lights/light.h"
 #include "lumis/lights/light_sampler.h"
@@ -24,8 +25,14 @@ struct EnvironmentMapOptions {
     EnvSampling sampling = EnvSampling::image;
 };
 
+// The Veach scene's plates: Phong lobes over a dark diffuse base (the classic look), or the GGX
+// conductors of the pbrt-v4 version of the scene.
+enum class PlateModel { phong, ggx };
+
 // Choices that shape how a scene is built rather than how it is rendered.
 struct SceneOptions {
+    PlateModel plates = PlateModel::phong;
+    VndfMethod vndf = VndfMethod::heitz; // how microfacet BSDFs draw their visible normals
     AreaSampling light_sampling = AreaSampling::solid_angle;
     LightSelection light_selection = LightSelection::uniform;
     // A constant environment of this radiance around the scene (none when absent).
