@@ -65,7 +65,8 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
            "area for now)")
         ->capture_default_str();
     cmd.add_option("--light-selection", s.light_selection,
-                   "which light a light sample goes to: uniform|power (in proportion to power)")
+                   "which light a light sample goes to: uniform|power (in proportion to power)|bvh "
+                   "(a light BVH: by each light's likely contribution to the receiver)")
         ->capture_default_str();
     cmd.add_option("--env-constant", s.env_constant,
                    "a constant environment light of radiance R,G,B around the scene");

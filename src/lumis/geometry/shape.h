@@ -9,6 +9,7 @@
 #include <string>
 
 #include "lumis/geometry/interaction.h"
+#include "lumis/math/bounds.h"
 #include "lumis/math/ray.h"
 #include "lumis/math/vec.h"
 
@@ -19,6 +20,14 @@ struct ShapeSample {
     Vec3 n;        // unit geometric normal at p (the shape's orientation)
     Vec3 p_error;  // error bound of p
     float pdf = 0; // per unit area (sample_area) or per unit solid angle at the receiver
+};
+
+// A box around a shape and a cone around its normals (every normal within acos(cos_theta) of
+// axis), for the light BVH (lights/light_bounds.h).
+struct ShapeBounds {
+    Bounds3 box;
+    Vec3 axis{0, 0, 1};
+    float cos_theta = -1; // −1: normals in every direction
 };
 
 // A ray's nearest hit of one shape: enough to convert densities.
@@ -35,6 +44,8 @@ class Shape {
     virtual ShapeSample sample_area(Vec2 u) const = 0;
     virtual std::optional<ShapeHit> intersect(const Ray& ray) const = 0;
     virtual std::string describe() const = 0;
+    // nullopt when unknown: a light on such a shape is then chosen beside the light BVH.
+    virtual std::optional<ShapeBounds> bounds() const { return std::nullopt; }
 
     // A point of the shape for the receiver, pdf per unit solid angle at ref.p; nullopt when it
     // cannot contribute (it coincides with the receiver). By default sample_by_area.

@@ -147,6 +147,14 @@ float Sphere::pdf_solid_angle(const Receiver& ref, Vec3 wi) const {
     return in_cone ? uniform_cone_pdf(c.one_minus_cos_max) : 0.0f;
 }
 
+std::optional<ShapeBounds> Sphere::bounds() const {
+    ShapeBounds b;
+    const Vec3 r(radius, radius, radius);
+    b.box.expand(center - r);
+    b.box.expand(center + r);
+    return b; // cos_theta = −1: every direction
+}
+
 std::string Sphere::describe() const {
     return fmt::format("sphere (center {} {} {}, radius {})", center.x, center.y, center.z, radius);
 }

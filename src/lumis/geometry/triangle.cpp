@@ -53,6 +53,14 @@ std::optional<ShapeHit> Triangle::intersect(const Ray& ray) const {
                     m.geometric_normal(index_)};
 }
 
+std::optional<ShapeBounds> Triangle::bounds() const {
+    ShapeBounds b;
+    for (int k = 0; k < 3; ++k) b.box.expand(mesh_->positions[mesh_->indices[3 * index_ + k]]);
+    b.axis = mesh_->geometric_normal(index_);
+    b.cos_theta = 1;
+    return b;
+}
+
 std::string Triangle::describe() const {
     return fmt::format("triangle {} of a {}-triangle mesh (area {})", index_,
                        mesh_->triangle_count(), area_);

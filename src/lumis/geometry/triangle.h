@@ -20,6 +20,8 @@ class Triangle final : public Shape {
     ShapeSample sample_area(Vec2 u) const override;
     std::optional<ShapeHit> intersect(const Ray& ray) const override;
     std::string describe() const override;
+    // Its three vertices' box; the cone is its geometric normal alone.
+    std::optional<ShapeBounds> bounds() const override;
     uint32_t index() const { return index_; }
 
   private:

@@ -54,6 +54,19 @@ float DiffuseAreaLight::power() const {
     return kPi * (two_sided_ ? 2.0f : 1.0f) * shape_->area() * scale_ * radiance_.average();
 }
 
+std::optional<LightBounds> DiffuseAreaLight::bounds() const {
+    const auto s = shape_->bounds();
+    if (!s) return std::nullopt;
+    LightBounds b;
+    b.box = s->box;
+    b.phi = power();
+    b.w = s->axis;
+    b.cos_theta_o = s->cos_theta;
+    b.cos_theta_e = 0; // cos(π/2): a diffuse emitter's hemisphere
+    b.two_sided = two_sided_;
+    return b;
+}
+
 std::string DiffuseAreaLight::describe() const {
     return fmt::format("diffuse area light ({}, L {} {} {}{}, by {})", shape_->describe(),
                        radiance_.r * scale_, radiance_.g * scale_, radiance_.b * scale_,

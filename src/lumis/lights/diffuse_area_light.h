@@ -26,6 +26,9 @@ class DiffuseAreaLight final : public Light {
     float pdf_li(const Receiver& ref, Vec3 wi) const override;
     Spectrum le(Vec3 p, Vec3 n, Vec2 uv, Vec3 w, const SampledWavelengths& lambda) const override;
     float power() const override;
+    // The shape's box and normal cone, emitting over the hemisphere of each normal (θ_e = π/2),
+    // φ = power(); nullopt for a shape that gives no bounds.
+    std::optional<LightBounds> bounds() const override;
     std::string describe() const override;
 
     const Shape& shape() const { return *shape_; }

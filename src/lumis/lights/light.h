@@ -13,6 +13,9 @@
 //   le_escaped(d, λ)      an infinite light's radiance arriving along a ray of direction d that
 //                         left the scene (0 for lights at finite distance).
 //   power()               total emitted power (W, the channels' average), for light selection.
+//   bounds()              where the light is, which way it emits and how much (light_bounds.h),
+//                         for the light BVH; nullopt for a light with no finite bounds (infinite
+//                         and distant lights), which the BVH sampler chooses beside its tree.
 //
 // Area lights take a sampling technique, by area or by solid angle; both give the same
 // expected value and differ only in variance (tests/lights/ prove both). A delta light (point,
@@ -25,6 +28,7 @@
 #include <string_view>
 
 #include "lumis/geometry/interaction.h"
+#include "lumis/lights/light_bounds.h"
 #include "lumis/math/bounds.h"
 #include "lumis/math/rgb.h"
 #include "lumis/math/spectrum.h"
@@ -61,6 +65,7 @@ class Light {
         return {};
     }
     virtual float power() const = 0;
+    virtual std::optional<LightBounds> bounds() const { return std::nullopt; }
     // Infinite lights learn the scene's extent here, once it is complete (for power()).
     virtual void preprocess(const Bounds3& scene_bounds) { (void)scene_bounds; }
     virtual bool is_infinite() const { return false; }

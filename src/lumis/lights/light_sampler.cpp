@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lumis/lights/light_bvh.h"
 #include "lumis/math/names.h"
 
 namespace lumis {
@@ -10,15 +11,21 @@ namespace lumis {
 namespace {
 const NameTable<LightSelection> kSelections("light selection",
                                             {{"uniform", LightSelection::uniform},
-                                             {"power", LightSelection::power}});
+                                             {"power", LightSelection::power},
+                                             {"bvh", LightSelection::bvh}});
 } // namespace
 
 LightSelection light_selection_from_name(std::string_view name) { return kSelections.parse(name); }
 
 std::string_view light_selection_name(LightSelection s) { return kSelections.name(s); }
 
+LightSelection default_light_selection(size_t emitters) {
+    return emitters > kManyEmitters ? LightSelection::bvh : LightSelection::uniform;
+}
+
 LightSampler::LightSampler(std::span<const Light* const> lights, LightSelection selection)
     : selection_(selection), count_(lights.size()) {
+    if (selection == LightSelection::bvh) bvh_ = std::make_shared<const LightBvh>(lights);
     if (selection != LightSelection::power || lights.empty()) return;
     std::vector<float> power(lights.size());
     for (size_t i = 0; i < lights.size(); ++i) {
@@ -28,7 +35,8 @@ LightSampler::LightSampler(std::span<const Light* const> lights, LightSelection 
     if (*std::max_element(power.begin(), power.end()) > 0) by_power_.emplace(power);
 }
 
-std::optional<LightChoice> LightSampler::sample(const Receiver&, float u) const {
+std::optional<LightChoice> LightSampler::sample(const Receiver& ref, float u) const {
+    if (bvh_) return bvh_->sample(ref, u);
     if (count_ == 0) return std::nullopt;
     if (by_power_) {
         const DiscreteSample s = by_power_->sample(u);
@@ -38,7 +46,8 @@ std::optional<LightChoice> LightSampler::sample(const Receiver&, float u) const 
     return LightChoice{uint32_t(k), 1.0f / float(count_)};
 }
 
-float LightSampler::pmf(const Receiver&, uint32_t index) const {
+float LightSampler::pmf(const Receiver& ref, uint32_t index) const {
+    if (bvh_) return bvh_->pmf(ref, index);
     if (index >= count_) return 0;
     return by_power_ ? by_power_->pmf(int(index)) : 1.0f / float(count_);
 }

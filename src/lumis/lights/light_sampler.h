@@ -3,11 +3,13 @@
 // pmf · pdf_li, in sampling and in MIS alike (the integrator asks both of this one object).
 //   uniform  pmf = 1/K
 //   power    pmf ∝ Light::power(), through an alias table (Walker 1977; sampling/alias_table.h)
-// The receiver is an argument so that a light BVH, whose pmf depends on the receiver, can take
-// the same place (the light-sampling issue).
+//   bvh      pmf ∝ each light's importance at the receiver, through a light BVH with
+//            orientation cones (Conty Estevez & Kulla 2018; light_bvh.h): O(log K) per choice
+// The receiver is an argument because the BVH's pmf depends on it.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -18,10 +20,16 @@
 
 namespace lumis {
 
-enum class LightSelection { uniform, power };
-// Names as on the command line: uniform, power. Throws lumis::Error on a typo.
+enum class LightSelection { uniform, power, bvh };
+// Names as on the command line: uniform, power, bvh. Throws lumis::Error on a typo.
 LightSelection light_selection_from_name(std::string_view name);
 std::string_view light_selection_name(LightSelection s);
+// A suggestion for a scene of `emitters` lights: the BVH pays off beyond a handful of lights
+// (kManyEmitters), uniform selection below.
+inline constexpr size_t kManyEmitters = 8;
+LightSelection default_light_selection(size_t emitters);
+
+class LightBvh;
 
 struct LightChoice {
     uint32_t index;
@@ -43,6 +51,7 @@ class LightSampler {
     LightSelection selection_ = LightSelection::uniform;
     size_t count_ = 0;
     std::optional<AliasTable> by_power_;
+    std::shared_ptr<const LightBvh> bvh_; // immutable, shared by copies
 };
 
 } // namespace lumis

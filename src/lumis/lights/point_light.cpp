@@ -29,6 +29,15 @@ std::optional<LightSample> PointLight::sample_li(const Receiver& ref, Vec2,
 
 float PointLight::power() const { return 4 * kPi * intensity_.average(); }
 
+std::optional<LightBounds> PointLight::bounds() const {
+    LightBounds b;
+    b.box.expand(position_);
+    b.phi = power();
+    b.cos_theta_o = -1;
+    b.cos_theta_e = 0;
+    return b;
+}
+
 std::string PointLight::describe() const {
     return fmt::format("point light at ({}, {}, {}), I {} {} {}", position_.x, position_.y,
                        position_.z, intensity_.r, intensity_.g, intensity_.b);

@@ -17,6 +17,8 @@ class PointLight final : public Light {
                                          const SampledWavelengths& lambda) const override;
     float pdf_li(const Receiver&, Vec3) const override { return 0; }
     float power() const override;
+    // The point, emitting every way (θ_o = π), φ = 4π I.
+    std::optional<LightBounds> bounds() const override;
     std::string describe() const override;
 
   private:

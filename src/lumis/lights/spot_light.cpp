@@ -51,6 +51,18 @@ float SpotLight::power() const {
     return 2 * kPi * intensity_.average() * ((1 - cos_start_) + (cos_start_ - cos_end_) / 2);
 }
 
+std::optional<LightBounds> SpotLight::bounds() const {
+    LightBounds b;
+    b.box.expand(position_);
+    b.phi = 4 * kPi * intensity_.average();
+    b.w = frame_.n;
+    b.cos_theta_o = cos_start_;
+    // Rounded down: θ_o + θ_e must not come out short of the falloff's reach, θ_end.
+    const double theta_e = std::acos(double(cos_end_)) - std::acos(double(cos_start_));
+    b.cos_theta_e = cos_rounded_down(theta_e);
+    return b;
+}
+
 std::string SpotLight::describe() const {
     return fmt::format("spot light at ({}, {}, {}), I {} {} {}, cos θ {}..{}", position_.x,
                        position_.y, position_.z, intensity_.r, intensity_.g, intensity_.b, cos_end_,

@@ -23,6 +23,9 @@ class SpotLight final : public Light {
                                          const SampledWavelengths& lambda) const override;
     float pdf_li(const Receiver&, Vec3) const override { return 0; }
     float power() const override;
+    // The point, its axis with θ_o = θ_start and θ_e = θ_end − θ_start (nothing leaves beyond
+    // θ_end); φ = 4π I, the power of a point light of the same intensity (as pbrt-v4).
+    std::optional<LightBounds> bounds() const override;
     std::string describe() const override;
 
     // The falloff factor at a unit direction w leaving the light.
