@@ -89,8 +89,10 @@ BENCHMARK(BM_LightPmfPower)->Arg(1000)->Arg(10000);
 
 void BM_LightBvhBuild(benchmark::State& state) {
     const ManyLights& l = lights(int(state.range(0)));
-    for (auto _ : state) benchmark::DoNotOptimize(LightBvh(l.ptrs).node_count());
+    int depth = 0;
+    for (auto _ : state) depth = LightBvh(l.ptrs).depth();
     state.SetItemsProcessed(state.iterations() * state.range(0));
+    state.counters["depth"] = depth;
 }
 BENCHMARK(BM_LightBvhBuild)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 

@@ -209,6 +209,40 @@ TEST(LightBounds, SpotConeCullsBeyondItsEdge) {
     }
 }
 
+TEST(LightBounds, EachLightBoundsWhatItEmits) {
+    auto mesh = std::make_shared<TriangleMesh>();
+    mesh->positions = {{0, 0, 1}, {2, 0, 1.5f}, {0, 1, 2}};
+    mesh->indices = {0, 1, 2};
+    mesh->compute_face_normals();
+    for (bool two : {false, true}) {
+        const DiffuseAreaLight tri(std::make_shared<Triangle>(mesh, 0), Rgb(1, 2, 3),
+                                   AreaSampling::area, two, 2.0f);
+        const LightBounds b = *tri.bounds();
+        EXPECT_EQ(b.box.lo, Vec3(0, 0, 1));
+        EXPECT_EQ(b.box.hi, Vec3(2, 1, 2));
+        EXPECT_EQ(b.w, mesh->geometric_normal(0));
+        EXPECT_EQ(b.cos_theta_o, 1.0f);
+        EXPECT_EQ(b.cos_theta_e, 0.0f);
+        EXPECT_EQ(b.two_sided, two);
+        EXPECT_FLOAT_EQ(b.phi, tri.power());
+    }
+    const DiffuseAreaLight ball(std::make_shared<Sphere>(Vec3(1, 2, 3), 0.5f), Rgb(1.0f),
+                                AreaSampling::solid_angle);
+    const LightBounds s = *ball.bounds();
+    EXPECT_EQ(s.box.lo, Vec3(0.5f, 1.5f, 2.5f));
+    EXPECT_EQ(s.box.hi, Vec3(1.5f, 2.5f, 3.5f));
+    EXPECT_EQ(s.cos_theta_o, -1.0f);
+    EXPECT_FLOAT_EQ(s.phi, ball.power());
+    const PointLight point({1, 2, 3}, Rgb(3.0f));
+    const LightBounds p = *point.bounds();
+    EXPECT_EQ(p.box.lo, Vec3(1, 2, 3));
+    EXPECT_EQ(p.box.hi, Vec3(1, 2, 3));
+    EXPECT_EQ(p.cos_theta_o, -1.0f);
+    EXPECT_FLOAT_EQ(p.phi, 4 * kPi * 3);
+    EXPECT_FALSE(DistantLight(Vec3(0, 0, -1), Rgb(1.0f)).bounds().has_value());
+    EXPECT_FALSE(ConstantEnvironment(Rgb(1.0f)).bounds().has_value());
+}
+
 // M_Ω = 2π ∫_0^θo sin θ dθ + 2π ∫_θo^θw cos(θ − θo) sin θ dθ (Conty & Kulla 2018, sec. 4.4).
 double orientation_integral(double theta_o, double theta_e) {
     const double theta_w = std::min(theta_o + theta_e, double(kPi));
