@@ -314,6 +314,33 @@ TEST(LightBvh, PmfsSumToOneAtRandomReceivers) {
     for (const Receiver& ref : refs) EXPECT_NEAR(pmf_sum(bvh, ref, s.ptrs.size()), 1.0, 2e-5);
 }
 
+TEST(LightBvh, StoredBoundsHoldEachLight) {
+    // The quantized leaves, rounded outward: box, cone and emission angle at least the light's.
+    const LightSet s = mixed_lights(25);
+    const LightBvh bvh(s.ptrs);
+    for (uint32_t k = 0; k < s.ptrs.size(); ++k) {
+        const LightBounds exact = *s.ptrs[k]->bounds();
+        const auto stored = bvh.leaf_bounds(k);
+        ASSERT_TRUE(stored.has_value());
+        for (int d = 0; d < 3; ++d) {
+            EXPECT_LE(stored->box.lo[d], exact.box.lo[d]) << k;
+            EXPECT_GE(stored->box.hi[d], exact.box.hi[d]) << k;
+            EXPECT_LT(stored->box.hi[d] - stored->box.lo[d],
+                      exact.box.hi[d] - exact.box.lo[d] + 1e-3f);
+        }
+        const double theta_o = std::acos(double(stored->cos_theta_o));
+        if (stored->cos_theta_o > -1) { // else the whole sphere, which holds anything
+            EXPECT_GE(theta_o,
+                      std::acos(double(exact.cos_theta_o)) + angle_between(exact.w, stored->w))
+                << k;
+        }
+        EXPECT_LT(theta_o, std::acos(double(exact.cos_theta_o)) + 0.02) << k;
+        EXPECT_LE(stored->cos_theta_e, exact.cos_theta_e) << k;
+        EXPECT_EQ(stored->two_sided, exact.two_sided) << k;
+        EXPECT_EQ(stored->phi, exact.phi) << k;
+    }
+}
+
 TEST(LightBvh, PmfsSumToOneBehindEveryLight) {
     // One-sided triangles all facing down: above them nothing can be lit; the pmfs still sum
     // to 1 (the choice goes by power) rather than losing the sample.

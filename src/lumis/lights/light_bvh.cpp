@@ -211,6 +211,14 @@ LightBounds LightBvh::decode(const Node& n) const {
     return b;
 }
 
+std::optional<LightBounds> LightBvh::leaf_bounds(uint32_t index) const {
+    if (index >= role_.size() || role_[index] != Role::tree) return std::nullopt;
+    uint64_t trail = trail_[index];
+    uint32_t i = 0;
+    for (; !nodes_[i].leaf(); trail >>= 1) i = trail & 1 ? nodes_[i].child_or_light : i + 1;
+    return decode(nodes_[i]);
+}
+
 float LightBvh::importance(const Node& node, const Receiver& ref) const {
     return decode(node).importance(ref.p, ref.n);
 }

@@ -50,6 +50,9 @@ class LightBvh {
     std::optional<LightChoice> sample(const Receiver& ref, float u) const;
     float pmf(const Receiver& ref, uint32_t index) const;
 
+    // The bounds stored at light k's leaf, as the tree decodes them (nullopt for a light not in
+    // the tree): they must hold the light's own bounds (the tests check the rounding).
+    std::optional<LightBounds> leaf_bounds(uint32_t index) const;
     size_t node_count() const { return nodes_.size(); }
     int depth() const { return depth_; }
 
