@@ -30,6 +30,8 @@ class Triangle final : public Shape {
     std::optional<ShapeSample> sample_projected(const Receiver& ref, Vec2 u) const override;
     float pdf_projected(const Receiver& ref, Vec3 wi) const override;
     std::string describe() const override;
+    // Its three vertices' box; the cone is its geometric normal alone.
+    std::optional<ShapeBounds> bounds() const override;
     uint32_t index() const { return index_; }
 
   private:
