@@ -1,0 +1,141 @@
+// `lumis points` run as the user runs it: every output format is written and readable, the
+// measures come out as a table and as JSON with the values the library gives, the spectrum
+// writes its image, CSV and plot, `points integrate` its table, CSV and plot, and bad input
+// fails with "lumis: error: …" and exit status 2, writing nothing.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
+#include <nlohmann/json.hpp>
+
+#include "apps/process.h"
+#include "lumis/image/png_io.h"
+
+namespace lumis {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_process::ProcessResult;
+using testing_process::run_process;
+
+class PointsCli : public testing_support::TempDirTest {
+  protected:
+    ProcessResult lumis(const std::vector<std::string>& args) const {
+        testing_process::ProcessOptions options;
+        options.cwd = dir_.string();
+        return run_process(LUMIS_CLI_PATH, args, options);
+    }
+    std::string read(const std::string& name) const {
+        std::ifstream in(file(name));
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+};
+
+std::string describe(const ProcessResult& r) {
+    return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out + "\n--- stderr:\n" +
+           r.err;
+}
+
+TEST_F(PointsCli, WritesEachFormat) {
+    for (const char* name : {"p.png", "p.svg", "p.csv"}) {
+        const auto r = lumis({"points", "sobol", "-n", "64", "--grid", "-o", file(name)});
+        ASSERT_EQ(r.exit_code, 0) << describe(r);
+    }
+    const Image8 png = read_png8(file("p.png"));
+    EXPECT_EQ(png.width, 512);
+    const std::string svg = read("p.svg");
+    EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+    size_t circles = 0;
+    for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1))
+        ++circles;
+    EXPECT_EQ(circles, 64u);
+    const std::string csv = read("p.csv");
+    EXPECT_EQ(csv.rfind("x,y\n", 0), 0u);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 65);
+}
+
+TEST_F(PointsCli, MeasuresAsTableAndJson) {
+    const auto table = lumis({"points", "sobol", "-n", "256", "--randomize", "none"});
+    ASSERT_EQ(table.exit_code, 0) << describe(table);
+    EXPECT_NE(table.out.find("star discrepancy"), std::string::npos);
+    EXPECT_NE(table.out.find("(0, m, 2)-net"), std::string::npos);
+
+    const auto r = lumis({"points", "sobol", "-n", "256", "--json", "--sets", "3"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["n"], 256);
+    EXPECT_EQ(j["is_02_net"], true);
+    EXPECT_EQ(j["randomize"], "owen");
+    EXPECT_GT(j["star_discrepancy"].get<double>(), 0);
+    EXPECT_LT(j["star_discrepancy"].get<double>(), 0.03); // random points: about 0.06 at N = 256
+    EXPECT_LT(j["l2_star_discrepancy"].get<double>(), j["star_discrepancy"].get<double>());
+
+    const auto random =
+        nlohmann::json::parse(lumis({"points", "independent", "-n", "256", "--json"}).out);
+    EXPECT_EQ(random["is_02_net"], false);
+    EXPECT_EQ(lumis({"points", "independent", "-n", "100", "--json"}).out.find("\"net_t\": null") ==
+                  std::string::npos,
+              false);
+}
+
+TEST_F(PointsCli, SpectrumWritesImageCsvAndPlot) {
+    const auto r = lumis({"points", "poisson", "-n", "256", "--sets", "4", "--frequencies", "64",
+                          "--spectrum", file("s.png")});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(read_png8(file("s.png")).width, 512); // 64 frequencies, zoomed 8×
+    EXPECT_TRUE(fs::exists(file("s_radial.png")));
+    const std::string csv = read("s_radial.csv");
+    EXPECT_EQ(csv.rfind("radius,power,anisotropy_db,frequencies\n", 0), 0u);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 32); // header + radii 1 … 31
+}
+
+TEST_F(PointsCli, IntegrateWritesTableCsvAndPlot) {
+    const auto r = lumis({"points", "integrate", "independent", "sobol:xor", "stratified", "--sets",
+                          "8", "--max-n", "256", "--integrand", "gaussian", "-o", file("rmse.png"),
+                          "--csv", file("rmse.csv")});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("sobol:xor"), std::string::npos);
+    EXPECT_TRUE(fs::exists(file("rmse.png")));
+    const std::string csv = read("rmse.csv");
+    // Header + 3 samplers × N = 16 … 256 (5 values).
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 5);
+
+    const auto j =
+        lumis({"points", "integrate", "sobol", "--sets", "4", "--max-n", "64", "--json"});
+    ASSERT_EQ(j.exit_code, 0) << describe(j);
+    EXPECT_EQ(nlohmann::json::parse(j.out).size(), 4u); // one entry per integrand
+}
+
+TEST_F(PointsCli, BadInputFailsCleanly) {
+    const std::vector<std::vector<std::string>> bad = {
+        {"points", "sobl", "-n", "16"},
+        {"points", "sobol", "-n", "0"},
+        {"points", "sobol", "--dims", "0"},
+        {"points", "sobol", "--randomize", "permute"},
+        {"points", "poisson", "--randomize", "owen"},
+        {"points", "sobol", "-o", file("p.jpg")},
+        {"points", "sobol", "-o", file("missing/p.png")},
+        {"points", "sobol", "--spectrum", file("s.png"), "--frequencies", "31"},
+        {"points", "integrate", "sobol", "--integrand", "cubic"},
+        {"points", "integrate", "halton:xor"},
+        {"points", "integrate", "sobol", "--sets", "1"},
+        {"points"},
+    };
+    for (const auto& args : bad) {
+        const auto r = lumis(args);
+        EXPECT_EQ(r.exit_code, 2) << describe(r);
+        EXPECT_EQ(r.err.rfind("lumis: error: ", 0), 0u) << describe(r);
+    }
+    EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+} // namespace
+} // namespace lumis
