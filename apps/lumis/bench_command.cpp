@@ -122,8 +122,9 @@ int run_bench(const BenchArgs& a) {
     const auto scene = load_scene(s);
     const auto integrator_ptr = make_integrator(s);
     const Integrator& integrator = *integrator_ptr;
-    const auto sampler = make_sampler(s);
+    const auto sampler = make_sampler(a.setup); // a.setup: its --spp warning is not quieted
     RenderOptions options = render_options(s);
+    sampler->prepare(options.spp, scene->camera().width(), scene->camera().height());
     const int threads = s.threads > 0 ? s.threads : tbb::this_task_arena::max_concurrency();
     options.threads = threads;
 
@@ -199,6 +200,7 @@ int run_bench(const BenchArgs& a) {
     }
     fmt::print("scene {}  {}x{}  {} spp  {}\n", s.scene, scene->camera().width(),
                scene->camera().height(), s.spp, integrator.describe());
+    fmt::print("sampler {}\n", sampler->describe());
     fmt::print("rays traced            {:>12}\n", ray_count);
     fmt::print("camera samples/s        {:>9.0f} k  ({} threads)\n",
                camera_samples / render_seconds * 1e-3, threads);

@@ -33,6 +33,7 @@ int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integra
         throw Error(fmt::format("--pixel: expected X,Y inside the {}x{} image, got '{}'",
                                 scene.camera().width(), scene.camera().height(), a.pixel));
     const auto sampler = make_sampler(a.setup);
+    sampler->prepare(options.spp, scene.camera().width(), scene.camera().height());
     const BoxFilter box;
     const Filter& filter = options.filter ? *options.filter : box;
     const std::vector<std::string> names = integrator.technique_names();
@@ -40,6 +41,7 @@ int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integra
     TraceContext ctx;
     fmt::print("pixel ({}, {}) of {}, {} samples, {}\n", x, y, a.setup.scene, options.spp,
                integrator.describe());
+    fmt::print("sampler: {}\n", sampler->describe());
     for (int i = 0; i < options.spp; ++i) {
         CameraSample cs;
         const float w =
@@ -67,6 +69,9 @@ int run_render(const RenderArgs& a) {
     const auto scene = load_scene(a.setup);
     if (!a.pixel.empty()) return run_pixel(a, *scene, *integrator, options);
     const auto sampler = make_sampler(a.setup);
+    // Prepared here too (the renderer prepares its own copy) so that a sampler that cannot
+    // cover this image fails before the render, and describe() tells what it will do.
+    sampler->prepare(options.spp, scene->camera().width(), scene->camera().height());
     // out/ is where the documentation sends every image, so it is made when missing; any other
     // directory must exist (a typo in a path should not silently create a tree).
     if (std::filesystem::path(a.output).parent_path() == "out")
@@ -87,6 +92,7 @@ int run_render(const RenderArgs& a) {
                    c.empty() ? film.width() : c.x1 - c.x0, c.empty() ? film.height() : c.y1 - c.y0,
                    c.empty() ? "" : fmt::format(" (crop of {}x{})", film.width(), film.height()),
                    options.spp, integrator->describe());
+        fmt::print(stderr, "sampler: {}\n", sampler->describe());
         fmt::print(stderr, "{:.2f} s, {:.2f} M rays/s{}\n", stats.seconds,
                    mega_rays_per_second(stats),
                    stats.interrupted ? ", interrupted: wrote the samples finished so far" : "");

@@ -10,7 +10,7 @@
 #include "lumis/image/image_io.h"
 #include "lumis/math/error.h"
 #include "lumis/render/progress.h"
-#include "lumis/samplers/independent.h"
+#include "lumis/samplers/samplers.h"
 #include "lumis/scene/scene_loader.h"
 
 namespace lumis::cli {
@@ -31,6 +31,9 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
     cmd.add_option("--seed", s.seed, "random seed; the image depends only on it")
         ->capture_default_str()
         ->check(kNonNegative);
+    cmd.add_option("--sampler", s.sampler, "sampler: " + sampler_help())->capture_default_str();
+    cmd.add_option("--randomize", s.randomize,
+                   "randomization of the quasi-Monte Carlo samplers: " + randomize_help());
     cmd.add_option("--threads", s.threads, "worker threads (0: all cores)")->capture_default_str();
     cmd.add_option("--resolution", s.resolution, "image size WxH (default: the scene's)");
     cmd.add_option("--integrator", s.integrator,
@@ -175,7 +178,10 @@ std::unique_ptr<Integrator> make_integrator(const RenderSetup& s) {
 }
 
 std::unique_ptr<Sampler> make_sampler(const RenderSetup& s) {
-    return std::make_unique<IndependentSampler>(s.seed);
+    auto sampler = lumis::make_sampler(s.sampler, s.randomize, s.seed);
+    const std::string warning = sampler->spp_warning(s.spp);
+    if (!warning.empty() && !s.quiet) fmt::print(stderr, "warning: {}\n", warning);
+    return sampler;
 }
 
 RenderOptions render_options(const RenderSetup& s) {

@@ -18,6 +18,8 @@ struct RenderSetup {
     std::string scene = "builtin:veach-mis";
     int spp = 16;
     uint64_t seed = 0;
+    std::string sampler = "independent";
+    std::string randomize; // empty: the sampler's default
     int threads = 0;
     std::string resolution; // "WxH", empty for the scene's own
     std::string integrator = "path";
@@ -53,6 +55,8 @@ void add_render_options(CLI::App& cmd, RenderSetup& s,
 std::unique_ptr<Scene> load_scene(const RenderSetup& s);
 PathOptions path_options(const RenderSetup& s);
 std::unique_ptr<Integrator> make_integrator(const RenderSetup& s);
+// The sampler of --sampler and --randomize; prints its warning about --spp (a rounding) to
+// stderr unless --quiet.
 std::unique_ptr<Sampler> make_sampler(const RenderSetup& s);
 RenderOptions render_options(const RenderSetup& s);
 

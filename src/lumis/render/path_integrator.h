@@ -36,7 +36,10 @@
 //                                                                 vertex (1 for `light`), else 1
 //   get1d() Russian roulette
 // A vertex draws all of them whatever it finds (a specular vertex draws the light dimensions
-// and discards them), so vertex k starts at a dimension known in advance.
+// and discards them), so vertex k starts at a dimension known in advance. A get1d() takes one
+// dimension and a get2d() two, as one request (samplers/sampler.h): a vertex takes
+// 3 n_l + 3 n_d + 1 dimensions, and each 2D request above is served whole by the sampler
+// (a padded sampler gives it its own (0, 2) pair).
 //
 // The batched shape: a tile's paths advance together, one bounce at a time, each bounce's rays
 // traced as one Embree stream; shadow rays and the first vertex's extra directions are traced

@@ -117,8 +117,13 @@ RenderStats render(const Scene& scene, const Integrator& integrator, const Sampl
     const int threads =
         options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(threads);
-    tbb::enumerable_thread_specific<ThreadState> state(
-        [&] { return ThreadState{sampler.clone(), integrator.make_workspace(), {}, {}, {}, {}}; });
+    // The sampler learns the render's spp and image size once (samplers/sampler.h); each thread
+    // clones the prepared one.
+    const std::unique_ptr<Sampler> prepared = sampler.clone();
+    prepared->prepare(options.spp, film.width(), film.height());
+    tbb::enumerable_thread_specific<ThreadState> state([&] {
+        return ThreadState{prepared->clone(), integrator.make_workspace(), {}, {}, {}, {}};
+    });
     Progress progress(uint64_t(crop.x1 - crop.x0) * (crop.y1 - crop.y0) * options.spp,
                       options.progress);
     std::atomic<bool> stopped{false};

@@ -13,6 +13,22 @@
 // and then the path integrator comes back to each sample at each vertex of its path, at the
 // dimension that vertex starts at (or, cheaper, resumes where the sample's previous vertex
 // stopped: save() and resume()).
+//
+// How requests consume dimensions. Dimensions number the *slots* of a sample: get1d() takes one
+// (d), get2d() takes two (d and d + 1) as ONE request. A sampler serves each request as a whole
+// from a source it chooses for that request, keyed by the request's first dimension d: a padded
+// sampler (padded-sobol, pmj02, zsobol, stratified, cmj, bluenoise) gives every 2D request its
+// own freshly scrambled (0, 2) pair or n × n jitter, so a 2D request never straddles two of its
+// pairs; a global sequence (sobol, halton) reads its dimensions d and d + 1. Because one counter
+// numbers both kinds, a path vertex starts at a dimension known in advance whatever kinds of
+// requests came before it (render/path_integrator.h writes the layout once), and
+// start_pixel_sample(pixel, index, d) must only be given a d at which a request starts.
+//
+// prepare(spp, width, height) is called by the renderer before a render, on the sampler it then
+// clones for each thread: global sequences (sobol, halton, zsobol) spread one sequence over the
+// image and stratified samplers split each dimension into spp strata. Sample indices must be
+// below spp. A sampler that cannot use spp as given (stratified wants a square, the base-2
+// samplers a power of two) rounds as its spp_warning() says; the command line prints that once.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +47,17 @@ struct PixelCoord {
 class Sampler {
   public:
     virtual ~Sampler() = default;
+
+    // Samples per pixel and the image size of the coming render (see above). The default suits
+    // samplers that need neither (independent).
+    virtual void prepare(int spp, int width, int height) {
+        (void)spp, (void)width, (void)height;
+    }
+    // Empty, or what this sampler will do with an spp it cannot use as given (a rounding).
+    virtual std::string spp_warning(int spp) const {
+        (void)spp;
+        return {};
+    }
 
     virtual void start_pixel_sample(PixelCoord pixel, uint32_t index, uint32_t dimension = 0) = 0;
 

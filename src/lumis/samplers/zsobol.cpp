@@ -1,0 +1,126 @@
+#include "lumis/samplers/zsobol.h"
+
+#include <algorithm>
+#include <array>
+
+#include "lumis/math/error.h"
+#include "lumis/samplers/owen_scramble.h"
+#include "lumis/samplers/sobol_matrices.h"
+#include "lumis/sampling/rng.h"
+
+namespace lumis {
+
+namespace {
+
+// The 24 permutations of {0, 1, 2, 3}, in lexicographic order.
+constexpr std::array<std::array<uint8_t, 4>, 24> make_permutations() {
+    std::array<std::array<uint8_t, 4>, 24> table{};
+    std::array<uint8_t, 4> p{0, 1, 2, 3};
+    for (auto& row : table) {
+        row = p;
+        std::next_permutation(p.begin(), p.end());
+    }
+    return table;
+}
+constexpr std::array<std::array<uint8_t, 4>, 24> kPermutations = make_permutations();
+
+// Bits of x in the even positions, of y in the odd ones (x, y < 2^16).
+uint64_t morton2(uint32_t x, uint32_t y) {
+    const auto spread = [](uint64_t v) {
+        v = (v | (v << 8)) & 0x00ff00ffULL;
+        v = (v | (v << 4)) & 0x0f0f0f0fULL;
+        v = (v | (v << 2)) & 0x33333333ULL;
+        v = (v | (v << 1)) & 0x55555555ULL;
+        return v;
+    };
+    return spread(x) | (spread(y) << 1);
+}
+
+int ceil_log2(int n) {
+    int k = 0;
+    while ((1 << k) < n) ++k;
+    return k;
+}
+
+} // namespace
+
+ZSobolSampler::ZSobolSampler(uint64_t seed, Randomization randomization)
+    : seed_(seed), randomization_(randomization) {
+    if (randomization == Randomization::permute)
+        throw Error("zsobol: --randomize must be none, xor or owen");
+}
+
+void ZSobolSampler::prepare(int spp, int width, int height) {
+    IndexedSampler::prepare(spp, width, height);
+    log2_spp_ = ceil_log2(spp_);
+    const int resolution_bits = ceil_log2(std::max(width_, height_));
+    base4_digits_ = resolution_bits + (log2_spp_ + 1) / 2;
+    if (2 * resolution_bits + log2_spp_ > 32)
+        throw Error("zsobol: " + std::to_string(spp_) + " spp over a " + std::to_string(width_) +
+                    "x" + std::to_string(height_) +
+                    " image needs more than 32 index bits (use padded-sobol)");
+}
+
+std::string ZSobolSampler::spp_warning(int spp) const {
+    if (spp <= 0 || (spp & (spp - 1)) == 0) return {};
+    return "zsobol: " + std::to_string(spp) + " spp is not a power of two; each pixel takes a " +
+           "block of " + std::to_string(1 << ceil_log2(spp)) +
+           " sequence indices and uses its first " + std::to_string(spp) +
+           " (unbiased, no longer a full net)";
+}
+
+void ZSobolSampler::start_sample() {
+    morton_index_ = (morton2(uint32_t(pixel_.x), uint32_t(pixel_.y)) << log2_spp_) | index_;
+}
+
+uint32_t ZSobolSampler::sequence_index(uint32_t dimension) const {
+    // With an odd log2 spp the digits sit one bit higher, and the lowest bit is a lone digit.
+    const bool odd = (log2_spp_ & 1) != 0;
+    const int last = odd ? 1 : 0;
+    // pbrt-v4 keys the permutations by the dimension alone; the seed is added so that even
+    // unscrambled values differ from seed to seed.
+    const uint64_t dimension_key = hash_values(seed_, dimension, 1);
+    uint64_t index = 0;
+    for (int k = base4_digits_ - 1; k >= last; --k) {
+        const int shift = 2 * k - (odd ? 1 : 0);
+        const auto digit = uint32_t((morton_index_ >> shift) & 3u);
+        const uint64_t higher = morton_index_ >> (shift + 2);
+        const uint32_t p = uint32_t(mix_bits(higher ^ dimension_key) >> 24) % 24;
+        index |= uint64_t(kPermutations[p][digit]) << shift;
+    }
+    if (odd) index |= (morton_index_ & 1u) ^ (mix_bits((morton_index_ >> 1) ^ dimension_key) & 1u);
+    return uint32_t(index);
+}
+
+uint32_t ZSobolSampler::randomize(uint32_t v, uint32_t seed) const {
+    switch (randomization_) {
+    case Randomization::xor_shift:
+        return xor_scramble(v, seed);
+    case Randomization::owen:
+        return fast_owen_scramble(v, seed);
+    default:
+        return v;
+    }
+}
+
+float ZSobolSampler::sample1d(uint32_t dimension) const {
+    const uint64_t h = hash_values(seed_, dimension);
+    return to_unit_float(randomize(sobol_bits(sequence_index(dimension), 0), uint32_t(h)));
+}
+
+Vec2 ZSobolSampler::sample2d(uint32_t dimension) const {
+    const uint64_t h = hash_values(seed_, dimension);
+    const uint32_t i = sequence_index(dimension);
+    return {to_unit_float(randomize(sobol_bits(i, 0), uint32_t(h))),
+            to_unit_float(randomize(sobol_bits(i, 1), uint32_t(h >> 32)))};
+}
+
+std::string ZSobolSampler::describe() const {
+    const char* r = randomization_ == Randomization::owen        ? "Owen-scrambled"
+                    : randomization_ == Randomization::xor_shift ? "xor-shifted"
+                                                                 : "unscrambled";
+    return std::string("zsobol (Morton-ordered pixels over one ") + r + " Sobol' sequence), seed " +
+           std::to_string(seed_);
+}
+
+} // namespace lumis
