@@ -26,7 +26,7 @@
 
 namespace lumis {
 
-inline constexpr uint32_t kPmj02Sets = 64;
+inline constexpr uint32_t kPmj02Sets = 16;
 inline constexpr uint32_t kPmj02SetSize = 4096; // a power of two
 
 class Pmj02Sampler final : public IndexedSampler {

@@ -50,9 +50,7 @@ class Sampler {
 
     // Samples per pixel and the image size of the coming render (see above). The default suits
     // samplers that need neither (independent).
-    virtual void prepare(int spp, int width, int height) {
-        (void)spp, (void)width, (void)height;
-    }
+    virtual void prepare(int spp, int width, int height) { (void)spp, (void)width, (void)height; }
     // Empty, or what this sampler will do with an spp it cannot use as given (a rounding).
     virtual std::string spp_warning(int spp) const {
         (void)spp;

@@ -48,6 +48,9 @@ SobolSampler::SobolSampler(uint64_t seed, Randomization randomization)
     : seed_(seed), randomization_(randomization) {
     if (randomization == Randomization::permute)
         throw Error("sobol: --randomize must be none, xor or owen");
+    auto seeds = std::make_shared<std::vector<uint32_t>>(size_t(kSobolDimensions));
+    for (int d = 0; d < kSobolDimensions; ++d) (*seeds)[size_t(d)] = uint32_t(hash_values(seed, d));
+    seeds_ = std::move(seeds);
 }
 
 void SobolSampler::prepare(int spp, int width, int height) {
@@ -86,8 +89,7 @@ uint32_t SobolSampler::randomize(uint32_t v, uint64_t seed) const {
 float SobolSampler::value(uint32_t dimension) const {
     if (dimension >= uint32_t(kSobolDimensions))
         return to_unit_float(uint32_t(hash_values(seed_, index_h_, dimension)));
-    return to_unit_float(
-        randomize(sobol_bits(index_h_, int(dimension)), hash_values(seed_, dimension)));
+    return to_unit_float(randomize(sobol_bits(index_h_, int(dimension)), (*seeds_)[dimension]));
 }
 
 Vec2 SobolSampler::get_pixel2d() {

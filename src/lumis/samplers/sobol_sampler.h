@@ -21,6 +21,8 @@
 #pragma once
 
 #include <array>
+#include <memory>
+#include <vector>
 
 #include "lumis/samplers/indexed_sampler.h"
 #include "lumis/samplers/randomization.h"
@@ -56,6 +58,8 @@ class SobolSampler final : public IndexedSampler {
     // Columns of the inverse of the map j ↦ (top m bits of C_0 j) << m | (top m bits of C_1 j).
     std::array<uint32_t, 32> inverse_{};
     uint32_t index_h_ = 0;
+    // The scramble seed of each dimension, hashed once (shared by the clones).
+    std::shared_ptr<const std::vector<uint32_t>> seeds_;
 };
 
 } // namespace lumis
