@@ -4,6 +4,7 @@
 // uniformly (a chi-square test of the offsets inside the cells), the Poisson-disk set keeps its
 // radius, Owen and xor Sobol' points are (0, m, 2)-nets, and a Sampler wraps into a point set.
 // One chi-square test in this file: k = 1, α = 0.01.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -154,6 +155,37 @@ TEST(PointSets, ASamplerWrapsIntoAPointSet) {
         EXPECT_EQ(p[i].y, q.y);
     }
     EXPECT_THROW(g({8, 7, {4, 6}, std::nullopt}), Error);
+}
+
+} // namespace
+} // namespace lumis
+
+namespace lumis {
+namespace {
+
+// The renderer's samplers in the lab: one pixel's first 2^m samples of the (0, 2) samplers are
+// (0, m, 2)-nets through the lab's own net test, at the film dimensions and a later pair.
+TEST(PointSetsOfRendererSamplers, TheirTwoDimensionalRequestsAreNets) {
+    for (const char* name : {"pmj02", "padded-sobol", "zsobol"}) {
+        for (int d : {0, 4}) {
+            PointSetRequest r;
+            r.n = 1024;
+            r.seed = 7;
+            r.dims = {d, d + 1};
+            const std::vector<Vec2> pts = make_point_set(name)(r);
+            ASSERT_EQ(pts.size(), 1024u);
+            EXPECT_TRUE(is_net(pts, 0)) << name << " dims " << d;
+        }
+    }
+    // lhs and cmj are in the registry too, and stratify in one dimension at least.
+    for (const char* name : {"lhs", "cmj"}) {
+        PointSetRequest r;
+        r.n = 256;
+        const std::vector<Vec2> pts = make_point_set(name)(r);
+        std::vector<int> strata(256, 0);
+        for (Vec2 p : pts) ++strata[std::min(int(p.x * 256), 255)];
+        EXPECT_EQ(*std::max_element(strata.begin(), strata.end()), 1) << name;
+    }
 }
 
 } // namespace

@@ -1,4 +1,5 @@
 #include "lumis/samplers/point_sets.h"
+#include "lumis/samplers/samplers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +100,13 @@ struct Entry {
     std::function<std::vector<Vec2>(const PointSetRequest&)> generate;
 };
 
+// A renderer sampler of the registry in samplers.h, with its default randomization.
+Entry renderer_sampler(std::string_view name, std::string_view description) {
+    return {{name, description, {}}, kSobolDimensions, sampler_point_set([name](uint64_t seed) {
+                return make_sampler(name, "", seed);
+            })};
+}
+
 const std::vector<Entry>& entries() {
     using R = Randomize;
     static const std::vector<Entry> table = {
@@ -119,6 +127,13 @@ const std::vector<Entry>& entries() {
         {{"lloyd", "8 Lloyd iterations from random", {}},
          0,
          [](const PointSetRequest& r) { return lloyd_relaxation(r.n, dims_seed(r)); }},
+        // The renderer's samplers, one pixel's samples as the set (samplers.h).
+        renderer_sampler("lhs", "the renderer's Latin hypercube sampler"),
+        renderer_sampler("cmj", "the renderer's correlated multi-jittered sampler (Kensler)"),
+        renderer_sampler("padded-sobol", "the renderer's padded Sobol' sampler (owen)"),
+        renderer_sampler("pmj02", "the renderer's pmj02 sampler (a pool of (0,2) sequences)"),
+        renderer_sampler("zsobol", "the renderer's ZSobol sampler, pixel (0, 0)"),
+        renderer_sampler("bluenoise", "the renderer's blue-noise sampler, pixel (0, 0)"),
     };
     return table;
 }
@@ -186,6 +201,7 @@ PointSetGenerator sampler_point_set(SamplerFactory make) {
         if (r.dims[1] != r.dims[0] + 1 || r.dims[0] < 0)
             throw Error("a sampler's 2D request takes two consecutive dimensions i, i+1");
         const std::unique_ptr<Sampler> sampler = make(r.seed);
+        sampler->prepare(int(r.n), 1, 1); // N samples of a one-pixel image
         std::vector<Vec2> points(r.n);
         for (uint32_t i = 0; i < r.n; ++i) {
             sampler->start_pixel_sample({0, 0}, i, uint32_t(r.dims[0]));
