@@ -16,6 +16,7 @@
 #include "lumis/sampling/rng.h"
 #include "stats/chi2.h"
 #include "stats/estimate.h"
+#include "stats/lambert_polygon.h"
 #include "stats/sphere_chi2.h"
 
 namespace lumis {
@@ -33,16 +34,6 @@ DiffuseAreaLight big_light(AreaSampling mode) {
     m->positions = {kA, kC, kB}; // wound so that the normal points down (−z)
     m->indices = {0, 1, 2};
     return DiffuseAreaLight(std::make_shared<Triangle>(m, 0), Rgb(2.0f), mode);
-}
-
-double polygon_irradiance(const std::vector<Vec3>& v, Vec3 n, double L) {
-    double sum = 0;
-    for (size_t i = 0; i < v.size(); ++i) {
-        const Vec3 a = normalize(v[i]), b = normalize(v[(i + 1) % v.size()]);
-        const double theta = std::acos(std::clamp(double(dot(a, b)), -1.0, 1.0));
-        sum += theta * dot(normalize(cross(a, b)), n);
-    }
-    return 0.5 * L * std::abs(sum);
 }
 
 stats::MeanEstimate irradiance(const DiffuseAreaLight& light, const Receiver& ref, int n,
@@ -82,7 +73,7 @@ TEST(TriangleLightModes, EveryModeGivesLambertsIrradianceAndTheVariancesFallInOr
     // Tilted, with the whole light above its horizon (Lambert's formula does not clip).
     const Receiver ref{{0, 0, 0}, normalize(Vec3(0.1f, 0.05f, 1))};
     for (Vec3 v : {kA, kB, kC}) ASSERT_GT(dot(v, ref.n), 0);
-    const double e = polygon_irradiance({kA, kB, kC}, ref.n, 2.0);
+    const double e = 2.0 * stats::polygon_projected_solid_angle({kA, kB, kC}, ref.n);
     const auto area = irradiance(big_light(AreaSampling::area), ref, 200000, 1);
     const auto solid = irradiance(big_light(AreaSampling::solid_angle), ref, 200000, 2);
     const auto projected = irradiance(big_light(AreaSampling::projected), ref, 200000, 3);
@@ -97,7 +88,7 @@ TEST(TriangleLightModes, EveryModeGivesLambertsIrradianceAndTheVariancesFallInOr
     const Receiver side{{2.5f, 0, 0}, {0, 0, 1}};
     for (Vec3 v : {kA, kB, kC}) ASSERT_GT(dot(v - side.p, side.n), 0);
     std::vector<Vec3> rel = {kA - side.p, kB - side.p, kC - side.p};
-    const double e_side = polygon_irradiance(rel, side.n, 2.0);
+    const double e_side = 2.0 * stats::polygon_projected_solid_angle(rel, side.n);
     const auto solid_side = irradiance(big_light(AreaSampling::solid_angle), side, 200000, 4);
     const auto projected_side = irradiance(big_light(AreaSampling::projected), side, 200000, 5);
     EXPECT_TRUE(stats::within_z(solid_side, e_side)) << "solid angle, side";

@@ -18,6 +18,7 @@
 #include "lumis/sampling/rng.h"
 #include "stats/chi2.h"
 #include "stats/estimate.h"
+#include "stats/lambert_polygon.h"
 #include "stats/sphere_chi2.h"
 
 namespace lumis {
@@ -39,18 +40,6 @@ std::shared_ptr<const TriangleMesh> triangle_mesh(Vec3 a, Vec3 b, Vec3 c) {
     m->positions = {a, b, c};
     m->indices = {0, 1, 2};
     return m;
-}
-
-// Lambert's closed form for the irradiance at the origin (normal n) from a polygon of radiance L
-// wholly above the receiver's plane; the sign of the sum is the polygon's winding, so |E|.
-double polygon_irradiance(const std::vector<Vec3>& v, Vec3 n, double L) {
-    double sum = 0;
-    for (size_t i = 0; i < v.size(); ++i) {
-        const Vec3 a = normalize(v[i]), b = normalize(v[(i + 1) % v.size()]);
-        const double theta = std::acos(std::clamp(double(dot(a, b)), -1.0, 1.0));
-        sum += theta * dot(normalize(cross(a, b)), n);
-    }
-    return 0.5 * L * std::abs(sum);
 }
 
 struct Case {
@@ -110,7 +99,8 @@ TEST(TriangleLight, SampleAgreesWithPdfLiAndIrradianceMatchesTheClosedForm) {
             EXPECT_EQ(s->li.g, 3.0f);
             return double(s->li.g) * std::max(0.0f, s->wi.z) / s->pdf;
         });
-        const double expected = polygon_irradiance({c.a, c.b, c.c}, {0, 0, 1}, 3.0);
+        const double expected =
+            3.0 * stats::polygon_projected_solid_angle({c.a, c.b, c.c}, {0, 0, 1});
         EXPECT_TRUE(stats::within_z(e, expected)) << "triangle at " << c.a.x;
         EXPECT_LT(4 * e.standard_error, 0.01 * expected) << "too few samples to see 5%";
     }

@@ -14,6 +14,7 @@
 #include "lumis/math/frame.h"
 #include "lumis/math/vec.h"
 #include "lumis/sampling/warp.h"
+#include "stats/lambert_polygon.h"
 #include "stats/sphere_chi2.h"
 #include "stats/square_chi2.h"
 
@@ -196,19 +197,7 @@ rectangle_area_chi2(const std::function<std::optional<Vec3>(Vec2)>& sample,
         rectangle_area_density(pdf, r), cfg);
 }
 
-// Lambert's formula (1760; Arvo 1995, "Applications of irradiance tensors"): for a polygon
-// wholly above the plane of the normal n, ∫ n·ω dω over its solid angle is
-// ½ |Σ_i Θ_i n·Γ̂_i|, Θ_i the angle edge i subtends and Γ̂_i the unit normal of the plane through
-// the origin and that edge.
-inline double polygon_projected_solid_angle(const std::vector<Vec3>& v, Vec3 n) {
-    double sum = 0;
-    for (size_t i = 0; i < v.size(); ++i) {
-        const Vec3 a = normalize(v[i]), b = normalize(v[(i + 1) % v.size()]);
-        const double theta = std::atan2(double(length(cross(a, b))), double(dot(a, b)));
-        sum += theta * dot(normalize(cross(a, b)), n);
-    }
-    return 0.5 * std::abs(sum);
-}
+using stats::polygon_projected_solid_angle; // Lambert's formula (stats/lambert_polygon.h)
 
 // The part of a convex polygon above the plane through the origin with normal n
 // (Sutherland–Hodgman against one plane), for Lambert's formula on a light that crosses a
