@@ -116,7 +116,7 @@ int render_light_sampling_comparisons(const DemoArgs& a) {
                    }});
     if (int rc = compare_techniques(a, "builtin:env-spheres", "env-spheres", env)) return rc;
     std::vector<Technique> many;
-    for (const char* mode : {"uniform", "power"})
+    for (const char* mode : {"uniform", "power", "bvh"})
         many.push_back({std::string("light selection ") + mode, [=](RenderSetup& s) {
                             s.strategy = "mis";
                             s.light_selection = mode;

@@ -70,7 +70,8 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
         ->capture_default_str();
     cmd.add_option("--light-selection", s.light_selection,
                    "which light a light sample goes to: uniform|power (in proportion to power)|bvh "
-                   "(a light BVH: by each light's likely contribution to the receiver)")
+                   "(a light BVH: by each light's likely contribution to the receiver)|auto "
+                   "(uniform up to 8 emitters, bvh beyond)")
         ->capture_default_str();
     cmd.add_option("--env-constant", s.env_constant,
                    "a constant environment light of radiance R,G,B around the scene");
@@ -143,7 +144,8 @@ void parse_resolution(const std::string& text, int& w, int& h) {
 std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
     SceneOptions options;
     options.light_sampling = area_sampling_from_name(s.light_sampling);
-    options.light_selection = light_selection_from_name(s.light_selection);
+    if (s.light_selection != "auto")
+        options.light_selection = light_selection_from_name(s.light_selection);
     if (s.plates != "phong" && s.plates != "ggx")
         throw Error("unknown plates '" + s.plates + "' (expected phong or ggx)");
     options.plates = s.plates == "ggx" ? PlateModel::ggx : PlateModel::phong;

@@ -28,7 +28,7 @@ struct RenderSetup {
     int light_samples = 1;
     int bsdf_samples = 1;
     std::string light_sampling = "solid-angle";
-    std::string light_selection = "uniform";
+    std::string light_selection = "auto";
     int max_depth = 5;
     int rr_depth = 1;
     std::string env_constant; // "R,G,B", empty for none

@@ -670,9 +670,9 @@ TEST_F(CliTest, DemoWritesEveryStrategyAndAMontage) {
         "env-spheres.png", "light.exr",     "light.png",     "many-lights.png", "mis-balance.exr",
         "mis-balance.png", "mis-power.exr", "mis-power.png", "montage.png"};
     EXPECT_EQ(names, expected);
-    // The light-sampling comparisons: one labeled row of 3, 4 and 2 renders.
+    // The light-sampling comparisons: one labeled row of 3, 4 and 3 renders.
     for (const auto& [name, cells] :
-         {std::pair{"area-light", 3}, std::pair{"env-spheres", 4}, std::pair{"many-lights", 2}}) {
+         {std::pair{"area-light", 3}, std::pair{"env-spheres", 4}, std::pair{"many-lights", 3}}) {
         const Image row = read_image(out + "/" + name + ".png");
         EXPECT_GT(row.width(), cells * 48) << name;
     }

@@ -120,7 +120,8 @@ std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& o,
 void finish_builtin_scene(Scene& scene, const SceneOptions& o) {
     if (o.environment) scene.add_light(std::make_shared<ConstantEnvironment>(*o.environment));
     if (!o.environment_map.path.empty()) scene.add_light(make_environment(o.environment_map));
-    scene.commit(o.light_selection);
+    scene.commit(o.light_selection ? *o.light_selection
+                                   : default_light_selection(scene.lights().size()));
 }
 
 const std::vector<BuiltinScene>& builtin_scenes() {

@@ -34,7 +34,9 @@ struct SceneOptions {
     PlateModel plates = PlateModel::phong;
     VndfMethod vndf = VndfMethod::heitz; // how microfacet BSDFs draw their visible normals
     AreaSampling light_sampling = AreaSampling::solid_angle;
-    LightSelection light_selection = LightSelection::uniform;
+    // None: the scene's default, default_light_selection() of its emitter count (uniform for a
+    // handful, the BVH beyond).
+    std::optional<LightSelection> light_selection;
     // A constant environment of this radiance around the scene (none when absent).
     std::optional<Rgb> environment;
     EnvironmentMapOptions environment_map;
