@@ -2,3 +2,4 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 add_executable(lumis_bench_kernels ${bench_sources})
 target_link_libraries(lumis_bench_kernels PRIVATE lumis benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(lumis_bench_kernels PRIVATE LUMIS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")

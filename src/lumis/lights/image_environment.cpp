@@ -114,22 +114,28 @@ std::string_view env_sampling_name(EnvSampling s) { return kSampling.name(s); }
 
 ImageEnvironment::ImageEnvironment(Image image, EnvLayout layout, const Transform& light_to_world,
                                    float scale, EnvSampling sampling)
-    : image_(std::move(image)), layout_(layout), light_to_world_(light_to_world),
-      world_to_light_(light_to_world.inverse()), scale_(scale), sampling_(sampling),
+    : image_(std::move(image)), layout_(layout), scale_(scale), sampling_(sampling),
       distribution_(sampling_weights(checked(image_, layout, scale), layout, sampling),
                     image_.width(), image_.height()),
       integral_(integrate(image_, layout, scale)) {
-    check_rotation(light_to_world_);
+    check_rotation(light_to_world);
+    // The rotation as the map's axes in the world, in float: a frame turns directions both ways
+    // with three dot products, where the double 4×4 transform cost a third of a sample.
+    frame_.s = normalize(light_to_world.vector({1, 0, 0}));
+    frame_.t = normalize(light_to_world.vector({0, 1, 0}));
+    frame_.n = normalize(light_to_world.vector({0, 0, 1}));
 }
 
-Vec2 ImageEnvironment::uv_of(Vec3 d_world) const {
-    const Vec3 d = normalize(world_to_light_.vector(d_world));
-    if (layout_ == EnvLayout::equal_area) return equal_area_sphere_to_square(d);
+ImageEnvironment::Lookup ImageEnvironment::lookup(Vec3 d_world) const {
+    const Vec3 d = normalize(frame_.to_local(d_world));
+    if (layout_ == EnvLayout::equal_area) return {equal_area_sphere_to_square(d), 4 * kPi};
     // θ by atan2 rather than acos(z), which loses all precision near the poles.
-    const float theta = std::atan2(std::sqrt(d.x * d.x + d.y * d.y), d.z);
+    const float sin_theta = std::sqrt(d.x * d.x + d.y * d.y);
+    const float theta = std::atan2(sin_theta, d.z);
     float phi = std::atan2(d.y, d.x);
     if (phi < 0) phi += 2 * kPi;
-    return {std::min(phi * kInv2Pi, 1.0f), std::min(theta * kInvPi, 1.0f)};
+    return {{std::min(phi * kInv2Pi, 1.0f), std::min(theta * kInvPi, 1.0f)},
+            2 * kPi * kPi * sin_theta};
 }
 
 Vec3 ImageEnvironment::direction_of(Vec2 uv) const {
@@ -141,13 +147,7 @@ Vec3 ImageEnvironment::direction_of(Vec2 uv) const {
         const float sin_theta = std::sin(theta);
         d = {sin_theta * std::cos(phi), sin_theta * std::sin(phi), std::cos(theta)};
     }
-    return normalize(light_to_world_.vector(d));
-}
-
-float ImageEnvironment::jacobian(Vec3 d_world) const {
-    if (layout_ == EnvLayout::equal_area) return 4 * kPi;
-    const Vec3 d = world_to_light_.vector(d_world);
-    return 2 * kPi * kPi * std::sqrt(d.x * d.x + d.y * d.y) / length(d); // 2π² sin θ
+    return normalize(frame_.to_world(d));
 }
 
 const Rgb& ImageEnvironment::texel(Vec2 uv) const {
@@ -156,15 +156,14 @@ const Rgb& ImageEnvironment::texel(Vec2 uv) const {
     return image_.at(x, y);
 }
 
-Rgb ImageEnvironment::radiance(Vec3 d) const { return texel(uv_of(d)) * scale_; }
+Rgb ImageEnvironment::radiance(Vec3 d) const { return texel(lookup(d).uv) * scale_; }
 
 Spectrum ImageEnvironment::le_escaped(Vec3 d, const SampledWavelengths& lambda) const {
     return to_spectrum(radiance(d), lambda, ColorRole::illuminant);
 }
 
-float ImageEnvironment::image_pdf(Vec3 d_world) const {
-    const float j = jacobian(d_world);
-    return j > 0 ? distribution_.pdf(uv_of(d_world)) / j : 0;
+float ImageEnvironment::image_pdf(const Lookup& l) const {
+    return l.jacobian > 0 ? distribution_.pdf(l.uv) / l.jacobian : 0;
 }
 
 std::optional<LightSample> ImageEnvironment::sample_li(const Receiver& ref, Vec2 u,
@@ -191,8 +190,12 @@ std::optional<LightSample> ImageEnvironment::sample_li(const Receiver& ref, Vec2
         break;
     }
     }
-    ls.pdf = pdf_li(ref, ls.wi);
-    ls.li = le_escaped(ls.wi, lambda);
+    // One lookup of the direction serves its radiance and, for the image modes, its pdf.
+    const Lookup l = lookup(ls.wi);
+    ls.pdf = sampling_ == EnvSampling::image || sampling_ == EnvSampling::compensated
+                 ? image_pdf(l)
+                 : pdf_li(ref, ls.wi);
+    ls.li = to_spectrum(texel(l.uv) * scale_, lambda, ColorRole::illuminant);
     if (!(ls.pdf > 0) || ls.li.is_black()) return std::nullopt;
     return ls;
 }
@@ -206,7 +209,7 @@ float ImageEnvironment::pdf_li(const Receiver& ref, Vec3 wi) const {
         return cosine_hemisphere_pdf(dot(ref.n, wi));
     case EnvSampling::image:
     case EnvSampling::compensated:
-        return image_pdf(wi);
+        return image_pdf(lookup(wi));
     }
     return 0;
 }

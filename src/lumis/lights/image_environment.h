@@ -24,6 +24,7 @@
 
 #include "lumis/image/image.h"
 #include "lumis/lights/light.h"
+#include "lumis/math/frame.h"
 #include "lumis/math/transform.h"
 #include "lumis/sampling/distribution.h"
 
@@ -61,18 +62,21 @@ class ImageEnvironment final : public Light {
     EnvSampling sampling() const { return sampling_; }
 
   private:
-    Vec2 uv_of(Vec3 d_world) const;
+    // Where a world direction falls on the map, and the solid angle per unit area of (u, v)
+    // there: 2π² sin θ (latlong) or 4π (equal-area).
+    struct Lookup {
+        Vec2 uv;
+        float jacobian;
+    };
+    Lookup lookup(Vec3 d_world) const;
     Vec3 direction_of(Vec2 uv) const;
-    // The solid angle per unit area of (u, v) at direction d: 2π² sin θ (latlong) or 4π
-    // (equal-area).
-    float jacobian(Vec3 d_world) const;
     const Rgb& texel(Vec2 uv) const;
-    // The density, per unit solid angle, with which the image distribution draws direction d.
-    float image_pdf(Vec3 d_world) const;
+    // The density, per unit solid angle, with which the image distribution draws a direction.
+    float image_pdf(const Lookup& l) const;
 
     Image image_;
     EnvLayout layout_;
-    Transform light_to_world_, world_to_light_;
+    Frame frame_; // the map's x, y, z axes in the world
     float scale_;
     EnvSampling sampling_;
     PiecewiseConstant2D distribution_;
