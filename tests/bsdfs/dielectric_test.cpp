@@ -1,7 +1,8 @@
 // The dielectric BSDF (bsdfs/dielectric.h), smooth and rough, from both sides:
 //   (a) the rough sample() draws wi with density pdf() over the WHOLE sphere, reflection and
 //       transmission together — chi-square, viewer outside (wo.z > 0) and inside (wo.z < 0),
-//       θo ∈ {2°, 45°, 85°}, α ∈ {0.1, 0.5} (GGX, heitz), and a few Beckmann / caps cases;
+//       θo ∈ {2°, 45°, 85°}, α ∈ {0.1, 0.5} (GGX, heitz), and a few Beckmann / caps / full
+//       (normals facing away) cases and α ∈ {0.05, 0.01};
 //   (b) sample() returns exactly eval() and pdf() at its direction, eval_pdf() is both, the flags
 //       and η' say which side wi is on, and f·|cos θi|/pdf estimates ∫ f |cos θi| dωi (quadrature
 //       over the sphere): catches f, pdf or sampling faults the chi-square is blind to;
@@ -19,7 +20,7 @@
 //   (g) refract() itself: Snell, unit length, coplanar, nullopt on total internal reflection.
 //
 // Significance: kChi2Tests chi-square tests ((a), one per case), each at
-// α = sidak_alpha(0.01, kChi2Tests) = sidak_alpha(0.01, 16); fixed seeds (tests/stats/chi2.h).
+// α = sidak_alpha(0.01, kChi2Tests) = sidak_alpha(0.01, 22); fixed seeds (tests/stats/chi2.h).
 // The z-tests use 4 standard errors (not part of the Šidák budget, as in conductor_test.cpp).
 #include <cmath>
 #include <vector>
@@ -66,11 +67,14 @@ std::vector<Case> chi2_cases() {
     for (float side : {1.0f, -1.0f}) {
         cases.push_back({MicrofacetType::beckmann, VndfMethod::heitz, 0.3f, 45.0f, side});
         cases.push_back({MicrofacetType::ggx, VndfMethod::caps, 0.3f, 60.0f, side});
+        cases.push_back({MicrofacetType::ggx, VndfMethod::full, 0.3f, 45.0f, side});
+        cases.push_back({MicrofacetType::ggx, VndfMethod::heitz, 0.05f, 30.0f, side});
+        cases.push_back({MicrofacetType::ggx, VndfMethod::heitz, 0.01f, 45.0f, side});
     }
     return cases;
 }
 
-const int kChi2Tests = int(chi2_cases().size()); // 16
+const int kChi2Tests = int(chi2_cases().size()); // 22
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
 std::string case_name(const ::testing::TestParamInfo<int>& info) {
