@@ -27,6 +27,7 @@
 
 #include <gtest/gtest.h>
 
+#include "bsdfs/bsdf_chi2.h"
 #include "lumis/bsdfs/dielectric.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
@@ -109,15 +110,7 @@ TEST_P(DielectricCase, Chi2SampleMatchesPdfOverTheWholeSphere) {
     static_cast<stats::SphereGrid&>(cfg) = whole_sphere();
     cfg.samples = 200'000;
     cfg.seed = 8100 + GetParam();
-    const auto r = stats::chi2_sphere_test(
-        [&](Vec2 u, float ue) -> std::optional<Vec3> {
-            const auto s = b.sample(wo, ue, u);
-            return s ? std::optional<Vec3>(s->wi) : std::nullopt;
-        },
-        [&](Vec3 wi) { return b.pdf(wo, wi); }, cfg);
-    EXPECT_GT(r.p_value, kAlpha) << b.describe() << "\n" << r.message;
-    EXPECT_EQ(r.non_unit, 0) << r.message;
-    EXPECT_EQ(r.invalid, 0) << r.message;
+    test::expect_sample_follows_pdf(b, wo, cfg, kAlpha);
 }
 
 // (b)
