@@ -96,9 +96,7 @@ Vec2 HaltonSampler::sample2d(uint32_t dimension) const {
 }
 
 std::string HaltonSampler::describe() const {
-    const char* r = randomization_ == Randomization::owen      ? "Owen-scrambled"
-                    : randomization_ == Randomization::permute ? "digit-permuted"
-                                                               : "unrandomized";
+    const char* r = randomization_adjective(randomization_);
     return std::string("halton (global over the image, ") + r + "), seed " + std::to_string(seed_);
 }
 

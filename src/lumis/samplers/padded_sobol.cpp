@@ -14,14 +14,7 @@ PaddedSobolSampler::PaddedSobolSampler(uint64_t seed, Randomization randomizatio
 }
 
 uint32_t PaddedSobolSampler::randomize(uint32_t v, uint32_t seed) const {
-    switch (randomization_) {
-    case Randomization::xor_shift:
-        return xor_scramble(v, seed);
-    case Randomization::owen:
-        return fast_owen_scramble(v, seed);
-    default:
-        return v;
-    }
+    return randomize_base2(randomization_, v, uint32_t(seed));
 }
 
 float PaddedSobolSampler::sample1d(uint32_t dimension) const {
@@ -39,9 +32,7 @@ Vec2 PaddedSobolSampler::sample2d(uint32_t dimension) const {
 }
 
 std::string PaddedSobolSampler::describe() const {
-    const char* r = randomization_ == Randomization::owen        ? "Owen-scrambled"
-                    : randomization_ == Randomization::xor_shift ? "xor-shifted"
-                                                                 : "unscrambled";
+    const char* r = randomization_adjective(randomization_);
     return std::string("padded-sobol (a shuffled (0,2) pair per request, ") + r + "), seed " +
            std::to_string(seed_);
 }

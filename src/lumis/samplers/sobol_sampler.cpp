@@ -76,14 +76,7 @@ void SobolSampler::start_sample() {
 }
 
 uint32_t SobolSampler::randomize(uint32_t v, uint64_t seed) const {
-    switch (randomization_) {
-    case Randomization::xor_shift:
-        return xor_scramble(v, uint32_t(seed));
-    case Randomization::owen:
-        return fast_owen_scramble(v, uint32_t(seed));
-    default:
-        return v;
-    }
+    return randomize_base2(randomization_, v, uint32_t(seed));
 }
 
 float SobolSampler::value(uint32_t dimension) const {
@@ -108,9 +101,7 @@ Vec2 SobolSampler::sample2d(uint32_t dimension) const {
 }
 
 std::string SobolSampler::describe() const {
-    const char* r = randomization_ == Randomization::owen        ? "Owen-scrambled"
-                    : randomization_ == Randomization::xor_shift ? "xor-shifted"
-                                                                 : "unrandomized";
+    const char* r = randomization_adjective(randomization_);
     return std::string("sobol (global over the image, ") + r + "), seed " + std::to_string(seed_);
 }
 

@@ -93,14 +93,7 @@ uint32_t ZSobolSampler::sequence_index(uint32_t dimension) const {
 }
 
 uint32_t ZSobolSampler::randomize(uint32_t v, uint32_t seed) const {
-    switch (randomization_) {
-    case Randomization::xor_shift:
-        return xor_scramble(v, seed);
-    case Randomization::owen:
-        return fast_owen_scramble(v, seed);
-    default:
-        return v;
-    }
+    return randomize_base2(randomization_, v, uint32_t(seed));
 }
 
 float ZSobolSampler::sample1d(uint32_t dimension) const {
@@ -116,9 +109,7 @@ Vec2 ZSobolSampler::sample2d(uint32_t dimension) const {
 }
 
 std::string ZSobolSampler::describe() const {
-    const char* r = randomization_ == Randomization::owen        ? "Owen-scrambled"
-                    : randomization_ == Randomization::xor_shift ? "xor-shifted"
-                                                                 : "unscrambled";
+    const char* r = randomization_adjective(randomization_);
     return std::string("zsobol (Morton-ordered pixels over one ") + r + " Sobol' sequence), seed " +
            std::to_string(seed_);
 }
