@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include "lumis/samplers/convergence.h"
+#include "lumis/samplers/integrands.h"
 #include "lumis/samplers/owen_scramble.h"
 #include "lumis/samplers/radical_inverse.h"
 #include "lumis/samplers/sobol_02.h"
@@ -33,31 +35,14 @@
 namespace lumis {
 namespace {
 
-// An isotropic Gaussian bump centred off the middle (so that no symmetry of the point sets
-// helps): f(x, y) = exp(−((x − cx)² + (y − cy)²) / (2 s²)), whose integral over the unit square
-// is the product of ∫_0^1 exp(−(t − c)²/(2 s²)) dt = s √(π/2) (erf((1 − c)/(s√2)) + erf(c/(s√2))).
-constexpr double kS = 0.2, kCx = 0.45, kCy = 0.6;
-
-double gaussian(double x, double y) {
-    return std::exp(-((x - kCx) * (x - kCx) + (y - kCy) * (y - kCy)) / (2 * kS * kS));
-}
-
-double gaussian_integral() {
-    const auto axis = [](double c) {
-        const double r = kS * std::sqrt(2.0);
-        return kS * std::sqrt(stats::kPiD / 2) * (std::erf((1 - c) / r) + std::erf(c / r));
-    };
-    return axis(kCx) * axis(kCy);
-}
-
 // A point set: point i of randomization r, in [0, 1)².
 using PointSet = std::function<std::array<double, 2>(uint32_t i, uint32_t r)>;
 
 // The fitted log–log slope of the RMSE over `randomizations` at N = 2^6 … 2^12.
 double rmse_slope(const PointSet& points, const char* name) {
     constexpr int randomizations = 32;
-    const double exact = gaussian_integral();
-    std::vector<double> log_n, log_rmse;
+    const double exact = exact_integral(Integrand::gaussian);
+    std::vector<double> ns, rmse;
     for (int m = 6; m <= 12; ++m) {
         const uint32_t n = 1u << m;
         double sum_sq = 0;
@@ -65,28 +50,18 @@ double rmse_slope(const PointSet& points, const char* name) {
             double sum = 0;
             for (uint32_t i = 0; i < n; ++i) {
                 const auto p = points(i, uint32_t(r));
-                sum += gaussian(p[0], p[1]);
+                sum += evaluate(Integrand::gaussian, p[0], p[1]);
             }
             const double err = sum / n - exact;
             sum_sq += err * err;
         }
-        log_n.push_back(std::log(double(n)));
-        log_rmse.push_back(0.5 * std::log(sum_sq / randomizations));
+        ns.push_back(double(n));
+        rmse.push_back(std::sqrt(sum_sq / randomizations));
     }
-    double mx = 0, my = 0;
-    for (size_t k = 0; k < log_n.size(); ++k) {
-        mx += log_n[k] / double(log_n.size());
-        my += log_rmse[k] / double(log_n.size());
-    }
-    double sxy = 0, sxx = 0;
-    for (size_t k = 0; k < log_n.size(); ++k) {
-        sxy += (log_n[k] - mx) * (log_rmse[k] - my);
-        sxx += (log_n[k] - mx) * (log_n[k] - mx);
-    }
-    const double slope = sxy / sxx;
+    const double slope = log_log_slope(ns, rmse);
     if (stats::verbose())
         std::fprintf(stderr, "%-22s RMSE at N = 64: %.3g, at 4096: %.3g, slope %.3f\n", name,
-                     std::exp(log_rmse.front()), std::exp(log_rmse.back()), slope);
+                     rmse.front(), rmse.back(), slope);
     return slope;
 }
 

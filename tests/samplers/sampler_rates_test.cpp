@@ -19,29 +19,17 @@
 
 #include <gtest/gtest.h>
 
+#include "lumis/samplers/convergence.h"
+#include "lumis/samplers/integrands.h"
 #include "lumis/samplers/samplers.h"
 #include "stats/chi2.h"
 
 namespace lumis {
 namespace {
 
-constexpr double kS = 0.2, kCx = 0.45, kCy = 0.6;
-
-double gaussian(double x, double y) {
-    return std::exp(-((x - kCx) * (x - kCx) + (y - kCy) * (y - kCy)) / (2 * kS * kS));
-}
-
-double gaussian_integral() {
-    const auto axis = [](double c) {
-        const double r = kS * std::sqrt(2.0);
-        return kS * std::sqrt(stats::kPiD / 2) * (std::erf((1 - c) / r) + std::erf(c / r));
-    };
-    return axis(kCx) * axis(kCy);
-}
-
 double rmse_slope(const std::string& name, const std::string& randomize,
                   const std::vector<int>& sizes, int randomizations) {
-    const double exact = gaussian_integral();
+    const double exact = exact_integral(Integrand::gaussian);
     std::vector<double> sum_sq(sizes.size());
     for (int r = 0; r < randomizations; ++r) {
         // One sampler per seed, prepared for each N (pmj02 builds its pool once per seed).
@@ -53,28 +41,18 @@ double rmse_slope(const std::string& name, const std::string& randomize,
             for (int i = 0; i < n; ++i) {
                 s->start_pixel_sample({0, 0}, uint32_t(i));
                 const Vec2 u = s->get_pixel2d();
-                sum += gaussian(u.x, u.y);
+                sum += evaluate(Integrand::gaussian, u.x, u.y);
             }
             const double err = sum / n - exact;
             sum_sq[k] += err * err;
         }
     }
-    std::vector<double> log_n, log_rmse;
+    std::vector<double> ns, rmse;
     for (size_t k = 0; k < sizes.size(); ++k) {
-        log_n.push_back(std::log(double(sizes[k])));
-        log_rmse.push_back(0.5 * std::log(sum_sq[k] / randomizations));
+        ns.push_back(double(sizes[k]));
+        rmse.push_back(std::sqrt(sum_sq[k] / randomizations));
     }
-    double mx = 0, my = 0;
-    for (size_t k = 0; k < log_n.size(); ++k) {
-        mx += log_n[k] / double(log_n.size());
-        my += log_rmse[k] / double(log_n.size());
-    }
-    double sxy = 0, sxx = 0;
-    for (size_t k = 0; k < log_n.size(); ++k) {
-        sxy += (log_n[k] - mx) * (log_rmse[k] - my);
-        sxx += (log_n[k] - mx) * (log_n[k] - mx);
-    }
-    const double slope = sxy / sxx;
+    const double slope = log_log_slope(ns, rmse);
     if (stats::verbose())
         std::fprintf(stderr, "%-13s %-6s slope %.3f\n", name.c_str(), randomize.c_str(), slope);
     return slope;
