@@ -80,6 +80,10 @@ function(lumis_add_layer layer)
 endfunction()
 
 lumis_add_layer(math)
+# The measured spectra pbrt-v4 scene files name (math/named_spectra.h); env LUMIS_SPECTRA_DIR
+# overrides it at run time.
+target_compile_definitions(lumis_math PRIVATE
+  LUMIS_DEFAULT_SPECTRA_DIR="${CMAKE_SOURCE_DIR}/../shared/spectra")
 lumis_add_layer(sampling  LAYERS math)
 lumis_add_layer(samplers  LAYERS math sampling)
 # metrics.h puts nlohmann::json in its interface, hence PUBLIC.
