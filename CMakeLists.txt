@@ -32,6 +32,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # The library: one target per layer, i.e. per folder of src/lumis/ (DESIGN.md, "The data path").
 # cmake/lumis_layers.cmake holds the table of which layer may use which; lumis_add_layer refuses a
@@ -96,8 +97,9 @@ target_compile_definitions(lumis_image PRIVATE
   LUMIS_OIIO_PLUGIN_PATH="$<TARGET_FILE:lumis_oiio>"
   LUMIS_OIIO_PLUGIN_NAME="$<TARGET_FILE_NAME:lumis_oiio>")
 add_dependencies(lumis_image lumis_oiio)
-# Only geometry/*.cpp include Embree (embree_scene.h declares the handles itself).
-lumis_add_layer(geometry  LAYERS math sampling PRIVATE embree fmt::fmt)
+# Only geometry/*.cpp include Embree (embree_scene.h declares the handles itself); zlib reads
+# gzipped PLY meshes (ply_reader.cpp).
+lumis_add_layer(geometry  LAYERS math sampling PRIVATE embree fmt::fmt ZLIB::ZLIB)
 lumis_add_layer(bsdfs     LAYERS math sampling PRIVATE fmt::fmt)
 lumis_add_layer(materials LAYERS math bsdfs geometry PRIVATE fmt::fmt)
 lumis_add_layer(lights    LAYERS math sampling geometry image PRIVATE fmt::fmt)
