@@ -63,6 +63,9 @@ struct BsdfSample {
     float pdf = 0;
     uint8_t flags = kBsdfReflection | kBsdfDiffuse;
     float eta = 1; // relative index of refraction across the surface (transmission), else 1
+    // f/pdf is the right throughput weight, but pdf is not the density of wi; MIS must call
+    // pdf(wo, wi) for it (the stochastic layered BSDFs, layered.h).
+    bool pdf_is_proportional = false;
     bool specular() const { return is_specular(flags); }
 };
 
