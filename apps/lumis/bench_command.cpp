@@ -122,7 +122,9 @@ int run_bench(const BenchArgs& a) {
     const auto scene = load_scene(s);
     const auto integrator_ptr = make_integrator(s);
     const Integrator& integrator = *integrator_ptr;
-    const auto sampler = make_sampler(a.setup); // a.setup: its --spp warning is not quieted
+    RenderSetup loud = s; // its --spp warning is not quieted
+    loud.quiet = a.setup.quiet;
+    const auto sampler = make_sampler(loud);
     RenderOptions options = render_options(s);
     sampler->prepare(options.spp, scene->camera().width(), scene->camera().height());
     const int threads = s.threads > 0 ? s.threads : tbb::this_task_arena::max_concurrency();
@@ -236,7 +238,11 @@ Run add_bench_command(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
     add_render_options(*cmd, args->setup);
-    return [cmd, args]() -> int { return *cmd ? run_bench(*args) : -1; };
+    return [cmd, args]() -> int {
+        if (!*cmd) return -1;
+        note_given_options(*cmd, args->setup);
+        return run_bench(*args);
+    };
 }
 
 } // namespace lumis::cli

@@ -193,7 +193,11 @@ Run add_demo_command(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(1, 1 << 20));
     add_render_options(*cmd, args->setup, StrategyOptions::left_out);
-    return [cmd, args]() -> int { return *cmd ? run_demo(*args) : -1; };
+    return [cmd, args]() -> int {
+        if (!*cmd) return -1;
+        note_given_options(*cmd, args->setup);
+        return run_demo(*args);
+    };
 }
 
 } // namespace lumis::cli

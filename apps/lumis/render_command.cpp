@@ -16,6 +16,7 @@ namespace {
 struct RenderArgs {
     RenderSetup setup;
     std::string output = "out/render.exr";
+    bool output_given = false;
     float exposure = 0;
     bool technique_layers = false;
     std::string pixel; // "X,Y": print that pixel's samples instead of rendering
@@ -61,12 +62,14 @@ int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integra
     return 0;
 }
 
-int run_render(const RenderArgs& a) {
-    // Every option is checked before the render starts, so a typo costs no render time.
+int run_render(RenderArgs& a) {
+    // Every option is checked before the render starts, so a typo costs no render time. The
+    // scene comes first: a scene file's settings fill in the options not given.
+    const auto scene = load_scene(a.setup);
     const auto integrator = make_integrator(a.setup);
     const RenderOptions options = render_options(a.setup);
     const std::vector<Aov> aovs = aov_list(a.setup);
-    const auto scene = load_scene(a.setup);
+    if (!a.output_given && a.setup.file_output) a.output = *a.setup.file_output;
     if (!a.pixel.empty()) return run_pixel(a, *scene, *integrator, options);
     const auto sampler = make_sampler(a.setup);
     // Prepared here too (the renderer prepares its own copy) so that a sampler that cannot
@@ -116,7 +119,9 @@ Run add_render_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("render", "render one image of a scene");
     cmd->add_option("scene", args->setup.scene, "a .pbrt file or builtin:NAME")
         ->capture_default_str();
-    cmd->add_option("-o,--output", args->output, "output image: .exr, .pfm or .png")
+    cmd->add_option("-o,--output", args->output,
+                    "output image: .exr, .pfm or .png (default: a scene file's Film filename, "
+                    "else out/render.exr)")
         ->capture_default_str();
     cmd->add_option("--exposure", args->exposure, "exposure in stops for .png output")
         ->capture_default_str();
@@ -127,7 +132,12 @@ Run add_render_command(CLI::App& app) {
                     "render only pixel X,Y and print each of its samples with its techniques' "
                     "terms (writes no image)");
     add_render_options(*cmd, args->setup);
-    return [cmd, args]() -> int { return *cmd ? run_render(*args) : -1; };
+    return [cmd, args]() -> int {
+        if (!*cmd) return -1;
+        note_given_options(*cmd, args->setup);
+        args->output_given = cmd->count("--output") > 0;
+        return run_render(*args);
+    };
 }
 
 } // namespace lumis::cli

@@ -141,7 +141,37 @@ void parse_resolution(const std::string& text, int& w, int& h) {
 }
 } // namespace
 
-std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
+void note_given_options(const CLI::App& cmd, RenderSetup& s) {
+    for (const CLI::Option* o : cmd.get_options())
+        if (o->count() > 0 && !o->get_lnames().empty()) s.given.insert("--" + o->get_lnames()[0]);
+}
+
+namespace {
+// A scene file's settings, wherever the command line did not give the option.
+void apply_file_settings(RenderSetup& s, const SceneFileSettings& f) {
+    const auto take = [&](const char* option, auto& field, const auto& value) {
+        if (value && !s.given.count(option)) field = *value;
+    };
+    take("--spp", s.spp, f.spp);
+    take("--sampler", s.sampler, f.sampler);
+    if (!s.given.count("--sampler")) take("--randomize", s.randomize, f.randomize);
+    take("--integrator", s.integrator, f.integrator);
+    take("--strategy", s.strategy, f.strategy);
+    take("--light-selection", s.light_selection, f.light_selection);
+    take("--max-depth", s.max_depth, f.max_depth);
+    take("--filter", s.filter, f.filter);
+    if (!s.given.count("--filter")) take("--filter-radius", s.filter_radius, f.filter_radius);
+    s.file_output = f.output;
+}
+
+// The file's crop window (fractions) in pixels of the image rendered, as pbrt-v4 rounds it.
+std::string crop_pixels(const std::array<float, 4>& c, int w, int h) {
+    const auto px = [](float f, int n) { return int(std::ceil(f * float(n))); };
+    return fmt::format("{},{},{},{}", px(c[0], w), px(c[1], w), px(c[2], h), px(c[3], h));
+}
+} // namespace
+
+std::unique_ptr<Scene> load_scene(RenderSetup& s) {
     SceneOptions options;
     options.light_sampling = area_sampling_from_name(s.light_sampling);
     if (s.light_selection != "auto")
@@ -165,12 +195,17 @@ std::unique_ptr<Scene> load_scene(const RenderSetup& s) {
             throw Error("--env-sampling compensated needs --strategy mis (alone it never "
                         "samples the map's dim part)");
     }
-    std::unique_ptr<Scene> scene = lumis::load_scene(s.scene, options);
+    LoadedScene loaded = lumis::load_scene(s.scene, options);
+    std::unique_ptr<Scene> scene = std::move(loaded.scene);
     if (!s.resolution.empty()) {
         int w = 0, h = 0;
         parse_resolution(s.resolution, w, h);
         scene->set_resolution(w, h);
     }
+    apply_file_settings(s, loaded.settings);
+    if (loaded.settings.crop_window && !s.given.count("--crop"))
+        s.crop = crop_pixels(*loaded.settings.crop_window, scene->camera().width(),
+                             scene->camera().height());
     return scene;
 }
 

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 
 #include "lumis/render/integrators.h"
@@ -45,7 +47,15 @@ struct RenderSetup {
     std::string crop;        // "X0,X1,Y0,Y1", empty for the whole image
     std::string aov;         // "albedo,normal,...", empty for none
     bool quiet = false;
+    // The options the command line gave (by long name, "--spp"): a scene file's own settings
+    // (Film, Sampler, Integrator, PixelFilter) apply to every other one.
+    std::set<std::string> given;
+    // The scene file's output name (its Film "filename"), for a command whose -o was not given.
+    std::optional<std::string> file_output;
 };
+
+// Records which render options `cmd` was given, after parsing (RenderSetup::given).
+void note_given_options(const CLI::App& cmd, RenderSetup& s);
 
 // Registers the sampling and scene options (everything but the scene argument and output).
 // The demo, which renders every strategy itself, leaves out --strategy and --heuristic.
@@ -54,7 +64,9 @@ void add_render_options(CLI::App& cmd, RenderSetup& s,
                         StrategyOptions strategy = StrategyOptions::registered);
 
 // Checks every option and builds the pieces; throws lumis::Error naming the bad option.
-std::unique_ptr<Scene> load_scene(const RenderSetup& s);
+// load_scene comes first: it applies the scene file's settings to `s` where the command line
+// gave none.
+std::unique_ptr<Scene> load_scene(RenderSetup& s);
 PathOptions path_options(const RenderSetup& s);
 std::unique_ptr<Integrator> make_integrator(const RenderSetup& s);
 // The sampler of --sampler and --randomize; prints its warning about --spp (a rounding) to

@@ -141,8 +141,12 @@ TEST(ImageEnvironment, RejectsBadMaps) {
     EXPECT_THROW(make_env(bad, EnvSampling::image), Error);
     bad.at(1, 1) = Rgb(NAN, 0, 0);
     EXPECT_THROW(make_env(bad, EnvSampling::image), Error);
+    // A uniform scale or a mirror keeps directions' angles (pbrt-v4 scenes use both); a shear or a
+    // non-uniform scale does not.
+    EXPECT_NO_THROW(make_env(Image(4, 2), EnvSampling::image, EnvLayout::latlong,
+                             Transform::scale({2, 2, -2})));
     EXPECT_THROW(
-        make_env(Image(4, 2), EnvSampling::image, EnvLayout::latlong, Transform::scale({2, 2, 2})),
+        make_env(Image(4, 2), EnvSampling::image, EnvLayout::latlong, Transform::scale({2, 1, 1})),
         Error);
     EXPECT_THROW(env_sampling_from_name("importance"), Error);
 }

@@ -79,14 +79,20 @@ void check_map(const Image& image, EnvLayout layout, float scale) {
         }
 }
 
-// A rotation keeps unit vectors unit and frames right-handed; anything else would make the pdf
-// of a direction depend on where it points.
+// The map's transform must keep angles: a rotation, possibly with a mirror (pbrt scenes often
+// write `Scale -1 1 1` before an environment) or a uniform scale, both of which leave solid
+// angles as they are once directions are normalized. Anything else would make the pdf of a
+// direction depend on where it points.
 void check_rotation(const Transform& t) {
     const Vec3 x = t.vector({1, 0, 0}), y = t.vector({0, 1, 0}), z = t.vector({0, 0, 1});
-    const float err = std::abs(length(x) - 1) + std::abs(length(y) - 1) + std::abs(length(z) - 1) +
-                      std::abs(dot(x, y)) + std::abs(dot(y, z)) + std::abs(dot(x, z)) +
-                      std::abs(dot(cross(x, y), z) - 1);
-    if (!(err < 1e-4f)) throw Error("environment map: its transform must be a rotation");
+    const float s = length(x);
+    const Vec3 u = x / s, v = y / s, w = z / s;
+    const float err = std::abs(length(v) - 1) + std::abs(length(w) - 1) + std::abs(dot(u, v)) +
+                      std::abs(dot(v, w)) + std::abs(dot(u, w)) +
+                      std::abs(std::abs(dot(cross(u, v), w)) - 1);
+    if (!(s > 0) || !(err < 1e-4f))
+        throw Error("environment map: its transform must be a rotation (a mirror or a uniform "
+                    "scale are allowed)");
 }
 
 Rgb integrate(const Image& image, EnvLayout layout, float scale) {

@@ -93,7 +93,10 @@ float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, 
                          PixelCoord pixel, uint32_t index, CameraSample& out) {
     sampler.start_pixel_sample(pixel, index);
     const FilterSample fs = filter.sample(sampler.get_pixel2d());
-    out.ray = camera.generate_ray({float(pixel.x) + 0.5f + fs.p.x, float(pixel.y) + 0.5f + fs.p.y});
+    const Vec2 raster{float(pixel.x) + 0.5f + fs.p.x, float(pixel.y) + 0.5f + fs.p.y};
+    // A thin lens takes the next two dimensions (camera.sample_dimensions()).
+    out.ray = camera.has_lens() ? camera.generate_ray(raster, sampler.get2d())
+                                : camera.generate_ray(raster);
     out.pixel = pixel;
     out.index = index;
     return fs.weight;

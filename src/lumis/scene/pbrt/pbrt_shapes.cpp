@@ -1,0 +1,239 @@
+// pbrt-v4's shapes as lumis geometry: triangle meshes (trianglemesh, plymesh, loopsubdiv,
+// bilinearmesh as two triangles per patch) and spheres exactly; disks and cylinders tessellated
+// finely (their area within 1e-5 of the exact one) until they have analytic shapes of their own.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lumis/geometry/loop_subdivision.h"
+#include "lumis/geometry/ply_reader.h"
+#include "lumis/math/error.h"
+#include "lumis/scene/pbrt/scene_builder.h"
+
+namespace lumis::pbrt {
+
+namespace {
+
+Error error_at(const FileLocation& loc, const std::string& message) {
+    return Error(loc.file, loc.line, loc.column, message);
+}
+
+// Segments around a tessellated disk or cylinder: the polygon's area is n sin(2π/n)/(2π) of the
+// circle's, 1 − 1e-5 at n = 1024.
+constexpr int kSegments = 1024;
+
+double determinant3(const Transform& t) {
+    const auto& m = t.matrix().m;
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+TriangleMesh ring_mesh(float phi_max, int rings, auto&& point) {
+    const int n = std::max(3, int(std::ceil(kSegments * phi_max / (2 * kPi))));
+    TriangleMesh m;
+    for (int j = 0; j <= rings; ++j)
+        for (int i = 0; i <= n; ++i) m.positions.push_back(point(phi_max * float(i) / float(n), j));
+    for (int j = 0; j < rings; ++j)
+        for (int i = 0; i < n; ++i) {
+            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, c = b + uint32_t(n + 1),
+                           d = a + uint32_t(n + 1);
+            m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+        }
+    return m;
+}
+
+// Removes triangles with two equal corners (a disk's centre fan): as emitters their area would
+// be 0.
+void drop_degenerate_triangles(TriangleMesh& m) {
+    std::vector<uint32_t> kept;
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const Vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                   c = m.positions[m.indices[t + 2]];
+        if (a == b || b == c || a == c) continue;
+        kept.insert(kept.end(), {m.indices[t], m.indices[t + 1], m.indices[t + 2]});
+    }
+    m.indices = std::move(kept);
+}
+
+float radians_param(const ParamList& params, const char* name, double fallback) {
+    return float(std::clamp(params.get_float(name, fallback), 0.0, 360.0) * kPi / 180);
+}
+
+} // namespace
+
+std::optional<TriangleMesh> SceneBuilder::shape_mesh(const std::string& type,
+                                                     const ParamList& params,
+                                                     const FileLocation& loc) {
+    TriangleMesh mesh;
+    if (type == "trianglemesh" || type == "bilinearmesh") {
+        mesh.positions = params.get_point3s("P");
+        const std::vector<int> idx = params.get_ints("indices");
+        mesh.normals = params.get_normals("N");
+        mesh.uvs = params.get_point2s("uv");
+        params.find("S");
+        params.find("faceIndices");
+        if (mesh.positions.empty()) throw error_at(loc, fmt::format("{}: no \"point3 P\"", type));
+        const size_t per = type == "trianglemesh" ? 3 : 4;
+        std::vector<int> indices = idx;
+        if (indices.empty() && mesh.positions.size() == per)
+            for (size_t i = 0; i < per; ++i) indices.push_back(int(i));
+        if (indices.empty() || indices.size() % per != 0)
+            throw error_at(loc, fmt::format("{}: \"integer indices\" must have a multiple of {} "
+                                            "values, got {}",
+                                            type, per, indices.size()));
+        for (int i : indices)
+            if (i < 0 || size_t(i) >= mesh.positions.size())
+                throw error_at(params.find("indices") ? params.find("indices")->location : loc,
+                               fmt::format("{}: index {} is out of range (there are {} points)",
+                                           type, i, mesh.positions.size()));
+        if (per == 3) {
+            mesh.indices.assign(indices.begin(), indices.end());
+        } else {
+            // A bilinear patch's vertices are p00 p10 p01 p11; two triangles keep its
+            // orientation, ∂p/∂u × ∂p/∂v (exact for planar patches).
+            for (size_t q = 0; q < indices.size(); q += 4) {
+                const uint32_t p00 = uint32_t(indices[q]), p10 = uint32_t(indices[q + 1]),
+                               p01 = uint32_t(indices[q + 2]), p11 = uint32_t(indices[q + 3]);
+                mesh.indices.insert(mesh.indices.end(), {p00, p10, p11, p00, p11, p01});
+            }
+        }
+    } else if (type == "plymesh") {
+        std::string file = params.get_string("filename", "");
+        if (file.empty()) throw error_at(loc, "plymesh: no \"string filename\"");
+        if (file[0] != '/') file = directory_ + "/" + file;
+        for (const char* ignored : {"displacement", "edgelength"})
+            if (const Param* p = params.find(ignored))
+                warnings_.warn(p->location, fmt::format("plymesh \"{}\" is not supported yet; "
+                                                        "the mesh is not displaced",
+                                                        ignored));
+        try {
+            mesh = read_ply(file);
+        } catch (const Error& e) {
+            throw error_at(loc, e.what());
+        }
+    } else if (type == "loopsubdiv") {
+        const int levels = params.get_int("levels", 3);
+        const std::vector<Vec3> p = params.get_point3s("P");
+        const std::vector<int> idx = params.get_ints("indices");
+        std::vector<uint32_t> indices;
+        for (int i : idx) {
+            if (i < 0) throw error_at(loc, fmt::format("loopsubdiv: negative index {}", i));
+            indices.push_back(uint32_t(i));
+        }
+        if (levels > 8)
+            throw error_at(loc, fmt::format("loopsubdiv: {} levels would make 4^{} times the "
+                                            "triangles; at most 8",
+                                            levels, levels));
+        try {
+            mesh = loop_subdivide(p, indices, levels);
+        } catch (const Error& e) {
+            throw error_at(loc, std::string("loopsubdiv: ") + e.what());
+        }
+    } else if (type == "disk") {
+        const float h = float(params.get_float("height", 0));
+        const float r = float(params.get_float("radius", 1));
+        const float ri = float(params.get_float("innerradius", 0));
+        const float phi_max = radians_param(params, "phimax", 360);
+        if (!(r > 0) || !(ri >= 0) || !(ri < r))
+            throw error_at(loc, "disk: expects 0 <= innerradius < radius");
+        // Rings from the outer edge inward, so that the winding faces +z (pbrt's disk normal).
+        mesh = ring_mesh(phi_max, 1, [&](float phi, int j) {
+            const float rr = j == 0 ? r : ri;
+            return Vec3(rr * std::cos(phi), rr * std::sin(phi), h);
+        });
+        if (ri == 0) drop_degenerate_triangles(mesh); // the inner ring is one point
+    } else if (type == "cylinder") {
+        const float r = float(params.get_float("radius", 1));
+        const float z0 = float(params.get_float("zmin", -1)),
+                    z1 = float(params.get_float("zmax", 1));
+        const float phi_max = radians_param(params, "phimax", 360);
+        if (!(r > 0) || !(z0 < z1))
+            throw error_at(loc, "cylinder: expects radius > 0 and zmin < zmax");
+        mesh = ring_mesh(phi_max, 1, [&](float phi, int j) {
+            return Vec3(r * std::cos(phi), r * std::sin(phi), j == 0 ? z0 : z1);
+        });
+    } else {
+        warnings_.warn(loc, fmt::format("Shape \"{}\" is not supported; it is left out", type));
+        return std::nullopt;
+    }
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
+        throw error_at(loc, fmt::format("{}: {} normals for {} points", type, mesh.normals.size(),
+                                        mesh.positions.size()));
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+        throw error_at(loc, fmt::format("{}: {} uvs for {} points", type, mesh.uvs.size(),
+                                        mesh.positions.size()));
+    return mesh;
+}
+
+void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
+                             const FileLocation& loc, const ShapeContext& c) {
+    const std::string where = fmt::format("Shape \"{}\"", type);
+    if (c.interface) {
+        warnings_.warn(loc, "shapes with the \"interface\" material only bound media; lumis "
+                            "leaves them out");
+        return;
+    }
+    if (const Param* alpha = params.find("alpha")) {
+        if (alpha->type == ParamType::real && !alpha->numbers.empty() && alpha->numbers[0] == 0)
+            return; // fully cut out
+        if (alpha->type == ParamType::texture ||
+            (alpha->type == ParamType::real && alpha->numbers[0] < 1))
+            warnings_.warn(alpha->location, "alpha cut-outs are not supported yet; the shape is "
+                                            "rendered opaque");
+    }
+    const bool mirrored = determinant3(c.world_from_object) < 0;
+    std::optional<AreaEmission> emission = c.emission;
+    const float power = c.area_light ? float(c.area_light->get_float("power", -1)) : -1;
+    try {
+        if (type == "sphere") {
+            const float radius = float(params.get_float("radius", 1));
+            if (params.has("zmin") || params.has("zmax") || params.has("phimax")) {
+                params.find("zmin");
+                params.find("zmax");
+                params.find("phimax");
+                warnings_.warn(loc, "partial spheres (zmin, zmax, phimax) are not supported yet; "
+                                    "the whole sphere is rendered");
+            }
+            const Transform& t = c.world_from_object;
+            const float sx = length(t.vector({1, 0, 0})), sy = length(t.vector({0, 1, 0})),
+                        sz = length(t.vector({0, 0, 1}));
+            if (std::abs(sx - sy) > 1e-4f * sx || std::abs(sx - sz) > 1e-4f * sx)
+                warnings_.warn(loc, "a sphere under a non-uniform scale is not supported; its "
+                                    "mean scale is used");
+            const Sphere sphere(t.point({0, 0, 0}), radius * (sx + sy + sz) / 3,
+                                c.reverse_orientation != mirrored);
+            if (emission && power > 0)
+                emission->scale *= power / ((emission->two_sided ? 2 : 1) * sphere.area() * kPi);
+            scene_->add_sphere(sphere, c.material, emission);
+        } else {
+            std::optional<TriangleMesh> mesh = shape_mesh(type, params, loc);
+            if (!mesh) return;
+            // pbrt-v4 turns a mesh's vertex normals with ReverseOrientation (and the geometric
+            // normal follows them); lumis' mesh takes reverse_orientation only without normals.
+            if (c.reverse_orientation && !mesh->normals.empty())
+                for (Vec3& n : mesh->normals) n = -n;
+            mesh->reverse_orientation = c.reverse_orientation && mesh->normals.empty();
+            mesh->validate();
+            if (emission && power > 0) {
+                const TriangleMesh world = mesh->transformed(c.world_from_object);
+                double area = 0;
+                for (uint32_t i = 0; i < world.triangle_count(); ++i)
+                    area += world.triangle_area(i);
+                if (world.triangle_count() > 1)
+                    warnings_.warn(loc, "\"power\" of a mesh light: pbrt-v4 gives each triangle "
+                                        "that power, lumis the whole mesh");
+                emission->scale *= power / float((emission->two_sided ? 2 : 1) * area * kPi);
+            }
+            scene_->add_mesh(*mesh, c.material, c.world_from_object, emission);
+        }
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        if (what.rfind(loc.file, 0) == 0) throw;
+        throw error_at(loc, fmt::format("{}: {}", where, what));
+    }
+    ++shapes_added_;
+    warnings_.report_unused(params, where);
+}
+
+} // namespace lumis::pbrt

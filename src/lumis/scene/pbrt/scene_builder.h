@@ -1,0 +1,196 @@
+// SceneBuilder: the ParserTarget that turns pbrt-v4 directives into a lumis Scene.
+//
+// It keeps pbrt's graphics state: the current transform (CTM), ReverseOrientation, the current
+// material and area light, and the `Attribute` defaults, saved and restored by
+// AttributeBegin/End; named coordinate systems, materials, textures and object instances.
+// Before WorldBegin the directives describe the camera and the render (Film, Sampler,
+// Integrator, PixelFilter); at WorldBegin the camera is built and the scene starts.
+//
+// Transforms compose as pbrt's: each directive post-multiplies the CTM (CTM ← CTM · T), the
+// camera's CTM is camera-from-world, and a shape's CTM is world-from-object.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lumis/geometry/triangle_mesh.h"
+#include "lumis/math/rgb.h"
+#include "lumis/math/transform.h"
+#include "lumis/scene/pbrt/parser.h"
+#include "lumis/scene/pbrt/warnings.h"
+#include "lumis/scene/scene_loader.h"
+
+namespace lumis::pbrt {
+
+// What a texture stands for until lumis evaluates textures per shading point: its mean value
+// (a constant exactly; an image its average; a checkerboard the mean of its two).
+struct TextureApproximation {
+    Rgb value;
+    bool exact = true;
+};
+
+// The pieces of a shape that the scene needs besides its geometry.
+struct ShapeContext {
+    Transform world_from_object;
+    bool reverse_orientation = false;
+    std::shared_ptr<const Material> material;
+    bool interface = false; // pbrt's "interface" material: the shape only bounds media
+    std::optional<AreaEmission> emission;
+    std::optional<ParamList> area_light; // its parameters, for `power` (needs the shape's area)
+};
+
+class SceneBuilder final : public ParserTarget {
+  public:
+    SceneBuilder(const std::string& path, const SceneOptions& options, SceneFileSettings& settings);
+
+    // The scene, committed; call after parsing.
+    std::unique_ptr<Scene> finish();
+    const std::string& directory() const { return directory_; }
+    Warnings& warnings() { return warnings_; }
+
+    void identity(const FileLocation& loc) override;
+    void translate(double dx, double dy, double dz, const FileLocation& loc) override;
+    void scale(double sx, double sy, double sz, const FileLocation& loc) override;
+    void rotate(double angle, double ax, double ay, double az, const FileLocation& loc) override;
+    void look_at(double ex, double ey, double ez, double lx, double ly, double lz, double ux,
+                 double uy, double uz, const FileLocation& loc) override;
+    void concat_transform(const std::array<double, 16>& m, const FileLocation& loc) override;
+    void transform(const std::array<double, 16>& m, const FileLocation& loc) override;
+    void coordinate_system(const std::string& name, const FileLocation& loc) override;
+    void coord_sys_transform(const std::string& name, const FileLocation& loc) override;
+    void reverse_orientation(const FileLocation& loc) override;
+    void active_transform(const std::string& which, const FileLocation& loc) override;
+    void transform_times(double start, double end, const FileLocation& loc) override;
+    void option(const std::string& name, const std::string& value,
+                const FileLocation& loc) override;
+    void color_space(const std::string& name, const FileLocation& loc) override;
+    void camera(const std::string& type, const ParamList& params, const FileLocation& loc) override;
+    void film(const std::string& type, const ParamList& params, const FileLocation& loc) override;
+    void sampler(const std::string& type, const ParamList& params,
+                 const FileLocation& loc) override;
+    void pixel_filter(const std::string& type, const ParamList& params,
+                      const FileLocation& loc) override;
+    void integrator(const std::string& type, const ParamList& params,
+                    const FileLocation& loc) override;
+    void accelerator(const std::string& type, const ParamList& params,
+                     const FileLocation& loc) override;
+    void make_named_medium(const std::string& name, const ParamList& params,
+                           const FileLocation& loc) override;
+    void medium_interface(const std::string& inside, const std::string& outside,
+                          const FileLocation& loc) override;
+    void world_begin(const FileLocation& loc) override;
+    void attribute_begin(const FileLocation& loc) override;
+    void attribute_end(const FileLocation& loc) override;
+    void attribute(const std::string& target, const ParamList& params,
+                   const FileLocation& loc) override;
+    void transform_begin(const FileLocation& loc) override;
+    void transform_end(const FileLocation& loc) override;
+    void texture(const std::string& name, const std::string& value_type,
+                 const std::string& texture_class, const ParamList& params,
+                 const FileLocation& loc) override;
+    void material(const std::string& type, const ParamList& params,
+                  const FileLocation& loc) override;
+    void make_named_material(const std::string& name, const ParamList& params,
+                             const FileLocation& loc) override;
+    void named_material(const std::string& name, const FileLocation& loc) override;
+    void light_source(const std::string& type, const ParamList& params,
+                      const FileLocation& loc) override;
+    void area_light_source(const std::string& type, const ParamList& params,
+                           const FileLocation& loc) override;
+    void shape(const std::string& type, const ParamList& params, const FileLocation& loc) override;
+    void object_begin(const std::string& name, const FileLocation& loc) override;
+    void object_end(const FileLocation& loc) override;
+    void object_instance(const std::string& name, const FileLocation& loc) override;
+    void end_of_files() override;
+
+  private:
+    struct GraphicsState {
+        Transform ctm;
+        bool reverse_orientation = false;
+        std::shared_ptr<const Material> material;
+        bool interface = false;
+        std::optional<ParamList> area_light;
+        FileLocation area_light_location;
+        ParamList shape_defaults, light_defaults, material_defaults;
+        bool transform_only = false; // pushed by TransformBegin
+        FileLocation pushed_at;
+    };
+    // A shape inside ObjectBegin/End, added again at each ObjectInstance.
+    struct ShapeRecord {
+        std::string type;
+        ParamList params;
+        FileLocation location;
+        ShapeContext context;
+    };
+    struct ObjectDefinition {
+        std::vector<ShapeRecord> shapes;
+    };
+
+    void post_multiply(const Transform& t);
+    void require_world(const char* directive, const FileLocation& loc) const;
+    void require_options(const char* directive, const FileLocation& loc) const;
+    ShapeContext shape_context();
+    void add_shape(const std::string& type, const ParamList& params, const FileLocation& loc,
+                   const ShapeContext& context);
+    void build_camera(const FileLocation& loc);
+
+    // pbrt_materials.cpp
+    struct MaterialResult {
+        std::shared_ptr<const Material> material;
+        bool interface = false;
+    };
+    MaterialResult make_material(const std::string& type, const ParamList& params,
+                                 const FileLocation& loc);
+    // A spectrum-valued material parameter (rgb, blackbody, spectrum or a texture's name).
+    std::optional<Rgb> spectrum_param(const ParamList& params, const std::string& name,
+                                      bool unbounded, const FileLocation& loc);
+    std::optional<float> float_param(const ParamList& params, const std::string& name,
+                                     const FileLocation& loc);
+    // pbrt_textures.cpp: a texture's input, given as a value or as another texture's name.
+    TextureApproximation texture_input(const ParamList& params, const std::string& name,
+                                       bool spectrum, Rgb fallback, const FileLocation& loc);
+    // pbrt_lights.cpp
+    void add_light(const std::string& type, const ParamList& params, const FileLocation& loc);
+    void add_infinite_light(const ParamList& params, float scale, const FileLocation& loc);
+    AreaEmission area_emission(const ParamList& params, const FileLocation& loc);
+    // pbrt_coated.cpp
+    std::shared_ptr<const Material>
+    make_coated_material(const std::string& type, const ParamList& params, const FileLocation& loc);
+    // pbrt_shapes.cpp
+    std::optional<TriangleMesh> shape_mesh(const std::string& type, const ParamList& params,
+                                           const FileLocation& loc);
+    // pbrt_render_settings.cpp
+    void apply_render_settings();
+
+    std::string path_, directory_;
+    SceneOptions options_;
+    SceneFileSettings& settings_;
+    Warnings warnings_;
+
+    std::vector<GraphicsState> stack_;
+    GraphicsState state_;
+    std::map<std::string, Transform> named_systems_;
+    std::map<std::string, std::shared_ptr<const Material>> named_materials_;
+    std::map<std::string, bool> named_interfaces_;
+    std::map<std::string, TextureApproximation> float_textures_, spectrum_textures_;
+    std::map<std::string, ObjectDefinition> objects_;
+    std::optional<std::string> current_object_;
+    FileLocation object_location_;
+
+    // Before WorldBegin: the camera and the render's directives.
+    bool in_world_ = false;
+    Transform camera_from_world_;
+    std::string camera_type_ = "perspective";
+    ParamList camera_params_, film_params_, sampler_params_, filter_params_, integrator_params_;
+    std::string sampler_type_ = "zsobol", filter_type_ = "gaussian", integrator_type_ = "volpath";
+    FileLocation camera_loc_, film_loc_, sampler_loc_, filter_loc_, integrator_loc_;
+    std::string film_type_ = "rgb";
+
+    std::unique_ptr<Scene> scene_;
+    int shapes_added_ = 0;
+};
+
+} // namespace lumis::pbrt

@@ -1,0 +1,304 @@
+// The pbrt-v4 scene builder: transforms compose as pbrt's, the camera frames an image as pbrt-v4
+// frames it, the render directives map to lumis' settings with pbrt-v4's defaults, lights are
+// normalised as pbrt-v4 normalises them, and a bad scene names its file, line and column. The
+// shared Cornell box file builds the same scene as the hand-transcribed builtin:cornell-box.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "lumis/lights/diffuse_area_light.h"
+#include "lumis/materials/diffuse_material.h"
+#include "lumis/math/error.h"
+#include "lumis/scene/pbrt/pbrt_scene.h"
+#include "lumis/scene/pbrt/scene_builder.h"
+#include "support/temp_dir.h"
+
+namespace lumis::pbrt {
+namespace {
+
+const std::string kShared = LUMIS_SHARED_DIR;
+
+class PbrtScene : public testing_support::TempDirTest {
+  protected:
+    // Writes `text` to a file of the test's directory and loads it.
+    std::unique_ptr<Scene> load(const std::string& text, const std::string& name = "scene.pbrt") {
+        write(name, text);
+        return load_pbrt_scene(file(name), {}, settings);
+    }
+    void write(const std::string& name, const std::string& text) {
+        std::ofstream(file(name)) << text;
+    }
+    // The message of the lumis::Error that loading `text` throws ("" if none).
+    std::string error_of(const std::string& text) {
+        try {
+            load(text);
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "";
+    }
+    SceneFileSettings settings;
+};
+
+const std::string kCamera = R"(LookAt 0 0 -5  0 0 0  0 1 0
+Camera "perspective" "float fov" [ 45 ]
+Film "rgb" "integer xresolution" [ 64 ] "integer yresolution" [ 32 ]
+WorldBegin
+)";
+
+// Distance along the world-space ray (o, d) to the first hit, or -1.
+float hit_distance(const Scene& scene, Vec3 o, Vec3 d) {
+    const auto hit = scene.intersect(scene.to_render(Ray{o, normalize(d)}));
+    return hit ? hit->si.t : -1.0f;
+}
+
+TEST_F(PbrtScene, TransformsComposeAsPbrtsDo) {
+    // CTM ← CTM · T: the last transform written applies to the shape first.
+    const auto scene = load(kCamera + R"(
+AttributeBegin
+  Translate 10 0 0
+  Scale 2 2 2
+  Shape "sphere" "float radius" 0.5
+AttributeEnd
+AttributeBegin
+  Rotate 90 0 0 1
+  Translate 0 -20 0
+  Shape "sphere" "float radius" 1
+AttributeEnd
+AttributeBegin
+  Translate 100 100 100
+  Transform [ 1 0 0 0  0 1 0 0  0 0 1 0  0 30 0 1 ]
+  ConcatTransform [ 1 0 0 0  0 1 0 0  0 0 1 0  0 0 2 1 ]
+  Shape "sphere" "float radius" 1
+AttributeEnd
+)");
+    // Sphere 1: centre (10, 0, 0), radius 1 (scaled by 2).
+    EXPECT_NEAR(hit_distance(*scene, {10, 0, -5}, {0, 0, 1}), 4.0f, 1e-4f);
+    // Sphere 2: Rotate 90 about z takes (0, −20, 0) to (20, 0, 0).
+    EXPECT_NEAR(hit_distance(*scene, {20, 0, -5}, {0, 0, 1}), 4.0f, 1e-4f);
+    // Sphere 3: Transform replaces the CTM (translation last, as pbrt writes it), then (0, 0, 2).
+    EXPECT_NEAR(hit_distance(*scene, {0, 30, -5}, {0, 0, 1}), 6.0f, 1e-4f);
+}
+
+TEST_F(PbrtScene, AttributeEndRestoresTheTransformAndNamedSystemsAreKept) {
+    const auto scene = load(kCamera + R"(
+AttributeBegin
+  Translate 0 5 0
+  CoordinateSystem "up5"
+AttributeEnd
+AttributeBegin
+  Translate 50 0 0
+  CoordSysTransform "up5"
+  Shape "sphere" "float radius" 1
+AttributeEnd
+TransformBegin
+  Translate 0 -7 0
+TransformEnd
+Shape "sphere" "float radius" 0.5
+)");
+    EXPECT_NEAR(hit_distance(*scene, {0, 5, -5}, {0, 0, 1}), 4.0f, 1e-4f);
+    EXPECT_NEAR(hit_distance(*scene, {0, 0, -5}, {0, 0, 1}), 4.5f, 1e-4f);
+    EXPECT_LT(hit_distance(*scene, {50, 0, -5}, {0, 0, 1}), 0);
+}
+
+TEST_F(PbrtScene, TheCameraFramesTheImageAsPbrtDoes) {
+    // pbrt's LookAt: camera +x = up × view direction, so with up +y looking down +z, image right
+    // is world +x; the field of view spans the shorter (vertical) axis.
+    const auto scene = load(R"(LookAt 0 0 0  0 0 1  0 1 0
+Camera "perspective" "float fov" [ 90 ]
+Film "rgb" "integer xresolution" [ 200 ] "integer yresolution" [ 100 ]
+WorldBegin
+)");
+    const PerspectiveCamera& c = scene->camera();
+    const Vec3 left = c.generate_ray({0, 50}).d, top = c.generate_ray({100, 0}).d;
+    EXPECT_NEAR(left.x, -2 / std::sqrt(5.0f), 1e-5f);
+    EXPECT_NEAR(left.z, 1 / std::sqrt(5.0f), 1e-5f);
+    EXPECT_NEAR(top.y, 1 / std::sqrt(2.0f), 1e-5f);
+    // A mirror before the LookAt (common in pbrt files) flips the image left to right.
+    const auto mirrored = load(R"(Scale -1 1 1
+LookAt 0 0 0  0 0 1  0 1 0
+Camera "perspective" "float fov" [ 90 ]
+Film "rgb" "integer xresolution" [ 200 ] "integer yresolution" [ 100 ]
+WorldBegin
+)");
+    EXPECT_NEAR(mirrored->camera().generate_ray({0, 50}).d.x, 2 / std::sqrt(5.0f), 1e-5f);
+}
+
+TEST_F(PbrtScene, AScreenWindowAndALensReachTheCamera) {
+    const auto scene = load(R"(Camera "perspective" "float fov" [ 90 ] "float lensradius" 0.5
+  "float focaldistance" 3 "float screenwindow" [ 0 1 0 1 ]
+Film "rgb" "integer xresolution" [ 10 ] "integer yresolution" [ 10 ]
+WorldBegin
+)");
+    const PerspectiveCamera& c = scene->camera();
+    EXPECT_EQ(c.sample_dimensions(), 4u);
+    // The screen window [0,1]²: the top-left raster corner looks along (0, 1, 1) (camera space
+    // is world space here); every lens point sees the same point of the plane of focus.
+    for (Vec2 u : {Vec2{0.1f, 0.2f}, Vec2{0.9f, 0.7f}}) {
+        const Ray r = c.generate_ray({0, 0}, u);
+        const Vec3 at_focus = r.o + r.d * ((3 - r.o.z) / r.d.z);
+        EXPECT_NEAR(at_focus.x, 0, 1e-4f);
+        EXPECT_NEAR(at_focus.y, 3, 1e-4f);
+        EXPECT_NEAR(r.o.z, 0, 1e-6f);
+        EXPECT_LE(std::hypot(r.o.x, r.o.y), 0.5f + 1e-6f);
+    }
+}
+
+TEST_F(PbrtScene, RenderDirectivesBecomeSettingsWithPbrtsDefaults) {
+    load(kCamera);
+    // pbrt-v4's defaults: zsobol at 16 spp, volpath (path here) to depth 5, a Gaussian filter.
+    EXPECT_EQ(settings.sampler, "zsobol");
+    EXPECT_EQ(settings.spp, 16);
+    EXPECT_EQ(settings.integrator, "path");
+    EXPECT_EQ(settings.max_depth, 5);
+    EXPECT_EQ(settings.filter, "gaussian");
+    EXPECT_FLOAT_EQ(*settings.filter_radius, 1.5f);
+
+    settings = {};
+    load(R"(Sampler "stratified" "integer xsamples" 3 "integer ysamples" 5
+Integrator "simplepath" "integer maxdepth" 7
+PixelFilter "triangle"
+Film "rgb" "string filename" "x.png" "float cropwindow" [ 0.25 0.75 0 0.5 ]
+Camera "perspective"
+WorldBegin
+)");
+    EXPECT_EQ(settings.sampler, "stratified");
+    EXPECT_EQ(settings.spp, 15);
+    EXPECT_EQ(settings.max_depth, 7);
+    EXPECT_EQ(settings.strategy, "light");
+    EXPECT_EQ(settings.filter, "triangle");
+    EXPECT_FLOAT_EQ(*settings.filter_radius, 2.0f); // pbrt-v4's triangle default
+    EXPECT_EQ(settings.output, "x.png");
+    ASSERT_TRUE(settings.crop_window);
+    EXPECT_FLOAT_EQ((*settings.crop_window)[1], 0.75f);
+}
+
+TEST_F(PbrtScene, AreaLightsAreNormalisedAsPbrtV4Does) {
+    // "power" sets the scale to Φ / (π A) (one-sided). pbrt-v4 normalises by the illuminant
+    // alone, not by the RGB multiplier (SpectrumToPhotometric), so L = 2 emits 2Φ: we match it.
+    const auto scene = load(kCamera + R"(
+AttributeBegin
+  AreaLightSource "diffuse" "rgb L" [ 2 2 2 ] "float power" [ 10 ]
+  Shape "sphere" "float radius" 0.5
+AttributeEnd
+AttributeBegin
+  Translate 5 0 0
+  AreaLightSource "diffuse" "blackbody L" [ 3000 ] "float scale" [ 7 ]
+  Shape "sphere" "float radius" 0.5
+AttributeEnd
+)");
+    ASSERT_EQ(scene->lights().size(), 2u);
+    const auto* a = dynamic_cast<const DiffuseAreaLight*>(scene->lights()[0].get());
+    const auto* b = dynamic_cast<const DiffuseAreaLight*>(scene->lights()[1].get());
+    ASSERT_TRUE(a && b);
+    const float area = 4 * kPi * 0.25f;
+    EXPECT_NEAR(a->radiance().r, 2 * 10 / (kPi * area), 1e-4f);
+    // A blackbody has luminance 1 before its scale.
+    const Rgb L = b->radiance();
+    EXPECT_NEAR(0.2126f * L.r + 0.7152f * L.g + 0.0722f * L.b, 7.0f, 0.02f);
+    EXPECT_GT(L.r, L.b); // 3000 K is orange
+}
+
+TEST_F(PbrtScene, NamedMaterialsAndInstancesAreFound) {
+    const auto scene = load(kCamera + R"(
+MakeNamedMaterial "red" "string type" "diffuse" "rgb reflectance" [ 0.8 0.1 0.1 ]
+ObjectBegin "ball"
+  NamedMaterial "red"
+  Shape "sphere" "float radius" 1
+ObjectEnd
+AttributeBegin
+  Translate -3 0 0
+  ObjectInstance "ball"
+AttributeEnd
+AttributeBegin
+  Translate 3 0 0
+  ObjectInstance "ball"
+AttributeEnd
+)");
+    for (float x : {-3.0f, 3.0f}) {
+        const auto hit = scene->intersect(scene->to_render(Ray{{x, 0, -5}, {0, 0, 1}}));
+        ASSERT_TRUE(hit) << x;
+        const auto* m = dynamic_cast<const DiffuseMaterial*>(hit->material);
+        ASSERT_NE(m, nullptr);
+        EXPECT_FLOAT_EQ(m->reflectance().r, 0.8f);
+    }
+    EXPECT_LT(hit_distance(*scene, {0, 0, -5}, {0, 0, 1}), 0); // the definition itself is not drawn
+}
+
+TEST_F(PbrtScene, ErrorsNameTheFileLineAndColumn) {
+    struct Case {
+        std::string text, expected;
+    };
+    const std::vector<Case> cases = {
+        {kCamera + "NamedMaterial \"nope\"\n",
+         "scene.pbrt:5:1: named material 'nope' is not defined"},
+        {kCamera + "Camera \"perspective\"\n",
+         "scene.pbrt:5:1: Camera must come before WorldBegin"},
+        {"Shape \"sphere\"\n", "scene.pbrt:1:1: Shape is only allowed after WorldBegin"},
+        {kCamera + "AttributeEnd\n", "scene.pbrt:5:1: AttributeEnd without a matching"},
+        {kCamera + "AttributeBegin\n", "scene.pbrt:5:1: AttributeBegin is never closed"},
+        {kCamera + "Shape \"plymesh\" \"string filename\" \"missing.ply\"\n", "missing.ply"},
+        {kCamera + "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"integer indices\" [0 "
+                   "1 5]\n",
+         "scene.pbrt:5:53: trianglemesh: index 5 is out of range"},
+        {kCamera + "Material \"diffuse\" \"texture reflectance\" \"nope\"\n",
+         "texture 'nope' is not defined"},
+        {kCamera + "Scale 1 0 1\n", "scene.pbrt:5:1: Scale by 0"},
+        {"Camera \"orthographic\"\nWorldBegin\n",
+         "scene.pbrt:1:1: Camera \"orthographic\" is not supported"},
+        {kCamera + "ObjectInstance \"nope\"\n", "scene.pbrt:5:1: object 'nope' is not defined"},
+    };
+    for (const Case& c : cases) {
+        const std::string what = error_of(c.text);
+        EXPECT_NE(what.find(c.expected), std::string::npos)
+            << "scene:\n"
+            << c.text << "\nerror: '" << what << "'\nexpected: " << c.expected;
+    }
+}
+
+TEST_F(PbrtScene, UnusedAndUnsupportedParametersWarnOnceEach) {
+    write("scene.pbrt", kCamera + R"(
+Shape "sphere" "float radius" 1 "float radiuss" 2
+Shape "sphere" "float radius" 1 "float radiuss" 2
+Shape "curve" "point3 P" [ 0 0 0 1 1 1 2 2 2 3 3 3 ]
+)");
+    SceneBuilder builder(file("scene.pbrt"), {}, settings);
+    parse_file(file("scene.pbrt"), builder);
+    const auto scene = builder.finish();
+    EXPECT_EQ(builder.warnings().count(), 3); // radiuss twice (said once), curve once
+}
+
+// The shared scene file and the hand transcription in cornell_box.cpp are the same scene: the
+// same camera rays hit the same surfaces at the same distances with the same materials.
+TEST(PbrtCornellBox, TheFileBuildsTheBuiltinScene) {
+    SceneFileSettings settings;
+    const auto file = load_pbrt_scene(kShared + "/scenes/cornell-box/scene-v4.pbrt", {}, settings);
+    const auto builtin = make_cornell_box_scene({});
+    file->set_resolution(256, 256);
+    EXPECT_EQ(settings.max_depth, 65);
+    EXPECT_EQ(settings.spp, 64);
+    EXPECT_EQ(file->lights().size(), builtin->lights().size());
+    int hits = 0;
+    for (int y = 0; y < 256; y += 8)
+        for (int x = 0; x < 256; x += 8) {
+            const Vec2 p{float(x) + 0.5f, float(y) + 0.5f};
+            const Ray a = file->camera().generate_ray(p), b = builtin->camera().generate_ray(p);
+            ASSERT_LT(length(a.d - b.d), 1e-5f);
+            const auto ha = file->intersect(a), hb = builtin->intersect(b);
+            ASSERT_EQ(bool(ha), bool(hb)) << x << "," << y;
+            if (!ha) continue;
+            ++hits;
+            EXPECT_NEAR(ha->si.t, hb->si.t, 1e-4f * hb->si.t) << x << "," << y;
+            EXPECT_EQ(bool(ha->light), bool(hb->light));
+            const auto* ma = dynamic_cast<const DiffuseMaterial*>(ha->material);
+            const auto* mb = dynamic_cast<const DiffuseMaterial*>(hb->material);
+            ASSERT_TRUE(ma && mb);
+            EXPECT_EQ(ma->reflectance().r, mb->reflectance().r);
+            EXPECT_EQ(ma->reflectance().g, mb->reflectance().g);
+        }
+    EXPECT_GT(hits, 900);
+}
+
+} // namespace
+} // namespace lumis::pbrt
