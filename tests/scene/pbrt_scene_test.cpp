@@ -7,6 +7,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "lumis/bsdfs/coated_conductor.h"
+#include "lumis/bsdfs/coated_diffuse.h"
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/materials/diffuse_material.h"
 #include "lumis/math/error.h"
@@ -198,6 +200,48 @@ AttributeEnd
     const Rgb L = b->radiance();
     EXPECT_NEAR(0.2126f * L.r + 0.7152f * L.g + 0.0722f * L.b, 7.0f, 0.02f);
     EXPECT_GT(L.r, L.b); // 3000 K is orange
+}
+
+// The BSDF a material builds at the point the ray (o, d) hits first.
+const Bsdf* bsdf_at(const Scene& scene, Vec3 o, Vec3 d, ScratchBuffer& scratch) {
+    const auto hit = scene.intersect(scene.to_render(Ray{o, normalize(d)}));
+    if (!hit || !hit->material) return nullptr;
+    return hit->material->bsdf(hit->si, SampledWavelengths{}, scratch);
+}
+
+TEST_F(PbrtScene, CoatedMaterialsTakePbrtV4sParameters) {
+    const auto scene = load(kCamera + R"(
+AttributeBegin
+  Translate -2 0 0
+  Material "coateddiffuse" "rgb reflectance" [ 0.2 0.4 0.6 ] "float thickness" 0.1
+    "integer maxdepth" 5 "integer nsamples" 2 "float g" 0.3 "rgb albedo" [ 0.5 0.5 0.5 ]
+  Shape "sphere" "float radius" 1
+AttributeEnd
+AttributeBegin
+  Translate 2 0 0
+  Material "coatedconductor" "float interface.eta" 1.25 "rgb reflectance" [ 0.25 0.5 0.75 ]
+  Shape "sphere" "float radius" 1
+AttributeEnd
+)");
+    ScratchBuffer scratch;
+    const auto* d =
+        dynamic_cast<const CoatedDiffuseBsdf*>(bsdf_at(*scene, {-2, 0, -5}, {0, 0, 1}, scratch));
+    ASSERT_NE(d, nullptr);
+    EXPECT_FLOAT_EQ(d->top().eta(), 1.5f); // pbrt-v4's default
+    EXPECT_FLOAT_EQ(d->params().thickness, 0.1f);
+    EXPECT_EQ(d->params().max_depth, 5);
+    EXPECT_EQ(d->params().n_samples, 2);
+    EXPECT_FLOAT_EQ(d->params().g, 0.3f);
+    EXPECT_NEAR(d->params().albedo.g, 0.5f, 1e-6f);
+    const auto* c =
+        dynamic_cast<const CoatedConductorBsdf*>(bsdf_at(*scene, {2, 0, -5}, {0, 0, 1}, scratch));
+    ASSERT_NE(c, nullptr);
+    EXPECT_FLOAT_EQ(c->top().eta(), 1.25f);
+    EXPECT_FLOAT_EQ(c->params().thickness, 0.01f); // pbrt-v4's default
+    // A reflectance r is the conductor η = 1, k = 2√r / √(1 − r), both relative to the coat.
+    EXPECT_NEAR(c->bottom().eta().r, 1 / 1.25f, 1e-6f);
+    EXPECT_NEAR(c->bottom().k().r, 2 * 0.5f / std::sqrt(0.75f) / 1.25f, 1e-5f);
+    EXPECT_NEAR(c->bottom().k().b, 2 * std::sqrt(0.75f) / 0.5f / 1.25f, 1e-5f);
 }
 
 TEST_F(PbrtScene, NamedMaterialsAndInstancesAreFound) {

@@ -42,6 +42,9 @@ class ConductorBsdf final : public Bsdf {
     float albedo_estimate() const override { return 1.0f; }
     std::string describe() const override;
 
+    Spectrum eta() const { return eta_; }
+    Spectrum k() const { return k_; }
+
     const MicrofacetDistribution& distribution() const { return distribution_; }
     Spectrum fresnel(float cos_i) const;
 

@@ -218,7 +218,9 @@ bool PathIntegrator::sample_directions(const Path& path, const SurfaceHit& hit, 
         p.specular_bounce = bs.specular();
         p.rule = rule;
         p.emission_scale = path.depth == 0 ? 1.0f / float(n) : 1.0f;
-        p.q_bsdf = float(n) * bs.pdf;
+        // A layered BSDF's sample pdf is only proportional to the density of wi (layered.h):
+        // MIS must weigh with the same pdf() that light sampling asks for.
+        p.q_bsdf = float(n) * (bs.pdf_is_proportional ? sh.bsdf->pdf(sh.wo, bs.wi) : bs.pdf);
         p.prev_light_count = light_count(path.depth);
         p.prev = hit.si.receiver();
         if (is_transmission(bs.flags)) p.eta_scale *= sqr(bs.eta);

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "lumis/bsdfs/coated_conductor.h"
+#include "lumis/bsdfs/coated_diffuse.h"
 #include "lumis/bsdfs/conductor.h"
 #include "lumis/bsdfs/dielectric.h"
 #include "lumis/bsdfs/thin_dielectric.h"
@@ -149,6 +151,59 @@ std::optional<float> SceneBuilder::float_param(const ParamList& params, const st
     }
     throw error_at(p->location, fmt::format("\"{} {}\": expected a float or a float texture",
                                             param_type_name(p->type), name));
+}
+
+// pbrt-v4's coated materials: a dielectric coat (η default 1.5) over a Lambertian or a conductor
+// base, with the slab's thickness (0.01), albedo (0), g (0), maxdepth (10) and nsamples (1). The
+// conductor's η and k are relative to the coat, so pbrt-v4 divides them by the coat's η; a
+// conductor given by its reflectance r gets η = 1 and k = 2√r / √(1 − r) first (r clamped below
+// 1), as pbrt-v4's CoatedConductorMaterial does.
+std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::string& type,
+                                                                   const ParamList& params,
+                                                                   const FileLocation& loc) {
+    const bool remap = params.get_bool("remaproughness", true);
+    const auto roughness = [&](const std::string& prefix) {
+        const float r = float_param(params, prefix + "roughness", loc).value_or(0);
+        const float u = float_param(params, prefix + "uroughness", loc).value_or(r);
+        const float v = float_param(params, prefix + "vroughness", loc).value_or(r);
+        return distribution(u, v, remap, options_.vndf);
+    };
+    LayerParams layer;
+    layer.thickness = float_param(params, "thickness", loc).value_or(0.01f);
+    layer.g = float_param(params, "g", loc).value_or(0);
+    layer.max_depth = params.get_int("maxdepth", 10);
+    layer.n_samples = params.get_int("nsamples", 1);
+    if (const auto a = spectrum_param(params, "albedo", false, loc))
+        layer.albedo = to_spectrum(*a, {}, ColorRole::reflectance);
+    if (type == "coateddiffuse") {
+        float eta = float_param(params, "eta", loc).value_or(1.5f);
+        if (eta == 0) eta = 1;
+        const Rgb r = spectrum_param(params, "reflectance", false, loc).value_or(Rgb(0.5f));
+        return std::make_shared<BsdfMaterial>(std::make_shared<CoatedDiffuseBsdf>(
+            make_coated_diffuse(DielectricBsdf(eta, roughness("")),
+                                to_spectrum(r, {}, ColorRole::reflectance), layer)));
+    }
+    float eta = float_param(params, "interface.eta", loc).value_or(1.5f);
+    if (eta == 0) eta = 1;
+    Rgb ce, ck;
+    if (const auto r = spectrum_param(params, "reflectance", false, loc)) {
+        const auto k_of = [](float x) {
+            x = std::min(x, 0.9999f);
+            return 2 * std::sqrt(x) / std::sqrt(1 - x);
+        };
+        ce = Rgb(1.0f);
+        ck = Rgb(k_of(r->r), k_of(r->g), k_of(r->b));
+    } else {
+        ce = spectrum_param(params, "conductor.eta", true, loc)
+                 .value_or(reflectance_to_rgb(*named_spectrum("metal-Cu-eta")));
+        ck = spectrum_param(params, "conductor.k", true, loc)
+                 .value_or(reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
+    }
+    const ConductorBsdf base(roughness("conductor."),
+                             to_spectrum(ce / eta, {}, ColorRole::unbounded),
+                             to_spectrum(ck / eta, {}, ColorRole::unbounded));
+    return std::make_shared<BsdfMaterial>(std::make_shared<CoatedConductorBsdf>(
+        make_coated_conductor(DielectricBsdf(eta, roughness("interface.")), base, layer)));
 }
 
 SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type,

@@ -156,7 +156,7 @@ class SceneBuilder final : public ParserTarget {
     void add_light(const std::string& type, const ParamList& params, const FileLocation& loc);
     void add_infinite_light(const ParamList& params, float scale, const FileLocation& loc);
     AreaEmission area_emission(const ParamList& params, const FileLocation& loc);
-    // pbrt_coated.cpp
+    // pbrt_materials.cpp: coateddiffuse and coatedconductor (bsdfs/layered.h)
     std::shared_ptr<const Material>
     make_coated_material(const std::string& type, const ParamList& params, const FileLocation& loc);
     // pbrt_shapes.cpp
