@@ -99,6 +99,11 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
                    "(Dupuy & Benyoub 2023) | bounded (Eto & Tokuyoshi 2023); caps and bounded "
                    "are GGX only")
         ->capture_default_str();
+    cmd.add_option("--layered-exit-weight", s.layered_exit_weight,
+                   "pbrt coated materials: MIS weight of a walk's exit through a rough coat: "
+                   "pbrt-v4 (as pbrt-v4 renders them: 5-8% brighter than the true BSDF where "
+                   "the coat is rough) | consistent (unbiased)")
+        ->capture_default_str();
     cmd.add_option("--clamp", s.clamp,
                    "scale sample values down to at most this (0: off); biased, it trades "
                    "fireflies' energy for less noise")
@@ -180,6 +185,7 @@ std::unique_ptr<Scene> load_scene(RenderSetup& s) {
         throw Error("unknown plates '" + s.plates + "' (expected phong or ggx)");
     options.plates = s.plates == "ggx" ? PlateModel::ggx : PlateModel::phong;
     options.vndf = vndf_method_from_name(s.vndf);
+    options.layered_exit = layered_exit_weight_from_name(s.layered_exit_weight);
     if (!s.env_constant.empty()) options.environment = parse_rgb("--env-constant", s.env_constant);
     {
         if (options.environment && !s.env.empty())

@@ -41,6 +41,7 @@ struct RenderSetup {
     std::string env_sampling = "image";
     std::string plates = "phong";
     std::string vndf = "heitz";
+    std::string layered_exit_weight = "pbrt-v4";
     float clamp = 0;
     std::string filter = "box";
     float filter_radius = 0; // 0: the filter's own default

@@ -217,6 +217,30 @@ INSTANTIATE_TEST_SUITE_P(Layered, LayeredConsistency,
                                                 p.side > 0 ? "front" : "back");
                          });
 
+// pbrt-v4's exit weight (LayeredExitWeight::pbrt_v4) is the one departure from (a): eval() then
+// exceeds the true f where the coat is rough, and matches the consistent weight exactly where
+// the coat is smooth (no MIS there). Paired estimates (the same wi, the same walks) make the
+// difference precise; its size is what pbrt-v4 renders brighter than sample() would.
+TEST(LayeredExitWeight, PbrtV4sWeightIsBrighterOnlyWhereTheCoatIsRough) {
+    const auto pair = [](float alpha, Spectrum reflectance) {
+        LayerParams pbrt;
+        pbrt.exit_weight = LayeredExitWeight::pbrt_v4;
+        const Vec3 wo = direction_deg(15, 20, 1);
+        const Tally c = eval_tally(make_coated_diffuse(coat(alpha), reflectance), wo, 60000, 7);
+        const Tally p =
+            eval_tally(make_coated_diffuse(coat(alpha), reflectance, pbrt), wo, 60000, 7);
+        return p.s[1][kRings].mean() / c.s[1][kRings].mean();
+    };
+    EXPECT_EQ(pair(0, Spectrum(0.4f, 0.5f, 0.4f)), 1.0);
+    const double rough = pair(roughness_to_alpha(0.15f), Spectrum(0.4f, 0.5f, 0.4f));
+    std::printf("pbrt-v4 / consistent directional albedo, coat roughness 0.15: %.4f\n", rough);
+    EXPECT_GT(rough, 1.03);
+    EXPECT_LT(rough, 1.15);
+    EXPECT_EQ(layered_exit_weight_from_name("pbrt-v4"), LayeredExitWeight::pbrt_v4);
+    EXPECT_EQ(layered_exit_weight_from_name("consistent"), LayeredExitWeight::consistent);
+    EXPECT_THROW(layered_exit_weight_from_name("pbrt"), Error);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Fresnel and the closed form, in double, independent of lumis' fresnel.cpp.
 

@@ -95,6 +95,18 @@ std::optional<BsdfSample> valid(std::optional<BsdfSample> s) {
 
 } // namespace
 
+LayeredExitWeight layered_exit_weight_from_name(const std::string& name) {
+    if (name == "consistent") return LayeredExitWeight::consistent;
+    if (name == "pbrt-v4") return LayeredExitWeight::pbrt_v4;
+    throw Error("unknown layered exit weight '" + name + "' (expected consistent or pbrt-v4)");
+}
+
+template <typename Bottom>
+float LayeredBsdf<Bottom>::exit_connection_pdf(Vec3 wi, Vec3 w) const {
+    return params_.exit_weight == LayeredExitWeight::consistent ? pdf_lobe(top_, wi, -w)
+                                                                : pdf_lobe(top_, -w, wi);
+}
+
 template <typename Bottom>
 LayeredBsdf<Bottom>::LayeredBsdf(const DielectricBsdf& top, const Bottom& bottom,
                                  const LayerParams& params)
@@ -186,7 +198,7 @@ Spectrum LayeredBsdf<Bottom>::eval_walk(Vec3 wo, Vec3 wi, Pcg32& rng) const {
                     // The new direction may leave through the coat toward wi: MIS against wis.
                     const Spectrum f_exit = top_.eval(-w, wi);
                     if (!f_exit.is_black()) {
-                        const float wt = power_heuristic(p_phase, pdf_lobe(top_, wi, -w));
+                        const float wt = power_heuristic(p_phase, exit_connection_pdf(wi, w));
                         f += beta * f_exit * (transmittance(zp - thickness, w) * wt);
                     }
                 }
@@ -218,7 +230,7 @@ Spectrum LayeredBsdf<Bottom>::eval_walk(Vec3 wo, Vec3 wi, Pcg32& rng) const {
             const Spectrum f_exit = top_.eval(-w, wi);
             if (!f_exit.is_black()) {
                 const float wt =
-                    bottom_specular() ? 1.0f : power_heuristic(b->pdf, pdf_lobe(top_, wi, -w));
+                    bottom_specular() ? 1.0f : power_heuristic(b->pdf, exit_connection_pdf(wi, w));
                 f += beta * f_exit * (transmittance(thickness, w) * wt);
             }
         }
@@ -337,9 +349,10 @@ template <typename Bottom>
 std::string LayeredBsdf<Bottom>::describe() const {
     const LayerParams& p = params_;
     return fmt::format("layered(top {}, bottom {}, thickness {}, albedo {} {} {}, g {}, "
-                       "maxdepth {}, nsamples {})",
+                       "maxdepth {}, nsamples {}, exit weight {})",
                        top_.describe(), bottom_.describe(), p.thickness, p.albedo.r, p.albedo.g,
-                       p.albedo.b, p.g, p.max_depth, p.n_samples);
+                       p.albedo.b, p.g, p.max_depth, p.n_samples,
+                       p.exit_weight == LayeredExitWeight::consistent ? "consistent" : "pbrt-v4");
 }
 
 template class LayeredBsdf<Lambert>;

@@ -57,6 +57,22 @@ namespace lumis {
 
 class Pcg32;
 
+// The MIS weight eval() gives a walk's own exit through a rough coat (a base-sampled direction w
+// that leaves toward wi), against the connection sampled from wi's side (wis).
+//   consistent: the density with which that connection draws w, p(wi → w): the two weights of
+//               one direction then sum to 1 and eval() is unbiased (it agrees with sample(),
+//               test (a) of layered_test.cpp).
+//   pbrt_v4:    the density of the reverse event, p(w → wi), as pbrt-v4's LayeredBxDF::f weighs
+//               it. The weights then sum to more than 1 where the coat is rough: eval() exceeds
+//               the true f, by 5–8 % in the killeroo scene's coats (roughness 0.025 and 0.15), so
+//               light sampling sees a brighter surface than BSDF sampling. pbrt-v4 renders its
+//               coated materials so, and the pbrt reader takes this by default
+//               (--layered-exit-weight) to make pbrt-v4's picture.
+enum class LayeredExitWeight { consistent, pbrt_v4 };
+
+// Throws lumis::Error for a name other than consistent or pbrt-v4.
+LayeredExitWeight layered_exit_weight_from_name(const std::string& name);
+
 // pbrt-v4's parameters of the coated materials, with their defaults.
 struct LayerParams {
     float thickness = 0.01f; // in units of the medium's mean free path (σt = 1)
@@ -64,6 +80,7 @@ struct LayerParams {
     float g = 0;             // Henyey–Greenstein mean cosine of the medium
     int max_depth = 10;      // events per walk (interface scatterings and medium scatterings)
     int n_samples = 1;       // walks per eval() and pdf()
+    LayeredExitWeight exit_weight = LayeredExitWeight::consistent;
 };
 
 // Bottom: an opaque BSDF (reflection only, two-sided); explicitly instantiated for Lambert
@@ -92,6 +109,9 @@ class LayeredBsdf final : public Bsdf {
     // One walk of eval() and one term of pdf(), for wo and wi in the upper hemisphere.
     Spectrum eval_walk(Vec3 wo, Vec3 wi, Pcg32& rng) const;
     float pdf_trt(Vec3 wo, Vec3 wi, Pcg32& rng) const;
+    // The density of the connection from wi's side drawing the inside direction w (up), for the
+    // MIS weight of the walk's own exit (LayeredExitWeight).
+    float exit_connection_pdf(Vec3 wi, Vec3 w) const;
     bool top_specular() const { return top_.distribution().effectively_smooth(); }
     bool bottom_specular() const { return !is_non_specular(bottom_.flags()); }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "lumis/bsdfs/layered.h"
 #include "lumis/bsdfs/microfacet.h"
 #include "lumis/lights/image_environment.h"
 #include "lumis/lights/light.h"
@@ -33,6 +34,9 @@ enum class PlateModel { phong, ggx };
 struct SceneOptions {
     PlateModel plates = PlateModel::phong;
     VndfMethod vndf = VndfMethod::heitz; // how microfacet BSDFs draw their visible normals
+    // How the pbrt reader's coated materials weigh a walk's exit (bsdfs/layered.h): as pbrt-v4
+    // does by default, to make pbrt-v4's picture.
+    LayeredExitWeight layered_exit = LayeredExitWeight::pbrt_v4;
     AreaSampling light_sampling = AreaSampling::solid_angle;
     // None: the scene's default, default_light_selection() of its emitter count (uniform for a
     // handful, the BVH beyond).

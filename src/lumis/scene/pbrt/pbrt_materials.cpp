@@ -173,6 +173,7 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
     layer.g = float_param(params, "g", loc).value_or(0);
     layer.max_depth = params.get_int("maxdepth", 10);
     layer.n_samples = params.get_int("nsamples", 1);
+    layer.exit_weight = options_.layered_exit;
     if (const auto a = spectrum_param(params, "albedo", false, loc))
         layer.albedo = to_spectrum(*a, {}, ColorRole::reflectance);
     if (type == "coateddiffuse") {

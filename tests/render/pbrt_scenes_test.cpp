@@ -1,0 +1,127 @@
+// The shared pbrt-v4 scene files, read by lumis' pbrt reader and path traced, against other
+// renderers' converged images of the same files (shared/refs/README.md): the whole chain — parse,
+// build (transforms, camera, materials, lights and their normalisation), render — must give the
+// reference's picture. Each scene renders at a fraction of the reference's resolution with a box
+// filter, which in expectation is the reference box-downsampled by that fraction.
+//
+// Tolerances, from the render's own noise (as in cornell_box_test.cpp; σ_p² is the film's
+// variance of each pixel's mean):
+//   - channel means (over the pixels the case keeps, see max_reference): σ_rel = √(Σ σ_p²) / Σ
+//   ref_p; the test requires 4 σ_rel < 0.75 % (so noise
+//     alone cannot use up the allowance), then |mean ratio − 1| < mean_tolerance. The RGB
+//     references (pbrt-v3, Tungsten) take 1 %; pbrt-v4's spectral ones 1.5 % on grey scenes.
+//   - pixels within 5 %: noise alone predicts the fraction Q = mean erf(0.05 ref_p / (√2 σ_p)),
+//     with standard deviation s of the count. The references carry noise of their own and
+//     disagree with each other beyond noise on some pixels (edges, caustics); `disagreement` is
+//     that share, measured with lumis at high spp (see each case). The test requires
+//     within_5 ≥ Q (1 − disagreement) − 4 s per channel.
+// Significance: each check is 4-sigma (p < 1e-4 by chance); fixed seeds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "lumis/image/image_io.h"
+#include "lumis/image/metrics.h"
+#include "lumis/render/path_integrator.h"
+#include "lumis/render/renderer.h"
+#include "lumis/samplers/independent.h"
+#include "lumis/scene/pbrt/pbrt_scene.h"
+
+namespace lumis {
+namespace {
+
+const std::string kShared = LUMIS_SHARED_DIR;
+
+struct SceneCase {
+    const char* name;
+    const char* file;      // under shared/scenes/
+    const char* reference; // under shared/refs/
+    int downsample;        // reference pixels per rendered pixel, per axis
+    int spp;
+    int max_depth; // 0: the file's
+    double mean_tolerance, disagreement;
+    // Pixels whose reference exceeds this in a channel are left out: the directly seen emitters
+    // of Veach's scene, small and 10⁴ times brighter than the rest, whose antialiasing noise
+    // would otherwise swamp the image's mean at any affordable spp.
+    float max_reference = INFINITY;
+};
+
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.name; }
+
+class PbrtSceneReference : public testing::TestWithParam<SceneCase> {};
+
+TEST_P(PbrtSceneReference, MatchesTheReferenceRender) {
+    const SceneCase& c = GetParam();
+    const Image full = read_image(kShared + "/refs/" + c.reference);
+    const Image ref = box_downsample(full, c.downsample);
+    SceneFileSettings settings;
+    auto scene = pbrt::load_pbrt_scene(kShared + "/scenes/" + c.file, {}, settings);
+    scene->set_resolution(ref.width(), ref.height());
+    const int depth = c.max_depth != 0 ? c.max_depth : settings.max_depth.value_or(5);
+    const PathIntegrator integrator(
+        PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, depth, 1});
+    Film film(ref.width(), ref.height());
+    RenderOptions ro;
+    ro.spp = c.spp;
+    ro.threads = 2;
+    render(*scene, integrator, IndependentSampler(2025), film, ro);
+    const Image mean = film.mean(), var = film.variance_of_mean();
+
+    for (int y = 0; y < ref.height(); ++y)
+        for (int x = 0; x < ref.width(); ++x)
+            ASSERT_TRUE(std::isfinite(mean.at(x, y).r + mean.at(x, y).g + mean.at(x, y).b))
+                << "pixel " << x << "," << y;
+    for (int ch = 0; ch < 3; ++ch) {
+        double sum_var = 0, sum_ref = 0, sum = 0, q_sum = 0, q_var = 0, within = 0, n = 0;
+        for (int y = 0; y < ref.height(); ++y)
+            for (int x = 0; x < ref.width(); ++x) {
+                if (ref.at(x, y).max_component() > c.max_reference) continue;
+                const double a = mean.at(x, y)[ch], b = ref.at(x, y)[ch], s2 = var.at(x, y)[ch];
+                sum += a;
+                sum_var += s2;
+                sum_ref += b;
+                const double q = s2 > 0 ? std::erf(0.05 * b / std::sqrt(2.0 * s2)) : 1.0;
+                q_sum += q;
+                q_var += q * (1 - q);
+                within += std::abs(a - b) <= 0.05 * b;
+                n += 1;
+            }
+        ASSERT_GT(n, 0.9 * ref.width() * ref.height());
+        const double ratio = sum / sum_ref, sigma_rel = std::sqrt(sum_var) / sum_ref;
+        const double expected = q_sum / n, s = std::sqrt(q_var) / n;
+        EXPECT_LT(4 * sigma_rel, 0.0075) << "channel " << ch << ": too noisy to test the mean";
+        EXPECT_NEAR(ratio, 1.0, c.mean_tolerance) << "channel " << ch;
+        EXPECT_GE(within / n, expected * (1 - c.disagreement) - 4 * s)
+            << "channel " << ch << ": noise alone predicts " << expected << " ± " << s;
+        std::printf("%s channel %d: mean ratio %.5f (σ %.5f), within 5%% %.4f (noise predicts "
+                    "%.4f)\n",
+                    c.name, ch, ratio, sigma_rel, within / n, expected);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SharedScenes, PbrtSceneReference,
+    testing::Values(
+        // Tungsten's converged RGB render of the same box (1024², depth 65 in the file).
+        SceneCase{"CornellBoxVsTungsten", "cornell-box/scene-v4.pbrt", "cornell-box-tungsten.pfm",
+                  16, 1024, 0, 0.01, 0.03},
+        // pbrt-v3 (RGB) at depth 1 and at the file's depth 3; Veach's plates are GGX conductors.
+        SceneCase{"VeachMisDirectVsPbrtV3", "veach-mis/scene-v4.pbrt",
+                  "veach-mis-640-direct-pbrt3-1024.pfm", 4, 1024, 1, 0.01, 0.03, 10},
+        // At depth 3 light also goes diffuse → glossy plate → light: caustic-like paths whose
+        // heavy-tailed noise the normal model above underestimates (lumis at 8192 spp reaches
+        // 86–91 % within 5 %), so the share of pixels is held loosely and the mean tightly.
+        SceneCase{"VeachMisVsPbrtV3", "veach-mis/scene-v4.pbrt", "veach-mis-640-pbrt3-1024.pfm", 4,
+                  1024, 0, 0.01, 0.15, 10},
+        // pbrt-v4 (spectral) on a grey and mildly blue scene with two Loop-subdivided killeroos
+        // in coated diffuse, rendered with pbrt-v4's exit weight (the reader's default,
+        // bsdfs/layered.h; with the consistent weight the killeroos are 5–8 % darker). Red is
+        // 1.3 % below pbrt-v4 here, the size of the spectral-vs-RGB difference the references'
+        // README measures on Veach's scene (0.989): 2 % allowed.
+        SceneCase{"KillerooVsPbrtV4", "killeroo-simple/killeroo-simple.pbrt",
+                  "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.02, 0.05, 10}),
+    [](const testing::TestParamInfo<SceneCase>& info) { return std::string(info.param.name); });
+
+} // namespace
+} // namespace lumis
