@@ -318,5 +318,23 @@ TEST(RadicalInverse, OwenScramblesEachNodeIndependentlyAndUniformly) {
     }
 }
 
+// The scrambled digits, computed the long way: every position's π_i(d_i), the index's digits
+// followed by zeros. The library stops dividing where the index runs out of digits and adds the
+// zeros' tail from a table, with its own instance per small prime; both must give these exact
+// integers, for the fast bases (2, 3, 131 = kPrimes[31]) and past them (137, 8161).
+TEST(DigitPermutations, ScrambledDigitsAreEveryPositionsPermutedDigit) {
+    for (const uint32_t b : {2u, 3u, 131u, 137u, 8161u}) {
+        const DigitPermutations perms(b, 11);
+        Pcg32 rng(b, 3);
+        for (int k = 0; k < 200; ++k) {
+            const uint64_t a = k == 0 ? 0 : k == 1 ? ~uint64_t(0) : rng.next_u32() >> (k % 32);
+            uint64_t expected = 0, rest = a;
+            for (int i = 0; i < perms.digits(); ++i, rest /= b)
+                expected = expected * b + perms(i, uint32_t(rest % b));
+            ASSERT_EQ(perms.scrambled_digits(a), expected) << "base " << b << " index " << a;
+        }
+    }
+}
+
 } // namespace
 } // namespace lumis

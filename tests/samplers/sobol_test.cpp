@@ -178,5 +178,17 @@ TEST(Sobol, FloatSamplesKeepTheirIntervals) {
     EXPECT_EQ(sobol_sample(1, 0, XorRandomizer{0x40000000u}), 0.75f);
 }
 
+// sobol_bits reads dimension 0 as the reversed index and the next dimensions from byte tables:
+// both must be the generator matrices' product, at indices with every byte in play.
+TEST(Sobol, ByteTablesAreTheMatrixProduct) {
+    Pcg32 rng(7, 1);
+    for (int d = 0; d < kSobolByteTableDimensions + 2; ++d)
+        for (int k = 0; k < 2000; ++k) {
+            const uint32_t index = k == 0 ? ~0u : rng.next_u32();
+            ASSERT_EQ(sobol_bits(index, d), sobol_bits_by_columns(index, d))
+                << "dimension " << d << " index " << index;
+        }
+}
+
 } // namespace
 } // namespace lumis

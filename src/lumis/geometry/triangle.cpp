@@ -87,17 +87,19 @@ std::optional<ShapeSample> Triangle::point_along(const Receiver& ref, Vec3 w, fl
 std::optional<ShapeSample> Triangle::sample_solid_angle(const Receiver& ref, Vec2 u) const {
     Vec3 a, b, c;
     relative_vertices(ref.p, a, b, c);
-    if (!spherical_ok(a, b, c)) return sample_by_area(ref, u);
-    const auto s = sample_spherical_triangle(a, b, c, u);
-    if (!s) return std::nullopt;
-    return point_along(ref, s->w, s->pdf);
+    // The warp itself refuses solid angles outside its range (nullopt): only then is Ω computed
+    // a second time, to fall back to area sampling.
+    if (const auto s = sample_spherical_triangle(a, b, c, u)) return point_along(ref, s->w, s->pdf);
+    return sample_by_area(ref, u);
 }
 
 float Triangle::pdf_solid_angle(const Receiver& ref, Vec3 wi) const {
     Vec3 a, b, c;
     relative_vertices(ref.p, a, b, c);
-    if (!spherical_ok(a, b, c)) return pdf_by_area(ref, wi);
-    return spherical_triangle_pdf(a, b, c, wi);
+    // 0 from the warp's pdf is a miss or an Ω out of range; only the second falls back to area.
+    const float pdf = spherical_triangle_pdf(a, b, c, wi);
+    if (pdf > 0 || spherical_ok(a, b, c)) return pdf;
+    return pdf_by_area(ref, wi);
 }
 
 std::optional<ShapeSample> Triangle::sample_projected(const Receiver& ref, Vec2 u) const {

@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <numeric>
+#include <utility>
 
 #include "lumis/samplers/bits.h"
 #include "lumis/sampling/rng.h"
@@ -79,8 +80,44 @@ int radical_inverse_digits(uint32_t base) {
     return n;
 }
 
+namespace {
+
+template <uint32_t B>
+uint64_t prefix_in_base(const DigitPermutations& perms, uint64_t a, int& position) {
+    uint64_t reversed = 0;
+    for (; a != 0 && position < perms.digits(); ++position, a /= B)
+        reversed = reversed * B + perms(position, uint32_t(a % B));
+    return reversed;
+}
+
+uint64_t prefix_any_base(const DigitPermutations& perms, uint64_t a, int& position) {
+    const uint32_t b = perms.base();
+    uint64_t reversed = 0;
+    for (; a != 0 && position < perms.digits(); ++position, a /= b)
+        reversed = reversed * b + perms(position, uint32_t(a % b));
+    return reversed;
+}
+
+// An instance for each of the first 32 primes: a path's first dimensions.
+template <size_t... K>
+constexpr std::array<DigitPermutations::PrefixFn, sizeof...(K)>
+prefix_table(std::index_sequence<K...>) {
+    return {&prefix_in_base<kPrimes[K]>...};
+}
+constexpr auto kPrefixInBase = prefix_table(std::make_index_sequence<32>{});
+
+DigitPermutations::PrefixFn prefix_function(uint32_t base) {
+    for (size_t k = 0; k < kPrefixInBase.size(); ++k)
+        if (kPrimes[k] == base) return kPrefixInBase[k];
+    return &prefix_any_base;
+}
+
+} // namespace
+
 DigitPermutations::DigitPermutations(uint32_t base, uint64_t seed)
-    : base_(base), digits_(radical_inverse_digits(base)), permutations_(size_t(digits_) * base) {
+    : base_(base), digits_(radical_inverse_digits(base)), permutations_(size_t(digits_) * base),
+      zero_tail_(size_t(digits_) + 1), powers_(size_t(digits_) + 1),
+      prefix_(prefix_function(base)) {
     for (int position = 0; position < digits_; ++position) {
         uint16_t* perm = &permutations_[size_t(position) * base];
         std::iota(perm, perm + base, uint16_t(0));
@@ -93,19 +130,22 @@ DigitPermutations::DigitPermutations(uint32_t base, uint64_t seed)
             std::swap(perm[i], perm[j]);
         }
     }
+    powers_[0] = 1;
+    for (int k = 1; k <= digits_; ++k) powers_[size_t(k)] = powers_[size_t(k - 1)] * base;
+    for (int k = digits_ - 1; k >= 0; --k)
+        zero_tail_[size_t(k)] =
+            zero_tail_[size_t(k + 1)] + uint64_t((*this)(k, 0)) * powers_[size_t(digits_ - 1 - k)];
+}
+
+uint64_t DigitPermutations::scrambled_digits(uint64_t a) const {
+    int position = 0;
+    const uint64_t prefix = prefix_(*this, a, position);
+    return prefix * powers_[size_t(digits_ - position)] + zero_tail_[size_t(position)];
 }
 
 double scrambled_radical_inverse(uint64_t a, const DigitPermutations& perms) {
-    // As radical_inverse, but over every digit position: past the index's last digit, d_i = 0
-    // still becomes π_i(0).
-    const uint32_t base = perms.base();
-    uint64_t reversed = 0, power = 1;
-    for (int i = 0; i < perms.digits(); ++i) {
-        reversed = reversed * base + perms(i, uint32_t(a % base));
-        a /= base;
-        power *= base;
-    }
-    return double(reversed) / double(power);
+    // As radical_inverse, but over every digit position (DigitPermutations::scrambled_digits).
+    return double(perms.scrambled_digits(a)) / double(perms.scale());
 }
 
 uint32_t permutation_element(uint32_t i, uint32_t n, uint64_t key) {

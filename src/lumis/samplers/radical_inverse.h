@@ -91,11 +91,26 @@ class DigitPermutations {
     uint32_t operator()(int position, uint32_t digit) const {
         return permutations_[size_t(position) * base_ + digit];
     }
+    // Σ_i π_i(d_i) b^(n−1−i) over the n = digits() positions: the scrambled digits as an integer.
+    uint64_t scrambled_digits(uint64_t a) const;
+    // b^n.
+    uint64_t scale() const { return powers_[size_t(digits_)]; }
+
+    // The first digits of scrambled_digits, while the index has any: digit i of a ≠ 0 only for
+    // i < log_b(a) + 1, a few of the n positions for the indices a render uses. Returns them as
+    // an integer and leaves in `position` where the index's digits ran out. Divisions by a
+    // constant base compile to multiplications, so the common bases get their own instance.
+    using PrefixFn = uint64_t (*)(const DigitPermutations&, uint64_t a, int& position);
 
   private:
     uint32_t base_;
     int digits_;
     std::vector<uint16_t> permutations_; // digits_ rows of base_ entries (bases < 2^16)
+    // zero_tail_[k] = Σ_(i ≥ k) π_i(0) b^(n−1−i): the positions past the index's last digit,
+    // where d_i = 0 still becomes π_i(0), precomputed once.
+    std::vector<uint64_t> zero_tail_;
+    std::vector<uint64_t> powers_; // b^0 … b^n
+    PrefixFn prefix_;
 };
 
 // Σ_i π_i(d_i) b^−(i+1) over all radical_inverse_digits(b) positions, b = perms.base().

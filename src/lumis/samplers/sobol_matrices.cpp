@@ -2,6 +2,7 @@
 #include "lumis/samplers/sobol_matrices.h"
 
 #include <bit>
+#include <memory>
 
 #include <boost/random/detail/sobol_table.hpp>
 
@@ -37,17 +38,21 @@ std::array<uint32_t, kSobolBits> joe_kuo_columns(int dimension) {
     return columns;
 }
 
-SobolMatrices build_sobol_matrices() {
-    SobolMatrices matrices;
-    for (int d = 0; d < kSobolDimensions; ++d) matrices.columns[d] = joe_kuo_columns(d);
+std::unique_ptr<SobolMatrices> build_sobol_matrices() {
+    auto matrices = std::make_unique<SobolMatrices>();
+    for (int d = 0; d < kSobolDimensions; ++d) matrices->columns[d] = joe_kuo_columns(d);
+    for (int d = 0; d < kSobolByteTableDimensions; ++d)
+        for (uint32_t j = 0; j < 4; ++j)
+            for (uint32_t b = 0; b < 256; ++b)
+                matrices->bytes[d][j][b] = gf2_product(matrices->columns[d], b << (8 * j));
     return matrices;
 }
 
 } // namespace
 
 const SobolMatrices& sobol_matrices() {
-    static const SobolMatrices matrices = build_sobol_matrices();
-    return matrices;
+    static const std::unique_ptr<SobolMatrices> matrices = build_sobol_matrices();
+    return *matrices;
 }
 
 } // namespace lumis

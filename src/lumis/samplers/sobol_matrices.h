@@ -33,24 +33,47 @@ namespace lumis {
 inline constexpr int kSobolDimensions = 1024;
 inline constexpr int kSobolBits = 32;
 
+// The dimensions whose products are also tabulated by bytes of the index: the ones a path
+// tracer's samples use most (a few per bounce), 4 KB each.
+inline constexpr int kSobolByteTableDimensions = 64;
+
 // columns[d][k] = v_(k+1) of dimension d, the column that bit k of the index selects.
+// bytes[d][j][b] = the product of the matrix with byte j of the index equal to b (the others 0):
+// by linearity over GF(2) the product is the xor of the four bytes' entries, four loads instead
+// of an xor per set bit.
 struct SobolMatrices {
     std::array<std::array<uint32_t, kSobolBits>, kSobolDimensions> columns;
+    std::array<std::array<std::array<uint32_t, 256>, 4>, kSobolByteTableDimensions> bytes;
 };
 
 // The matrices, built from the Joe–Kuo table on the first call (thread-safe, then read-only).
 const SobolMatrices& sobol_matrices();
 
-// The unrandomized Sobol' point of `index` in `dimension` (< kSobolDimensions), 32-bit fixed
-// point. One xor per set bit of the index; pbrt and Boost enumerate in Gray-code order instead
-// (one xor per point when walking the sequence), which visits the same points in another order.
-inline uint32_t sobol_bits(uint32_t index, int dimension) {
-    const std::array<uint32_t, kSobolBits>& column = sobol_matrices().columns[dimension];
+// The product of a generator matrix with the index's bits: one xor per set bit.
+inline uint32_t gf2_product(const std::array<uint32_t, kSobolBits>& column, uint32_t index) {
     uint32_t x = 0;
     // Branch-free: the bits of a sequence index are unpredictable, a mispredicted branch per bit
     // would cost more than the xor. −(index & 1) is all ones or all zeros.
     for (int k = 0; index != 0; index >>= 1, ++k) x ^= column[k] & (0u - (index & 1u));
     return x;
+}
+
+// The product by the columns (the reference the tables are tested against, and the way to the
+// dimensions beyond them).
+inline uint32_t sobol_bits_by_columns(uint32_t index, int dimension) {
+    return gf2_product(sobol_matrices().columns[dimension], index);
+}
+
+// The unrandomized Sobol' point of `index` in `dimension` (< kSobolDimensions), 32-bit fixed
+// point: the van der Corput sequence of dimension 0 is the index's bits reversed; the next
+// dimensions come from the byte tables. pbrt and Boost enumerate in Gray-code order instead (one
+// xor per point when walking the sequence), which visits the same points in another order.
+inline uint32_t sobol_bits(uint32_t index, int dimension) {
+    if (dimension == 0) return reverse_bits32(index);
+    if (dimension >= kSobolByteTableDimensions) return sobol_bits_by_columns(index, dimension);
+    const auto& t = sobol_matrices().bytes[dimension];
+    return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
+           t[3][index >> 24];
 }
 
 // The Sobol' point as a float in [0, 1), through a randomizer of owen_scramble.h (NoRandomizer,

@@ -75,6 +75,17 @@ void SobolSampler::start_sample() {
     index_h_ = high | apply(inverse_, 2 * m_, target);
 }
 
+std::optional<Sampler::State> SobolSampler::save() const {
+    return State{{(uint64_t(uint32_t(pixel_.y)) << 32) | uint32_t(pixel_.x),
+                  (uint64_t(dimension_) << 32) | index_h_}};
+}
+
+void SobolSampler::resume(const State& s) {
+    pixel_ = {int(uint32_t(s.words[0])), int(uint32_t(s.words[0] >> 32))};
+    index_h_ = uint32_t(s.words[1]);
+    dimension_ = uint32_t(s.words[1] >> 32);
+}
+
 uint32_t SobolSampler::randomize(uint32_t v, uint64_t seed) const {
     return randomize_base2(randomization_, v, uint32_t(seed));
 }

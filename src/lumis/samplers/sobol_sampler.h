@@ -36,6 +36,10 @@ class SobolSampler final : public IndexedSampler {
 
     void prepare(int spp, int width, int height) override;
     Vec2 get_pixel2d() override;
+    // The state keeps the sequence index itself, so resuming a path's sample at its next vertex
+    // does not search for it again (start_sample's GF(2) product).
+    std::optional<State> save() const override;
+    void resume(const State& s) override;
     std::unique_ptr<Sampler> clone() const override {
         return std::make_unique<SobolSampler>(*this);
     }
