@@ -313,6 +313,26 @@ Shape "curve" "point3 P" [ 0 0 0 1 1 1 2 2 2 3 3 3 ]
     EXPECT_EQ(builder.warnings().count(), 3); // radiuss twice (said once), curve once
 }
 
+// Attribute "shape" gives defaults to the shapes after it (a sphere without its own radius takes
+// it), and, as in pbrt-v4, a default a shape does not read is not reported.
+TEST_F(PbrtScene, AttributesAreDefaultsThatAreNotReportedUnused) {
+    write("scene.pbrt", kCamera + R"(
+AttributeBegin
+  Attribute "shape" "float radius" 0.5
+  Shape "sphere"
+  Shape "trianglemesh" "point3 P" [ 5 0 0 6 0 0 5 1 0 ] "integer indices" [ 0 1 2 ]
+AttributeEnd
+Translate 0 3 0
+Shape "sphere"
+)");
+    SceneBuilder builder(file("scene.pbrt"), {}, settings);
+    parse_file(file("scene.pbrt"), builder);
+    const auto scene = builder.finish();
+    EXPECT_EQ(builder.warnings().count(), 0);
+    EXPECT_NEAR(hit_distance(*scene, {0, 0, -5}, {0, 0, 1}), 4.5f, 1e-4f);
+    EXPECT_NEAR(hit_distance(*scene, {0, 3, -5}, {0, 0, 1}), 4.0f, 1e-4f); // pbrt's radius 1
+}
+
 // The shared scene file and the hand transcription in cornell_box.cpp are the same scene: the
 // same camera rays hit the same surfaces at the same distances with the same materials.
 TEST(PbrtCornellBox, TheFileBuildsTheBuiltinScene) {

@@ -218,7 +218,12 @@ void SceneBuilder::attribute(const std::string& target, const ParamList& params,
         warnings_.warn(loc, fmt::format("Attribute \"{}\" is ignored", target));
         return;
     }
-    for (const Param& p : params.params()) defaults->set(p);
+    // Defaults for what follows: pbrt-v4 reports only a directive's own unused parameters, so
+    // these start out marked used.
+    for (Param p : params.params()) {
+        p.used = true;
+        defaults->set(p);
+    }
 }
 
 void SceneBuilder::material(const std::string& type, const ParamList& params,
