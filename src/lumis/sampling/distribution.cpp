@@ -72,11 +72,16 @@ PiecewiseConstant1D::PiecewiseConstant1D(std::span<const float> values, float mi
     const double total = cdf_[n];
     for (double& c : cdf_) c /= total;
     cdf_[n] = 1.0;
+    cells_per_unit_ = n / (double(max) - double(min));
+    pdf_.resize(size_t(n));
+    for (int i = 0; i < n; ++i)
+        pdf_[size_t(i)] = all_zero_ ? static_cast<float>(1.0 / (double(max_) - min_))
+                                    : static_cast<float>(func_[size_t(i)] / integral_);
 }
 
 int PiecewiseConstant1D::cell_of(float x) const {
     const int n = size();
-    const double s = (double(x) - min_) / (double(max_) - min_) * n;
+    const double s = (double(x) - min_) * cells_per_unit_;
     if (!(s >= 0)) return 0; // NaN too
     if (s >= n) return n - 1;
     return static_cast<int>(s);
@@ -85,8 +90,16 @@ int PiecewiseConstant1D::cell_of(float x) const {
 // The cell whose cdf slice [cdf_i, cdf_{i+1}) holds u: the last i with cdf_i ≤ u. Since u < 1 =
 // cdf_n, the slice is never empty, so a cell of value zero (an empty slice) is never returned.
 int PiecewiseConstant1D::find_cell(double u) const {
-    const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u); // first cdf_j > u, j ≥ 1
-    return std::clamp(static_cast<int>(it - cdf_.begin()) - 1, 0, size() - 1);
+    // A binary search without branches (the comparison picks the half by a conditional move):
+    // u is random, so a branch per step would be mispredicted half the time. `base` keeps
+    // cdf_[base] ≤ u, true from the start since cdf_[0] = 0 ≤ u.
+    const double* base = cdf_.data();
+    for (size_t len = cdf_.size(); len > 1;) {
+        const size_t half = len / 2;
+        base = base[half] <= u ? base + half : base;
+        len -= half;
+    }
+    return std::clamp(static_cast<int>(base - cdf_.data()), 0, size() - 1);
 }
 
 DistributionSample1D PiecewiseConstant1D::sample(float u_in) const {
@@ -106,10 +119,7 @@ DistributionSample1D PiecewiseConstant1D::sample(float u_in) const {
     return {xf, cell_pdf(o), o};
 }
 
-float PiecewiseConstant1D::cell_pdf(int i) const {
-    if (all_zero_) return static_cast<float>(1.0 / (double(max_) - min_));
-    return static_cast<float>(func_[i] / integral_);
-}
+float PiecewiseConstant1D::cell_pdf(int i) const { return pdf_[size_t(i)]; }
 
 float PiecewiseConstant1D::pdf(float x) const {
     if (!(x >= min_ && x <= max_)) return 0;

@@ -67,7 +67,9 @@ class PiecewiseConstant1D {
 
     std::vector<float> func_;
     std::vector<double> cdf_; // n + 1 entries, cdf_[0] = 0, cdf_[n] = 1
+    std::vector<float> pdf_;  // the density in each cell, |f_i| / ∫|f| (uniform if all zero)
     float min_, max_;
+    double cells_per_unit_ = 1; // n / (max − min): cell_of multiplies instead of dividing
     double integral_ = 0;
     bool all_zero_ = false;
 };
