@@ -48,6 +48,15 @@ ZSobolSampler::ZSobolSampler(uint64_t seed, Randomization randomization)
     : seed_(seed), randomization_(randomization) {
     if (randomization == Randomization::permute)
         throw Error("zsobol: --randomize must be none, xor or owen");
+    auto keys = std::make_shared<std::vector<DimensionKeys>>(kKeyedDimensions);
+    for (uint32_t d = 0; d < kKeyedDimensions; ++d)
+        (*keys)[d] = {hash_values(seed, d), hash_values(seed, d, 1)};
+    keys_ = std::move(keys);
+}
+
+ZSobolSampler::DimensionKeys ZSobolSampler::keys(uint32_t dimension) const {
+    if (dimension < kKeyedDimensions) return (*keys_)[dimension];
+    return {hash_values(seed_, dimension), hash_values(seed_, dimension, 1)};
 }
 
 void ZSobolSampler::prepare(int spp, int width, int height) {
@@ -79,7 +88,7 @@ uint32_t ZSobolSampler::sequence_index(uint32_t dimension) const {
     const int last = odd ? 1 : 0;
     // pbrt-v4 keys the permutations by the dimension alone; the seed is added so that even
     // unscrambled values differ from seed to seed.
-    const uint64_t dimension_key = hash_values(seed_, dimension, 1);
+    const uint64_t dimension_key = keys(dimension).permutation;
     uint64_t index = 0;
     for (int k = base4_digits_ - 1; k >= last; --k) {
         const int shift = 2 * k - (odd ? 1 : 0);
@@ -97,12 +106,12 @@ uint32_t ZSobolSampler::randomize(uint32_t v, uint32_t seed) const {
 }
 
 float ZSobolSampler::sample1d(uint32_t dimension) const {
-    const uint64_t h = hash_values(seed_, dimension);
+    const uint64_t h = keys(dimension).scramble;
     return to_unit_float(randomize(sobol_bits(sequence_index(dimension), 0), uint32_t(h)));
 }
 
 Vec2 ZSobolSampler::sample2d(uint32_t dimension) const {
-    const uint64_t h = hash_values(seed_, dimension);
+    const uint64_t h = keys(dimension).scramble;
     const uint32_t i = sequence_index(dimension);
     return {to_unit_float(randomize(sobol_bits(i, 0), uint32_t(h))),
             to_unit_float(randomize(sobol_bits(i, 1), uint32_t(h >> 32)))};

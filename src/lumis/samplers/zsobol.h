@@ -22,6 +22,9 @@
 // --randomize none, xor or owen applies to the Sobol' values, seeded per dimension.
 #pragma once
 
+#include <memory>
+#include <vector>
+
 #include "lumis/samplers/indexed_sampler.h"
 #include "lumis/samplers/randomization.h"
 
@@ -54,6 +57,14 @@ class ZSobolSampler final : public IndexedSampler {
     Randomization randomization_;
     int log2_spp_ = 0, base4_digits_ = 0;
     uint64_t morton_index_ = 0;
+    // Per dimension (the first kKeyedDimensions), hashed once: the scramble seeds of the value
+    // pair and the key of the digit permutations (shared by the clones).
+    struct DimensionKeys {
+        uint64_t scramble, permutation;
+    };
+    static constexpr uint32_t kKeyedDimensions = 256;
+    std::shared_ptr<const std::vector<DimensionKeys>> keys_;
+    DimensionKeys keys(uint32_t dimension) const;
 };
 
 } // namespace lumis
