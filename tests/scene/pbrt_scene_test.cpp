@@ -9,9 +9,12 @@
 
 #include "lumis/bsdfs/coated_conductor.h"
 #include "lumis/bsdfs/coated_diffuse.h"
+#include "lumis/image/image_io.h"
 #include "lumis/lights/diffuse_area_light.h"
+#include "lumis/lights/light.h"
 #include "lumis/materials/diffuse_material.h"
 #include "lumis/math/error.h"
+#include "lumis/sampling/equal_area.h"
 #include "lumis/scene/pbrt/pbrt_scene.h"
 #include "lumis/scene/pbrt/scene_builder.h"
 #include "support/temp_dir.h"
@@ -242,6 +245,41 @@ AttributeEnd
     EXPECT_NEAR(c->bottom().eta().r, 1 / 1.25f, 1e-6f);
     EXPECT_NEAR(c->bottom().k().r, 2 * 0.5f / std::sqrt(0.75f) / 1.25f, 1e-5f);
     EXPECT_NEAR(c->bottom().k().b, 2 * std::sqrt(0.75f) / 0.5f / 1.25f, 1e-5f);
+}
+
+// pbrt-v4's infinite light: the map is in its equal-area square layout, texel (x, y) (y from the
+// top row) seen along the light-space direction EqualAreaSquareToSphere((x + ½, y + ½) / n),
+// turned into the world by the CTM at the LightSource; "illuminance" scales the map to
+// E / (2π/n² Σ_upper Y cos θ), pbrt-v4's formula, which is π/2 for a white map.
+TEST_F(PbrtScene, InfiniteLightMapsAreOrientedAndNormalisedAsPbrtV4s) {
+    const int n = 16;
+    Image map(n, n);
+    map.at(3, 5) = Rgb(100.0f);
+    write_image(file("spot.pfm"), map);
+    Image white(64, 64);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) white.at(x, y) = Rgb(1.0f);
+    write_image(file("white.pfm"), white);
+    const auto scene = load(kCamera + R"(
+AttributeBegin
+  Rotate 90 1 0 0
+  LightSource "infinite" "string filename" "spot.pfm"
+AttributeEnd
+)");
+    ASSERT_EQ(scene->lights().size(), 1u);
+    const Light& env = *scene->lights()[0];
+    const Vec3 l = equal_area_square_to_sphere(Vec2(3.5f / n, 5.5f / n));
+    const Vec3 w(l.x, -l.z, l.y); // Rotate 90 about x: (x, y, z) → (x, −z, y)
+    EXPECT_NEAR(env.le_escaped(w, SampledWavelengths{}).r, 100.0f, 1e-3f);
+    EXPECT_EQ(env.le_escaped(-w, SampledWavelengths{}).r, 0.0f);
+    EXPECT_EQ(env.le_escaped(Vec3(l.x, l.y, l.z) * -1.0f, SampledWavelengths{}).g, 0.0f);
+
+    const auto lit = load(kCamera + R"(
+LightSource "infinite" "string filename" "white.pfm" "float illuminance" 10
+)");
+    ASSERT_EQ(lit->lights().size(), 1u);
+    EXPECT_NEAR(lit->lights()[0]->le_escaped(Vec3(0, 0, 1), SampledWavelengths{}).r, 10 / (kPi / 2),
+                0.01f * 10 / (kPi / 2));
 }
 
 TEST_F(PbrtScene, NamedMaterialsAndInstancesAreFound) {

@@ -16,6 +16,7 @@
 #include "lumis/math/error.h"
 #include "lumis/math/named_spectra.h"
 #include "lumis/math/spectrum_to_rgb.h"
+#include "lumis/sampling/equal_area.h"
 #include "lumis/scene/pbrt/scene_builder.h"
 
 namespace lumis::pbrt {
@@ -122,6 +123,27 @@ void SceneBuilder::add_light(const std::string& type, const ParamList& params,
     warnings_.report_unused(params, where);
 }
 
+namespace {
+
+// pbrt-v4's illuminance of an equal-area map on an upward-facing (+z in the light's space)
+// surface, which "illuminance" sets: the sum of luminance · cos θ over the texels of the upper
+// hemisphere, times 2π / (texel count). (Each texel spans 4π / count sr, so this is half the
+// illuminance proper; pbrt-v4's scale is E / this, and so is lumis', to render its picture.)
+double pbrt_map_illuminance(const Image& image) {
+    double sum = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const Vec3 w = equal_area_square_to_sphere(
+                Vec2((x + 0.5f) / image.width(), (y + 0.5f) / image.height()));
+            if (w.z <= 0) continue;
+            const Rgb c = image.at(x, y);
+            sum += (0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b) * w.z;
+        }
+    return sum * 2 * kPi / (double(image.width()) * image.height());
+}
+
+} // namespace
+
 void SceneBuilder::add_infinite_light(const ParamList& params, float sc, const FileLocation& loc) {
     if (const Param* p = params.find("portal"))
         warnings_.warn(p->location, "portals are not supported yet; the map is sampled without");
@@ -143,9 +165,18 @@ void SceneBuilder::add_infinite_light(const ParamList& params, float sc, const F
         warnings_.warn(loc, fmt::format("'{}' is not square: read as a lat-long map (+z up), "
                                         "which pbrt-v4 does not accept",
                                         file));
-    if (E > 0)
-        warnings_.warn(params.find("illuminance")->location,
-                       "\"illuminance\" of an image map is not supported yet; ignored");
+    if (E > 0) {
+        if (layout != EnvLayout::equal_area)
+            throw error_at(params.find("illuminance")->location,
+                           "\"illuminance\" needs an equal-area (square) map");
+        const double k_e = pbrt_map_illuminance(image);
+        if (!(k_e > 0))
+            throw error_at(params.find("illuminance")->location,
+                           fmt::format("\"illuminance\": '{}' sends no light to the upper "
+                                       "hemisphere",
+                                       file));
+        sc *= float(E / k_e);
+    }
     scene_->add_light(std::make_shared<ImageEnvironment>(std::move(image), layout, state_.ctm, sc,
                                                          options_.environment_map.sampling));
 }
