@@ -93,7 +93,7 @@ lumis_add_layer(image     LAYERS math
                           PRIVATE OpenEXR::OpenEXR Imath::Imath PNG::PNG fmt::fmt ${CMAKE_DL_LIBS})
 # OpenImageIO sits in a module of its own, loaded only when an image needs it (src/plugins/
 # oiio_reader.h says why).
-add_library(lumis_oiio MODULE src/plugins/oiio_reader.cpp)
+add_library(lumis_oiio MODULE src/plugins/oiio_reader.cpp src/plugins/oiio_texture.cpp)
 target_include_directories(lumis_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(lumis_oiio PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(lumis_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -105,9 +105,11 @@ add_dependencies(lumis_image lumis_oiio)
 # gzipped PLY meshes (ply_reader.cpp).
 lumis_add_layer(geometry  LAYERS math sampling PRIVATE embree fmt::fmt ZLIB::ZLIB)
 lumis_add_layer(bsdfs     LAYERS math sampling PRIVATE fmt::fmt)
-lumis_add_layer(materials LAYERS math bsdfs geometry PRIVATE fmt::fmt)
+# Textures read images (image/texture_file.h) at surface points (geometry/interaction.h).
+lumis_add_layer(textures  LAYERS math sampling image geometry PRIVATE fmt::fmt)
+lumis_add_layer(materials LAYERS math bsdfs geometry textures PRIVATE fmt::fmt)
 lumis_add_layer(lights    LAYERS math sampling geometry image PRIVATE fmt::fmt)
-lumis_add_layer(scene     LAYERS math bsdfs geometry materials lights PRIVATE fmt::fmt)
+lumis_add_layer(scene     LAYERS math bsdfs geometry textures materials lights PRIVATE fmt::fmt)
 lumis_add_layer(render    LAYERS math sampling samplers image scene
                           PRIVATE TBB::tbb fmt::fmt Threads::Threads)
 

@@ -4,6 +4,7 @@
 # before it, so that a layer (and its tests) builds without the layers after it. The order is
 #
 #   math -> sampling -> { samplers, image, geometry, bsdfs }   (side by side: none includes another)
+#        -> textures (image, geometry)
 #        -> { materials, lights }                              (side by side)
 #        -> scene -> render -> apps (apps/lumis, the CLI; not a library)
 #
@@ -19,7 +20,7 @@
 # Adding a folder to src/lumis/ means adding it here; the check reports a folder it does not know.
 
 # Bottom to top. Libraries only: "apps" is checked but is not a library target.
-set(LUMIS_LAYERS math sampling samplers image geometry bsdfs materials lights scene render)
+set(LUMIS_LAYERS math sampling samplers image geometry bsdfs textures materials lights scene render)
 
 set(LUMIS_LAYER_ALLOWS_math      "")
 set(LUMIS_LAYER_ALLOWS_sampling  math)
@@ -28,11 +29,15 @@ set(LUMIS_LAYER_ALLOWS_samplers  math sampling)
 set(LUMIS_LAYER_ALLOWS_image     math sampling)
 set(LUMIS_LAYER_ALLOWS_geometry  math sampling)
 set(LUMIS_LAYER_ALLOWS_bsdfs     math sampling)
-# Materials build BSDFs (and may read textures and surface interactions); lights sit on shapes and
+# Textures are evaluated at surface points and read images (OpenImageIO's texture system).
+set(LUMIS_LAYER_ALLOWS_textures  math sampling image geometry)
+# Materials build BSDFs from textures evaluated at surface interactions; lights sit on shapes and
 # may read images (environment maps). Neither knows about samplers or about the other.
-set(LUMIS_LAYER_ALLOWS_materials math sampling bsdfs image geometry)
+set(LUMIS_LAYER_ALLOWS_materials math sampling bsdfs image geometry textures)
 set(LUMIS_LAYER_ALLOWS_lights    math sampling geometry image)
-set(LUMIS_LAYER_ALLOWS_scene     math sampling samplers image geometry bsdfs materials lights)
-set(LUMIS_LAYER_ALLOWS_render    math sampling samplers image geometry bsdfs materials lights scene)
-set(LUMIS_LAYER_ALLOWS_apps      math sampling samplers image geometry bsdfs materials lights scene
-                                 render)
+set(LUMIS_LAYER_ALLOWS_scene     math sampling samplers image geometry bsdfs textures materials
+                                 lights)
+set(LUMIS_LAYER_ALLOWS_render    math sampling samplers image geometry bsdfs textures materials
+                                 lights scene)
+set(LUMIS_LAYER_ALLOWS_apps      math sampling samplers image geometry bsdfs textures materials
+                                 lights scene render)

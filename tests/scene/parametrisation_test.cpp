@@ -87,7 +87,7 @@ TEST(Parametrisation, AMaterialThatAsksGetsIt) {
         const auto hit = scene.intersect(Ray{{0, 0, 0}, normalize(Vec3(1, 0, -5))});
         ASSERT_TRUE(hit.has_value());
         ScratchBuffer scratch;
-        ASSERT_NE(scene.bsdf(*hit, SampledWavelengths::rgb(), scratch), nullptr);
+        ASSERT_NE(scene.shade(*hit, SampledWavelengths::rgb(), scratch).bsdf, nullptr);
         EXPECT_EQ(material->seen.parametrised, wants);
         if (wants) {
             EXPECT_NEAR(material->seen.uv.x, 0.75f, 1e-5f);

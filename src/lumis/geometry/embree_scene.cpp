@@ -26,8 +26,10 @@ void check(RTCDevice device, const char* what) {
         throw Error(std::string("Embree error in ") + what + ": code " + std::to_string(int(e)));
 }
 
+using SphereData = EmbreeScene::SphereData;
+
 void sphere_bounds(const RTCBoundsFunctionArguments* args) {
-    const auto* s = static_cast<const Sphere*>(args->geometryUserPtr);
+    const Sphere* s = &static_cast<const SphereData*>(args->geometryUserPtr)->sphere;
     const float r = s->radius;
     *args->bounds_o = RTCBounds{s->center.x - r, s->center.y - r, s->center.z - r, 0,
                                 s->center.x + r, s->center.y + r, s->center.z + r, 0};
@@ -42,14 +44,26 @@ Ray ray_from_n(RTCRayN* rays, unsigned n, unsigned i) {
     return r;
 }
 
+// The sphere's first hit along r that its filter accepts: the near root, else the far one.
+std::optional<float> sphere_hit(const SphereData& data, Ray r, unsigned geom, unsigned prim) {
+    for (int k = 0; k < 2; ++k) {
+        const auto t = data.sphere.intersect_t(r);
+        if (!t || !data.filter || data.filter->accept(r, GeometryHit{*t, geom, prim, 0, 0}))
+            return t;
+        r.t_min = *t;
+    }
+    return std::nullopt;
+}
+
 void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-    const auto* s = static_cast<const Sphere*>(args->geometryUserPtr);
+    const auto* data = static_cast<const SphereData*>(args->geometryUserPtr);
+    const Sphere* s = &data->sphere;
     RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
     RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const Ray r = ray_from_n(rays, args->N, i);
-        const auto t = s->intersect_t(r);
+        const auto t = sphere_hit(*data, r, args->geomID, args->primID);
         if (!t) continue;
         const Vec3 n = r.at(*t) - s->center;
         RTCRayN_tfar(rays, args->N, i) = *t;
@@ -65,12 +79,27 @@ void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
 }
 
 void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
-    const auto* s = static_cast<const Sphere*>(args->geometryUserPtr);
+    const auto* data = static_cast<const SphereData*>(args->geometryUserPtr);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const Ray r = ray_from_n(args->ray, args->N, i);
         // Embree's convention: an occluded ray has tfar set to −∞.
-        if (s->intersect_t(r)) RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+        if (sphere_hit(*data, r, args->geomID, args->primID))
+            RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+    }
+}
+
+// Embree's intersection and occlusion filter of a triangle mesh: a refused candidate is marked
+// invalid and traversal goes on. Embree has set the ray's tfar to the candidate's distance.
+void triangle_filter(const RTCFilterFunctionNArguments* args) {
+    const auto* filter = static_cast<const HitFilter*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const Ray r = ray_from_n(args->ray, args->N, i);
+        const GeometryHit h{r.t_max, RTCHitN_geomID(args->hit, args->N, i),
+                            RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
+                            RTCHitN_v(args->hit, args->N, i)};
+        if (!filter->accept(r, h)) args->valid[i] = 0;
     }
 }
 
@@ -90,7 +119,7 @@ EmbreeScene::~EmbreeScene() {
     if (device_) rtcReleaseDevice(device_);
 }
 
-unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
+unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh, const HitFilter* filter) {
     mesh.validate();
     RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -104,6 +133,11 @@ unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
                                 mesh.triangle_count()));
     std::copy(mesh.indices.begin(), mesh.indices.end(), idx);
+    if (filter) {
+        rtcSetGeometryUserData(g, const_cast<HitFilter*>(filter));
+        rtcSetGeometryIntersectFilterFunction(g, triangle_filter);
+        rtcSetGeometryOccludedFilterFunction(g, triangle_filter);
+    }
     rtcCommitGeometry(g);
     const unsigned id = rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);
@@ -111,8 +145,8 @@ unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh) {
     return id;
 }
 
-unsigned EmbreeScene::add_sphere(const Sphere& sphere) {
-    spheres_.push_back(std::make_unique<Sphere>(sphere));
+unsigned EmbreeScene::add_sphere(const Sphere& sphere, const HitFilter* filter) {
+    spheres_.push_back(std::make_unique<SphereData>(SphereData{sphere, filter}));
     RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(g, 1);
     rtcSetGeometryUserData(g, spheres_.back().get());

@@ -35,6 +35,15 @@ struct GeometryHit {
     float u = 0, v = 0; // barycentrics of a triangle's vertices 1 and 2
 };
 
+// Decides whether a candidate hit counts: alpha cut-outs (scene/alpha_test.h). Called from inside
+// Embree's traversal, on any thread, for closest-hit and occlusion queries alike, with the
+// candidate's distance, primitive and barycentrics.
+class HitFilter {
+  public:
+    virtual ~HitFilter() = default;
+    virtual bool accept(const Ray& ray, const GeometryHit& hit) const = 0;
+};
+
 class EmbreeScene {
   public:
     EmbreeScene();
@@ -42,9 +51,10 @@ class EmbreeScene {
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-    // Each returns the geometry id that hits report.
-    unsigned add_mesh(const TriangleMesh& mesh);
-    unsigned add_sphere(const Sphere& sphere);
+    // Each returns the geometry id that hits report. A filter, if given, must outlive the scene;
+    // hits it refuses are skipped (the ray goes on to the next surface).
+    unsigned add_mesh(const TriangleMesh& mesh, const HitFilter* filter = nullptr);
+    unsigned add_sphere(const Sphere& sphere, const HitFilter* filter = nullptr);
     void commit();
 
     std::optional<GeometryHit> intersect(const Ray& ray) const;
@@ -62,11 +72,17 @@ class EmbreeScene {
     void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> blocked,
                         RayCoherence coherence) const;
 
+    // What the sphere callbacks of embree_scene.cpp read: the sphere and its filter (or null).
+    struct SphereData {
+        Sphere sphere;
+        const HitFilter* filter;
+    };
+
   private:
     RTCDeviceTy* device_ = nullptr;
     RTCSceneTy* scene_ = nullptr;
-    // Stable storage for the spheres the user-geometry callbacks read (one per geometry).
-    std::vector<std::unique_ptr<Sphere>> spheres_;
+    // Stable storage for what the sphere callbacks read, one per sphere geometry.
+    std::vector<std::unique_ptr<SphereData>> spheres_;
 };
 
 } // namespace lumis

@@ -1,13 +1,10 @@
 #include "lumis/image/oiio_io.h"
 
-#include <dlfcn.h>
-
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <memory>
-#include <mutex>
 
+#include "lumis/image/oiio_plugin.h"
 #include "lumis/image/tonemap.h"
 #include "lumis/math/error.h"
 #include "plugins/oiio_reader.h"
@@ -15,39 +12,14 @@
 namespace lumis {
 
 namespace {
-
 using ReadFunction = bool (*)(const char*, LumisOiioImage*);
-
-// The plugin's reader, loaded on first use: from the build tree where CMake put it, or else
-// beside the running executable.
-ReadFunction load_reader() {
-    static std::once_flag once;
-    static ReadFunction read = nullptr;
-    static std::string error;
-    std::call_once(once, [] {
-        std::vector<std::string> candidates = {LUMIS_OIIO_PLUGIN_PATH};
-        std::error_code ec;
-        const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-        if (!ec) candidates.push_back((exe.parent_path() / LUMIS_OIIO_PLUGIN_NAME).string());
-        for (const std::string& path : candidates)
-            if (void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
-                read = reinterpret_cast<ReadFunction>(dlsym(module, kLumisOiioReadSymbol));
-                if (read) return;
-            }
-        const char* why = dlerror();
-        error = why ? why : "not found";
-    });
-    if (!read)
-        throw Error(std::string("the OpenImageIO plugin (") + LUMIS_OIIO_PLUGIN_NAME +
-                    ") cannot be loaded: " + error);
-    return read;
-}
-
 } // namespace
 
 Image read_image_oiio(const std::string& path) {
     LumisOiioImage raw;
-    if (!load_reader()(path.c_str(), &raw)) throw Error(path + ": " + raw.error);
+    if (!reinterpret_cast<ReadFunction>(oiio_plugin_symbol(kLumisOiioReadSymbol))(path.c_str(),
+                                                                                  &raw))
+        throw Error(path + ": " + raw.error);
     const std::unique_ptr<float, decltype(&std::free)> owned(raw.pixels, &std::free);
     const int channels = raw.channels;
     Image image(raw.width, raw.height);

@@ -1,9 +1,13 @@
 // The diffuse material (pbrt-v4's "diffuse"): a Lambertian BSDF of the given reflectance, an RGB
-// colour lifted to the sample's wavelengths at each shading point.
+// colour or a spectrum texture (clamped to [0, 1]) lifted to the sample's wavelengths at each
+// shading point.
 #pragma once
+
+#include <memory>
 
 #include "lumis/materials/material.h"
 #include "lumis/math/rgb.h"
+#include "lumis/textures/texture.h"
 
 namespace lumis {
 
@@ -11,13 +15,18 @@ class DiffuseMaterial final : public Material {
   public:
     // Throws lumis::Error unless every channel is in [0, 1].
     explicit DiffuseMaterial(Rgb reflectance);
+    explicit DiffuseMaterial(std::shared_ptr<const SpectrumTexture> reflectance);
     const Bsdf* bsdf(const SurfaceInteraction& si, const SampledWavelengths& lambda,
                      ScratchBuffer& scratch) const override;
+    bool needs_parametrisation() const override { return !reflectance_->is_constant(); }
     std::string describe() const override;
-    Rgb reflectance() const { return reflectance_; }
+    // The reflectance at a point (anywhere, for a constant one).
+    Rgb reflectance(const TextureEvalContext& ctx = {}) const {
+        return reflectance_->evaluate(ctx);
+    }
 
   private:
-    Rgb reflectance_;
+    std::shared_ptr<const SpectrumTexture> reflectance_;
 };
 
 } // namespace lumis

@@ -28,10 +28,10 @@ Spectrum FirstHitIntegrator::view(const Scene& scene, const std::optional<Surfac
         return Spectrum(hit->si.t); // camera rays have unit directions
     case FirstHitView::albedo: {
         scratch.reset();
-        const Bsdf* bsdf = scene.bsdf(*hit, SampledWavelengths::rgb(), scratch);
-        if (!bsdf) return {};
-        const Frame frame(hit->si.ns);
-        const auto s = bsdf->sample(frame.to_local(hit->si.wo), u_lobe, u);
+        const ShadingPoint sp = scene.shade(*hit, SampledWavelengths::rgb(), scratch);
+        if (!sp.bsdf) return {};
+        const Frame frame(sp.ns);
+        const auto s = sp.bsdf->sample(frame.to_local(hit->si.wo), u_lobe, u);
         if (!s || !(s->pdf > 0)) return {};
         return s->f * (abs_cos_theta(s->wi) / s->pdf);
     }

@@ -245,10 +245,10 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     if (!hit || path.depth >= opt_.max_depth) return false;
     ws.scratch.reset();
     const SampledWavelengths lambda = SampledWavelengths::rgb();
-    const Bsdf* bsdf = scene.bsdf(*hit, lambda, ws.scratch);
-    if (!bsdf) return false; // a surface that reflects nothing
-    const Frame frame(hit->si.ns);
-    const Shading sh{bsdf, frame, frame.to_local(hit->si.wo)};
+    const ShadingPoint sp = scene.shade(*hit, lambda, ws.scratch);
+    if (!sp.bsdf) return false; // a surface that reflects nothing
+    const Frame frame(sp.ns);
+    const Shading sh{sp.bsdf, frame, frame.to_local(hit->si.wo)};
     sample_lights(scene, path, *hit, sh, sampler, ws);
     Path next;
     const bool goes_on = sample_directions(path, *hit, sh, sampler, ws, next);

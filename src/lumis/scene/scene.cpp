@@ -36,7 +36,8 @@ uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmissi
 
 void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> material,
                      const Transform& world_from_object,
-                     const std::optional<AreaEmission>& emission) {
+                     const std::optional<AreaEmission>& emission,
+                     std::shared_ptr<const FloatTexture> alpha) {
     if (committed_) throw Error("scene: shapes must be added before commit()");
     mesh.validate();
     auto transformed =
@@ -52,11 +53,15 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
             if (i == 0) g.first_light = index;
         }
     }
-    attach(embree_.add_mesh(*m), std::move(g));
+    const HitFilter* filter = nullptr;
+    if (alpha)
+        filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(m, nullptr, alpha)).get();
+    attach(embree_.add_mesh(*m, filter), std::move(g));
 }
 
 void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> material,
-                       const std::optional<AreaEmission>& emission) {
+                       const std::optional<AreaEmission>& emission,
+                       std::shared_ptr<const FloatTexture> alpha) {
     if (committed_) throw Error("scene: shapes must be added before commit()");
     auto s = std::make_shared<const Sphere>(to_render(sphere.center), sphere.radius,
                                             sphere.reverse_orientation);
@@ -64,7 +69,10 @@ void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> mat
     bounds_.expand(s->center + Vec3(s->radius, s->radius, s->radius));
     Geometry g{nullptr, s, std::move(material), kNoLight};
     if (emission) g.first_light = add_emitter(s, *emission);
-    attach(embree_.add_sphere(*s), std::move(g));
+    const HitFilter* filter = nullptr;
+    if (alpha)
+        filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(nullptr, s, alpha)).get();
+    attach(embree_.add_sphere(*s, filter), std::move(g));
 }
 
 void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf,
@@ -125,14 +133,14 @@ void Scene::parametrise(SurfaceInteraction& si) const {
         geo.sphere->parametrise(si);
 }
 
-const Bsdf* Scene::bsdf(const SurfaceHit& hit, const SampledWavelengths& lambda,
-                        ScratchBuffer& scratch) const {
-    if (!hit.material) return nullptr;
+ShadingPoint Scene::shade(const SurfaceHit& hit, const SampledWavelengths& lambda,
+                          ScratchBuffer& scratch) const {
+    if (!hit.material) return {nullptr, hit.si.ns};
     if (!hit.material->needs_parametrisation() || hit.si.parametrised)
-        return hit.material->bsdf(hit.si, lambda, scratch);
+        return hit.material->shade(hit.si, lambda, scratch);
     SurfaceInteraction si = hit.si;
     parametrise(si);
-    return hit.material->bsdf(si, lambda, scratch);
+    return hit.material->shade(si, lambda, scratch);
 }
 
 std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {

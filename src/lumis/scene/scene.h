@@ -31,7 +31,9 @@
 #include "lumis/math/bounds.h"
 #include "lumis/math/rgb.h"
 #include "lumis/math/transform.h"
+#include "lumis/scene/alpha_test.h"
 #include "lumis/scene/camera.h"
+#include "lumis/textures/texture.h"
 
 namespace lumis {
 
@@ -60,11 +62,14 @@ class Scene {
     // `camera` is in world space; the scene moves it (and everything after it) to render space.
     explicit Scene(const PerspectiveCamera& camera);
 
+    // `alpha`, if given, cuts the shape out where it is below 1 (alpha_test.h).
     void add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> material,
                   const Transform& world_from_object = {},
-                  const std::optional<AreaEmission>& emission = std::nullopt);
+                  const std::optional<AreaEmission>& emission = std::nullopt,
+                  std::shared_ptr<const FloatTexture> alpha = nullptr);
     void add_sphere(const Sphere& sphere, std::shared_ptr<const Material> material,
-                    const std::optional<AreaEmission>& emission = std::nullopt);
+                    const std::optional<AreaEmission>& emission = std::nullopt,
+                    std::shared_ptr<const FloatTexture> alpha = nullptr);
     // A material that is one fixed BSDF (materials/bsdf_material.h); null reflects nothing.
     void add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf,
                   const Transform& world_from_object = {},
@@ -80,10 +85,11 @@ class Scene {
     std::optional<SurfaceHit> intersect(const Ray& ray) const;
     // Fills an interaction's uv and derivatives (interaction.h), once.
     void parametrise(SurfaceInteraction& si) const;
-    // The BSDF at a hit, by its material (null where nothing reflects), parametrised first when
-    // the material asks for it. It lives until `scratch` is reset.
-    const Bsdf* bsdf(const SurfaceHit& hit, const SampledWavelengths& lambda,
-                     ScratchBuffer& scratch) const;
+    // The BSDF at a hit, by its material (null where nothing reflects), and the shading normal
+    // of its frame (the hit's, or its material's bump-mapped one); the hit is parametrised first
+    // when the material asks for it. The BSDF lives until `scratch` is reset.
+    ShadingPoint shade(const SurfaceHit& hit, const SampledWavelengths& lambda,
+                       ScratchBuffer& scratch) const;
     // The same for a batch of rays, traced together (see EmbreeScene).
     void intersect_batch(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits,
                          RayCoherence coherence) const;
@@ -129,6 +135,7 @@ class Scene {
     EmbreeScene embree_;
     std::vector<Geometry> geometries_; // indexed by Embree geometry id
     std::vector<std::shared_ptr<Light>> lights_;
+    std::vector<std::unique_ptr<AlphaTest>> alpha_tests_; // Embree holds pointers to them
     std::vector<uint32_t> infinite_;
     LightSampler light_sampler_;
     Bounds3 bounds_;

@@ -1,7 +1,8 @@
 // pbrt-v4's materials and the spectrum- and float-valued parameters they take, as lumis
 // materials. Constant parameters become one BSDF shared by every shading point
-// (materials/bsdf_material.h); textured ones stand for their mean value until lumis evaluates
-// textures per shading point, with a warning.
+// (materials/bsdf_material.h); a material with a parameter that varies over the surface (a
+// texture, textures/) builds its BSDF at each shading point in the scratch buffer. "displacement"
+// and "normalmap" bump-map any material (materials/bump_map.h).
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,10 @@
 #include "lumis/bsdfs/dielectric.h"
 #include "lumis/bsdfs/thin_dielectric.h"
 #include "lumis/materials/bsdf_material.h"
+#include "lumis/materials/bump_map.h"
+#include "lumis/materials/coated_material.h"
+#include "lumis/materials/conductor_material.h"
+#include "lumis/materials/dielectric_material.h"
 #include "lumis/materials/diffuse_material.h"
 #include "lumis/materials/mix_material.h"
 #include "lumis/math/blackbody.h"
@@ -71,6 +76,42 @@ MicrofacetDistribution distribution(float u_roughness, float v_roughness, bool r
 
 } // namespace
 
+bool SceneBuilder::textured(const ParamList& params,
+                            std::initializer_list<const char*> names) const {
+    for (const char* name : names) {
+        const Param* p = params.find(name);
+        if (!p || p->type != ParamType::texture) continue;
+        const auto f = float_textures_.find(p->strings[0]);
+        if (f != float_textures_.end() && !f->second->is_constant()) return true;
+        const auto s = spectrum_textures_.find(p->strings[0]);
+        if (s != spectrum_textures_.end() && !s->second->is_constant()) return true;
+    }
+    return false;
+}
+
+std::shared_ptr<const Material> SceneBuilder::bump_mapped(std::shared_ptr<const Material> material,
+                                                          const ParamList& params,
+                                                          const FileLocation& loc) {
+    std::shared_ptr<const TextureFile> normal_map;
+    if (const Param* p = params.find("normalmap")) {
+        // pbrt-v4 reads normal maps as linear RGB, bilinearly filtered and repeating.
+        TextureFileOptions options;
+        options.encoding = {ColorEncoding::linear, 1};
+        normal_map = texture_file(params.get_string("normalmap", ""), options, p->location);
+        if (normal_map->channels() < 3)
+            throw error_at(p->location, fmt::format("normal map '{}' has {} channel(s); it needs "
+                                                    "R, G and B",
+                                                    normal_map->path(), normal_map->channels()));
+    }
+    std::shared_ptr<const FloatTexture> displacement =
+        float_texture_param(params, "displacement", loc);
+    // A constant displacement moves the surface without tilting it: nothing to shade.
+    if (displacement && displacement->is_constant()) displacement = nullptr;
+    if (!normal_map && !displacement) return material;
+    return std::make_shared<BumpMappedMaterial>(std::move(material), std::move(displacement),
+                                                std::move(normal_map));
+}
+
 std::optional<Rgb> SceneBuilder::spectrum_param(const ParamList& params, const std::string& name,
                                                 bool unbounded, const FileLocation& loc) {
     const Param* p = params.find(name);
@@ -103,10 +144,11 @@ std::optional<Rgb> SceneBuilder::spectrum_param(const ParamList& params, const s
             throw error_at(p->location, fmt::format("texture '{}' is not defined (as a spectrum "
                                                     "texture)",
                                                     p->strings[0]));
-        if (!it->second.exact)
-            warnings_.warn(p->location, "textures are not evaluated per shading point yet: the "
-                                        "texture's mean colour is used");
-        return it->second.value;
+        if (!it->second->is_constant())
+            throw error_at(p->location, fmt::format("\"{}\" takes a constant here, not the "
+                                                    "varying texture '{}'",
+                                                    name, p->strings[0]));
+        return it->second->evaluate({});
     }
     case ParamType::real:
         // A float where a spectrum is expected: pbrt-v4 takes it as a constant spectrum.
@@ -135,10 +177,11 @@ std::optional<float> SceneBuilder::float_param(const ParamList& params, const st
             throw error_at(p->location, fmt::format("texture '{}' is not defined (as a float "
                                                     "texture)",
                                                     p->strings[0]));
-        if (!it->second.exact)
-            warnings_.warn(p->location, "textures are not evaluated per shading point yet: the "
-                                        "texture's mean value is used");
-        return it->second.value.r;
+        if (!it->second->is_constant())
+            throw error_at(p->location, fmt::format("\"{}\" takes a constant here, not the "
+                                                    "varying texture '{}'",
+                                                    name, p->strings[0]));
+        return it->second->evaluate({});
     }
     if (p->type == ParamType::spectrum || p->type == ParamType::rgb ||
         p->type == ParamType::blackbody) {
@@ -168,6 +211,11 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
         const float v = float_param(params, prefix + "vroughness", loc).value_or(r);
         return distribution(u, v, remap, options_.vndf);
     };
+    if (textured(params, {"roughness", "uroughness", "vroughness", "thickness", "g", "albedo",
+                          "reflectance", "interface.roughness", "interface.uroughness",
+                          "interface.vroughness", "conductor.eta", "conductor.k",
+                          "conductor.roughness", "conductor.uroughness", "conductor.vroughness"}))
+        return make_textured_coated_material(type, params, loc);
     LayerParams layer;
     layer.thickness = float_param(params, "thickness", loc).value_or(0.01f);
     layer.g = float_param(params, "g", loc).value_or(0);
@@ -207,15 +255,63 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
         make_coated_conductor(DielectricBsdf(eta, roughness("interface.")), base, layer)));
 }
 
+RoughnessTextures SceneBuilder::roughness_textures(const ParamList& params,
+                                                   const std::string& prefix,
+                                                   const FileLocation& loc) {
+    RoughnessTextures r;
+    const auto both = float_texture_param(params, prefix + "roughness", loc);
+    r.u = float_texture_param(params, prefix + "uroughness", loc);
+    r.v = float_texture_param(params, prefix + "vroughness", loc);
+    if (!r.u) r.u = both ? both : constant_texture(0.0f);
+    if (!r.v) r.v = both ? both : constant_texture(0.0f);
+    r.remap = params.get_bool("remaproughness", true);
+    r.method = options_.vndf;
+    return r;
+}
+
+// The coated materials with a parameter that varies over the surface (materials/
+// coated_material.h), with the defaults of make_coated_material.
+std::shared_ptr<const Material>
+SceneBuilder::make_textured_coated_material(const std::string& type, const ParamList& params,
+                                            const FileLocation& loc) {
+    const auto f = [&](const char* name, float fallback) {
+        const auto t = float_texture_param(params, name, loc);
+        return t ? t : constant_texture(fallback);
+    };
+    const auto rgb = [&](const char* name, bool unbounded, Rgb fallback) {
+        const auto t = spectrum_texture_param(params, name, unbounded, loc);
+        return t ? t : constant_texture(fallback);
+    };
+    CoatInputs coat;
+    coat.thickness = f("thickness", 0.01f);
+    coat.g = f("g", 0);
+    coat.albedo = rgb("albedo", false, Rgb(0.0f));
+    coat.max_depth = params.get_int("maxdepth", 10);
+    coat.n_samples = params.get_int("nsamples", 1);
+    coat.exit_weight = options_.layered_exit;
+    if (type == "coateddiffuse") {
+        coat.eta = float_param(params, "eta", loc).value_or(1.5f);
+        if (coat.eta == 0) coat.eta = 1;
+        coat.roughness = roughness_textures(params, "", loc);
+        return std::make_shared<CoatedDiffuseMaterial>(coat, rgb("reflectance", false, Rgb(0.5f)));
+    }
+    coat.eta = float_param(params, "interface.eta", loc).value_or(1.5f);
+    if (coat.eta == 0) coat.eta = 1;
+    coat.roughness = roughness_textures(params, "interface.", loc);
+    ConductorInputs base;
+    base.roughness = roughness_textures(params, "conductor.", loc);
+    base.reflectance = spectrum_texture_param(params, "reflectance", false, loc);
+    if (!base.reflectance) {
+        base.eta = rgb("conductor.eta", true, reflectance_to_rgb(*named_spectrum("metal-Cu-eta")));
+        base.k = rgb("conductor.k", true, reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
+    }
+    return std::make_shared<CoatedConductorMaterial>(coat, base);
+}
+
 SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type,
                                                          const ParamList& params,
                                                          const FileLocation& loc) {
     const std::string where = fmt::format("Material \"{}\"", type);
-    for (const char* ignored : {"displacement", "normalmap"})
-        if (const Param* p = params.find(ignored))
-            warnings_.warn(p->location, fmt::format("\"{}\" is not supported yet; the surface "
-                                                    "is shaded without it",
-                                                    ignored));
     const bool remap = params.get_bool("remaproughness", true);
     const auto roughness = [&](const std::string& prefix) {
         const float r = float_param(params, prefix + "roughness", loc).value_or(0);
@@ -225,9 +321,23 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
     };
     MaterialResult result;
     try {
-        if (type == "diffuse") {
+        if (type == "diffuse" && textured(params, {"reflectance"})) {
+            result.material = std::make_shared<DiffuseMaterial>(
+                spectrum_texture_param(params, "reflectance", false, loc));
+        } else if (type == "diffuse") {
             const Rgb r = spectrum_param(params, "reflectance", false, loc).value_or(Rgb(0.5f));
             result.material = std::make_shared<DiffuseMaterial>(r);
+        } else if (type == "conductor" && textured(params, {"eta", "k", "reflectance", "roughness",
+                                                            "uroughness", "vroughness"})) {
+            ConductorInputs in;
+            in.roughness = roughness_textures(params, "", loc);
+            in.reflectance = spectrum_texture_param(params, "reflectance", false, loc);
+            in.eta = spectrum_texture_param(params, "eta", true, loc);
+            in.k = spectrum_texture_param(params, "k", true, loc);
+            if (!in.eta)
+                in.eta = constant_texture(reflectance_to_rgb(*named_spectrum("metal-Cu-eta")));
+            if (!in.k) in.k = constant_texture(reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
+            result.material = std::make_shared<ConductorMaterial>(in);
         } else if (type == "conductor") {
             const MicrofacetDistribution d = roughness("");
             std::shared_ptr<const Bsdf> bsdf;
@@ -251,6 +361,10 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                 warnings_.warn(loc, "a dielectric of eta 1 is invisible; its shapes only bound "
                                     "media, which lumis does not render yet");
                 result.interface = true;
+            } else if (type == "dielectric" &&
+                       textured(params, {"roughness", "uroughness", "vroughness"})) {
+                result.material =
+                    std::make_shared<DielectricMaterial>(eta, roughness_textures(params, "", loc));
             } else if (type == "thindielectric") {
                 result.material =
                     std::make_shared<BsdfMaterial>(std::make_shared<ThinDielectricBsdf>(eta));
@@ -273,8 +387,13 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                         fmt::format("mix: material '{}' is not defined", names[size_t(i)]));
                 m[i] = it->second;
             }
-            const float amount = float_param(params, "amount", loc).value_or(0.5f);
-            result.material = std::make_shared<MixMaterial>(m[0], m[1], amount);
+            if (textured(params, {"amount"})) {
+                result.material = std::make_shared<MixMaterial>(
+                    m[0], m[1], float_texture_param(params, "amount", loc));
+            } else {
+                const float amount = float_param(params, "amount", loc).value_or(0.5f);
+                result.material = std::make_shared<MixMaterial>(m[0], m[1], amount);
+            }
         } else if (type == "interface" || type == "" || type == "none") {
             result.interface = true;
         } else {
@@ -284,6 +403,7 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
             result.material = std::make_shared<DiffuseMaterial>(Rgb(0.5f));
             return result; // its parameters are not reported as unused
         }
+        if (result.material) result.material = bump_mapped(result.material, params, loc);
     } catch (const Error& e) {
         const std::string what = e.what();
         if (what.rfind(loc.file, 0) == 0) throw;

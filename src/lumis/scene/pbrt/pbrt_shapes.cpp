@@ -174,13 +174,13 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                             "leaves them out");
         return;
     }
-    if (const Param* alpha = params.find("alpha")) {
-        if (alpha->type == ParamType::real && !alpha->numbers.empty() && alpha->numbers[0] == 0)
-            return; // fully cut out
-        if (alpha->type == ParamType::texture ||
-            (alpha->type == ParamType::real && alpha->numbers[0] < 1))
-            warnings_.warn(alpha->location, "alpha cut-outs are not supported yet; the shape is "
-                                            "rendered opaque");
+    // pbrt-v4's "alpha" (a float or a float texture): 1 is opaque, 0 cuts the shape out
+    // (scene/alpha_test.h).
+    std::shared_ptr<const FloatTexture> alpha = float_texture_param(params, "alpha", loc);
+    if (alpha && alpha->is_constant()) {
+        const float a = alpha->evaluate({});
+        if (a <= 0) return; // fully cut out
+        if (a >= 1) alpha = nullptr;
     }
     const bool mirrored = determinant3(c.world_from_object) < 0;
     std::optional<AreaEmission> emission = c.emission;
@@ -205,7 +205,7 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                                 c.reverse_orientation != mirrored);
             if (emission && power > 0)
                 emission->scale *= power / ((emission->two_sided ? 2 : 1) * sphere.area() * kPi);
-            scene_->add_sphere(sphere, c.material, emission);
+            scene_->add_sphere(sphere, c.material, emission, alpha);
         } else {
             std::optional<TriangleMesh> mesh = shape_mesh(type, params, loc);
             if (!mesh) return;
@@ -225,7 +225,7 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                                         "that power, lumis the whole mesh");
                 emission->scale *= power / float((emission->two_sided ? 2 : 1) * area * kPi);
             }
-            scene_->add_mesh(*mesh, c.material, c.world_from_object, emission);
+            scene_->add_mesh(*mesh, c.material, c.world_from_object, emission, alpha);
         }
     } catch (const Error& e) {
         const std::string what = e.what();

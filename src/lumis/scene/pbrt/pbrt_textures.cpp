@@ -1,12 +1,20 @@
-// pbrt-v4's Texture directive. Until lumis evaluates textures at each shading point (with uv
-// mappings and filtering through OpenImageIO), a texture stands for its mean value: exact for
-// "constant" and for "scale" and "mix" of constants, an approximation (with a warning where it
-// is used) for images, checkerboards and the procedural ones.
+// pbrt-v4's Texture directive: float and spectrum textures evaluated at each shading point
+// (textures/): constant, scale, mix, directionmix, checkerboard (2D) and imagemap, with pbrt-v4's
+// parameter names and defaults (https://pbrt.org/fileformat-v4, "Textures"). A parameter of a
+// material or shape that names a texture reads it per point; one given as a value is a constant
+// texture. The procedural textures pbrt-v4 also has (fbm, wrinkled, windy, marble, dots, bilerp,
+// ptex, 3D checkerboards) are not supported yet: each stands for a constant, with a warning.
+#include <filesystem>
+
 #include <fmt/format.h>
 
-#include "lumis/image/image_io.h"
+#include "lumis/image/texture_file.h"
 #include "lumis/math/error.h"
 #include "lumis/scene/pbrt/scene_builder.h"
+#include "lumis/textures/checkerboard_texture.h"
+#include "lumis/textures/image_texture.h"
+#include "lumis/textures/mix_texture.h"
+#include "lumis/textures/scale_texture.h"
 
 namespace lumis::pbrt {
 
@@ -16,40 +24,133 @@ Error error_at(const FileLocation& loc, const std::string& message) {
     return Error(loc.file, loc.line, loc.column, message);
 }
 
-Rgb mean_colour(const Image& image) {
-    double r = 0, g = 0, b = 0;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            r += image.at(x, y).r;
-            g += image.at(x, y).g;
-            b += image.at(x, y).b;
-        }
-    const double n = double(image.width()) * double(image.height());
-    return Rgb(float(r / n), float(g / n), float(b / n));
+// pbrt-v4's TextureMapping2D::Create: "mapping" uv (default), spherical, cylindrical, planar.
+TextureMapping2D texture_mapping(const ParamList& params, const Transform& render_from_texture,
+                                 const FileLocation& loc) {
+    const std::string type = params.get_string("mapping", "uv");
+    const auto f = [&](const char* name, float fallback) {
+        return float(params.get_float(name, fallback));
+    };
+    if (type == "uv")
+        return TextureMapping2D::uv(f("uscale", 1), f("vscale", 1), f("udelta", 0), f("vdelta", 0));
+    if (type == "spherical") return TextureMapping2D::spherical(render_from_texture.inverse());
+    if (type == "cylindrical") return TextureMapping2D::cylindrical(render_from_texture.inverse());
+    if (type == "planar")
+        return TextureMapping2D::planar(
+            render_from_texture.inverse(), params.get_vector3("v1").value_or(Vec3(1, 0, 0)),
+            params.get_vector3("v2").value_or(Vec3(0, 1, 0)), f("udelta", 0), f("vdelta", 0));
+    throw error_at(params.find("mapping")->location,
+                   fmt::format("unknown texture mapping \"{}\" (expected uv, spherical, "
+                               "cylindrical or planar)",
+                               type));
+    (void)loc;
+}
+
+// pbrt-v4's default encoding of an image file: sRGB for 8-bit formats (PNG, JPEG, TGA, …),
+// linear for the float ones; the file's own kind decides, so a float PNG cannot occur.
+std::string default_encoding(const std::string& file) {
+    const std::string ext = std::filesystem::path(file).extension().string();
+    for (const char* linear : {".exr", ".pfm", ".hdr", ".EXR", ".PFM", ".HDR"})
+        if (ext == linear) return "linear";
+    return "sRGB";
 }
 
 } // namespace
 
-TextureApproximation SceneBuilder::texture_input(const ParamList& params, const std::string& name,
-                                                 bool spectrum, Rgb fallback,
-                                                 const FileLocation& loc) {
+std::shared_ptr<const FloatTexture> SceneBuilder::float_texture_param(const ParamList& params,
+                                                                      const std::string& name,
+                                                                      const FileLocation& loc) {
     const Param* p = params.find(name);
-    if (!p) return {fallback, true};
+    if (!p) return nullptr;
     if (p->type == ParamType::texture) {
-        auto& table = spectrum ? spectrum_textures_ : float_textures_;
-        const auto it = table.find(p->strings[0]);
-        if (it == table.end())
-            throw error_at(p->location,
-                           fmt::format("texture '{}' is not defined (as a {} "
-                                       "texture)",
-                                       p->strings[0], spectrum ? "spectrum" : "float"));
+        const auto it = float_textures_.find(p->strings[0]);
+        if (it == float_textures_.end())
+            throw error_at(p->location, fmt::format("texture '{}' is not defined (as a float "
+                                                    "texture)",
+                                                    p->strings[0]));
         return it->second;
     }
-    if (p->type == ParamType::real && p->numbers.size() == 1)
-        return {Rgb(float(p->numbers[0])), true};
-    if (spectrum) return {*spectrum_param(params, name, true, loc), true};
-    throw error_at(p->location, fmt::format("\"{} {}\": expected a float or a texture",
-                                            param_type_name(p->type), name));
+    return constant_texture(*float_param(params, name, loc));
+}
+
+std::shared_ptr<const SpectrumTexture>
+SceneBuilder::spectrum_texture_param(const ParamList& params, const std::string& name,
+                                     bool unbounded, const FileLocation& loc) {
+    const Param* p = params.find(name);
+    if (!p) return nullptr;
+    if (p->type == ParamType::texture) {
+        const auto it = spectrum_textures_.find(p->strings[0]);
+        if (it == spectrum_textures_.end())
+            throw error_at(p->location, fmt::format("texture '{}' is not defined (as a spectrum "
+                                                    "texture)",
+                                                    p->strings[0]));
+        return it->second;
+    }
+    return constant_texture(*spectrum_param(params, name, unbounded, loc));
+}
+
+std::shared_ptr<const TextureFile> SceneBuilder::texture_file(const std::string& name,
+                                                              const TextureFileOptions& options,
+                                                              const FileLocation& loc) {
+    std::string file = name;
+    if (!file.empty() && file[0] != '/') file = directory_ + "/" + file;
+    if (!std::filesystem::exists(file))
+        throw error_at(loc, fmt::format("image file '{}' not found", file));
+    try {
+        return std::make_shared<TextureFile>(file, options);
+    } catch (const Error& e) {
+        throw error_at(loc, e.what());
+    }
+}
+
+template <typename T>
+std::shared_ptr<const Texture<T>> SceneBuilder::make_texture(const std::string& texture_class,
+                                                             const ParamList& params,
+                                                             const FileLocation& loc) {
+    constexpr bool spectrum = std::is_same_v<T, Rgb>;
+    const auto input = [&](const char* n, float fallback) -> std::shared_ptr<const Texture<T>> {
+        std::shared_ptr<const Texture<T>> t;
+        if constexpr (spectrum)
+            t = spectrum_texture_param(params, n, true, loc);
+        else
+            t = float_texture_param(params, n, loc);
+        return t ? t : constant_texture(T(fallback));
+    };
+    const auto amount = [&](const char* n, float fallback) {
+        const auto t = float_texture_param(params, n, loc);
+        return t ? t : constant_texture(fallback);
+    };
+    const Transform render_from_texture = scene_->render_from_world() * state_.ctm;
+    const std::string& c = texture_class;
+    if (c == "constant") return input("value", 1);
+    if (c == "scale") return std::make_shared<ScaleTexture<T>>(input("tex", 1), amount("scale", 1));
+    if (c == "mix")
+        return std::make_shared<MixTexture<T>>(input("tex1", 0), input("tex2", 1),
+                                               amount("amount", 0.5f));
+    if (c == "directionmix") {
+        const Vec3 dir = params.get_vector3("dir").value_or(Vec3(0, 1, 0));
+        return std::make_shared<DirectionMixTexture<T>>(input("tex1", 0), input("tex2", 1),
+                                                        normalize(render_from_texture.vector(dir)));
+    }
+    if (c == "checkerboard" && params.get_int("dimension", 2) == 2)
+        return std::make_shared<CheckerboardTexture<T>>(
+            texture_mapping(params, render_from_texture, loc), input("tex1", 1), input("tex2", 0));
+    if (c == "imagemap") {
+        const std::string name = params.get_string("filename", "");
+        if (name.empty()) throw error_at(loc, "imagemap: no \"string filename\"");
+        TextureFileOptions options;
+        options.filter = texture_filter_from_name(params.get_string("filter", "bilinear"));
+        options.wrap = texture_wrap_from_name(params.get_string("wrap", "repeat"));
+        options.max_anisotropy = float(params.get_float("maxanisotropy", 8));
+        options.encoding =
+            color_encoding_from_name(params.get_string("encoding", default_encoding(name)));
+        ImageTextureParams p;
+        p.mapping = texture_mapping(params, render_from_texture, loc);
+        p.scale = float(params.get_float("scale", 1));
+        p.invert = params.get_bool("invert", false);
+        return std::make_shared<ImageTexture<T>>(texture_file(name, options, loc), p);
+    }
+    return nullptr;
 }
 
 void SceneBuilder::texture(const std::string& name, const std::string& value_type,
@@ -60,55 +161,27 @@ void SceneBuilder::texture(const std::string& name, const std::string& value_typ
         throw error_at(loc, fmt::format("Texture \"{}\": type must be \"float\" or \"spectrum\", "
                                         "got \"{}\"",
                                         name, value_type));
-    const bool spectrum = value_type == "spectrum";
-    const auto input = [&](const char* n, Rgb fallback) {
-        return texture_input(params, n, spectrum, fallback, loc);
-    };
-    TextureApproximation t;
-    const std::string& c = texture_class;
-    if (c == "constant") {
-        t = input("value", Rgb(1.0f));
-    } else if (c == "scale") {
-        const TextureApproximation a = input("tex", Rgb(1.0f));
-        const TextureApproximation s = texture_input(params, "scale", false, Rgb(1.0f), loc);
-        t = {a.value * s.value.r, a.exact && s.exact};
-    } else if (c == "mix" || c == "directionmix") {
-        const TextureApproximation a = input("tex1", Rgb(0.0f)), b = input("tex2", Rgb(1.0f));
-        const TextureApproximation amount =
-            c == "mix" ? texture_input(params, "amount", false, Rgb(0.5f), loc)
-                       : TextureApproximation{Rgb(0.5f), false};
-        params.find("dir");
-        const float m = amount.value.r;
-        t = {a.value * (1 - m) + b.value * m, a.exact && b.exact && amount.exact};
-    } else if (c == "checkerboard") {
-        const TextureApproximation a = input("tex1", Rgb(1.0f)), b = input("tex2", Rgb(0.0f));
-        t = {(a.value + b.value) * 0.5f, false};
-    } else if (c == "bilerp") {
-        const Rgb v = input("v00", Rgb(0.0f)).value + input("v01", Rgb(1.0f)).value +
-                      input("v10", Rgb(0.0f)).value + input("v11", Rgb(1.0f)).value;
-        t = {v * 0.25f, false};
-    } else if (c == "imagemap") {
-        std::string file = params.get_string("filename", "");
-        if (file.empty()) throw error_at(loc, "imagemap: no \"string filename\"");
-        if (file[0] != '/') file = directory_ + "/" + file;
-        Rgb mean = mean_colour(read_image(file));
-        mean = mean * float(params.get_float("scale", 1));
-        if (params.get_bool("invert", false)) mean = Rgb(1.0f) - mean;
-        if (!spectrum) mean = Rgb(0.2126f * mean.r + 0.7152f * mean.g + 0.0722f * mean.b);
-        t = {mean, false};
-    } else {
-        warnings_.warn(loc, fmt::format("Texture class \"{}\" is not supported yet; it stands for "
-                                        "0.5",
-                                        c));
-        (spectrum ? spectrum_textures_ : float_textures_)[name] = {Rgb(0.5f), false};
-        return;
+    const std::string where = fmt::format("Texture \"{}\" \"{}\"", name, texture_class);
+    try {
+        const bool made =
+            value_type == "spectrum"
+                ? bool(spectrum_textures_[name] = make_texture<Rgb>(texture_class, params, loc))
+                : bool(float_textures_[name] = make_texture<float>(texture_class, params, loc));
+        if (!made) {
+            warnings_.warn(loc, fmt::format("Texture class \"{}\"{} is not supported yet; it "
+                                            "stands for 0.5",
+                                            texture_class,
+                                            texture_class == "checkerboard" ? " (3D)" : ""));
+            spectrum_textures_[name] = constant_texture(Rgb(0.5f));
+            float_textures_[name] = constant_texture(0.5f);
+            return; // its parameters are not reported as unused
+        }
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        if (what.rfind(loc.file, 0) == 0) throw;
+        throw error_at(loc, fmt::format("{}: {}", where, what));
     }
-    // Mapping, filtering and encoding matter once textures are evaluated per point.
-    for (const char* later : {"mapping", "uscale", "vscale", "udelta", "vdelta", "v1", "v2",
-                              "filter", "maxanisotropy", "encoding", "wrap"})
-        params.find(later);
-    (spectrum ? spectrum_textures_ : float_textures_)[name] = t;
-    warnings_.report_unused(params, fmt::format("Texture \"{}\" \"{}\"", name, c));
+    warnings_.report_unused(params, where);
 }
 
 } // namespace lumis::pbrt

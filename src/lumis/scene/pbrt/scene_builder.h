@@ -10,6 +10,7 @@
 // camera's CTM is camera-from-world, and a shape's CTM is world-from-object.
 #pragma once
 
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <optional>
@@ -17,20 +18,16 @@
 #include <vector>
 
 #include "lumis/geometry/triangle_mesh.h"
+#include "lumis/image/texture_file.h"
+#include "lumis/materials/roughness.h"
 #include "lumis/math/rgb.h"
 #include "lumis/math/transform.h"
 #include "lumis/scene/pbrt/parser.h"
 #include "lumis/scene/pbrt/warnings.h"
 #include "lumis/scene/scene_loader.h"
+#include "lumis/textures/texture.h"
 
 namespace lumis::pbrt {
-
-// What a texture stands for until lumis evaluates textures per shading point: its mean value
-// (a constant exactly; an image its average; a checkerboard the mean of its two).
-struct TextureApproximation {
-    Rgb value;
-    bool exact = true;
-};
 
 // The pieces of a shape that the scene needs besides its geometry.
 struct ShapeContext {
@@ -149,9 +146,36 @@ class SceneBuilder final : public ParserTarget {
                                       bool unbounded, const FileLocation& loc);
     std::optional<float> float_param(const ParamList& params, const std::string& name,
                                      const FileLocation& loc);
-    // pbrt_textures.cpp: a texture's input, given as a value or as another texture's name.
-    TextureApproximation texture_input(const ParamList& params, const std::string& name,
-                                       bool spectrum, Rgb fallback, const FileLocation& loc);
+    // pbrt_textures.cpp: a parameter given as a value (a constant texture) or as a texture's
+    // name; null if absent.
+    std::shared_ptr<const FloatTexture>
+    float_texture_param(const ParamList& params, const std::string& name, const FileLocation& loc);
+    std::shared_ptr<const SpectrumTexture> spectrum_texture_param(const ParamList& params,
+                                                                  const std::string& name,
+                                                                  bool unbounded,
+                                                                  const FileLocation& loc);
+    // An image file for lookups, relative to the scene's directory; lumis::Error naming the
+    // path tried at `loc` if it cannot be read.
+    std::shared_ptr<const TextureFile> texture_file(const std::string& name,
+                                                    const TextureFileOptions& options,
+                                                    const FileLocation& loc);
+    // A texture of a supported class, or null.
+    template <typename T>
+    std::shared_ptr<const Texture<T>> make_texture(const std::string& texture_class,
+                                                   const ParamList& params,
+                                                   const FileLocation& loc);
+    // pbrt_materials.cpp: a roughness as textures ("roughness", "uroughness", "vroughness" with
+    // a prefix such as "interface.").
+    RoughnessTextures roughness_textures(const ParamList& params, const std::string& prefix,
+                                         const FileLocation& loc);
+    std::shared_ptr<const Material> make_textured_coated_material(const std::string& type,
+                                                                  const ParamList& params,
+                                                                  const FileLocation& loc);
+    // pbrt_materials.cpp: "displacement" and "normalmap" around a material.
+    std::shared_ptr<const Material> bump_mapped(std::shared_ptr<const Material> material,
+                                                const ParamList& params, const FileLocation& loc);
+    // True if one of the parameters names a texture that varies over the surface.
+    bool textured(const ParamList& params, std::initializer_list<const char*> names) const;
     // pbrt_lights.cpp
     void add_light(const std::string& type, const ParamList& params, const FileLocation& loc);
     void add_infinite_light(const ParamList& params, float scale, const FileLocation& loc);
@@ -175,7 +199,8 @@ class SceneBuilder final : public ParserTarget {
     std::map<std::string, Transform> named_systems_;
     std::map<std::string, std::shared_ptr<const Material>> named_materials_;
     std::map<std::string, bool> named_interfaces_;
-    std::map<std::string, TextureApproximation> float_textures_, spectrum_textures_;
+    std::map<std::string, std::shared_ptr<const FloatTexture>> float_textures_;
+    std::map<std::string, std::shared_ptr<const SpectrumTexture>> spectrum_textures_;
     std::map<std::string, ObjectDefinition> objects_;
     std::optional<std::string> current_object_;
     FileLocation object_location_;

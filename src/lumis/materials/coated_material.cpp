@@ -1,0 +1,56 @@
+#include "lumis/materials/coated_material.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lumis/bsdfs/coated_conductor.h"
+#include "lumis/bsdfs/coated_diffuse.h"
+#include "lumis/materials/material_inputs.h"
+
+namespace lumis {
+
+LayerParams CoatInputs::layer_at(const TextureEvalContext& ctx,
+                                 const SampledWavelengths& lambda) const {
+    LayerParams p;
+    p.thickness = std::max(thickness->evaluate(ctx), 1e-6f);
+    p.g = std::clamp(g->evaluate(ctx), -0.99f, 0.99f);
+    p.albedo = reflectance_at(*albedo, ctx, lambda);
+    p.max_depth = max_depth;
+    p.n_samples = n_samples;
+    p.exit_weight = exit_weight;
+    return p;
+}
+
+const Bsdf* CoatedDiffuseMaterial::bsdf(const SurfaceInteraction& si,
+                                        const SampledWavelengths& lambda,
+                                        ScratchBuffer& scratch) const {
+    const TextureEvalContext ctx(si);
+    return scratch.make<CoatedDiffuseBsdf>(make_coated_diffuse(
+        DielectricBsdf(coat_.eta, coat_.roughness.at(ctx)),
+        reflectance_at(*reflectance_, ctx, lambda), coat_.layer_at(ctx, lambda)));
+}
+
+const Bsdf* CoatedConductorMaterial::bsdf(const SurfaceInteraction& si,
+                                          const SampledWavelengths& lambda,
+                                          ScratchBuffer& scratch) const {
+    const TextureEvalContext ctx(si);
+    Spectrum eta(1.0f), k;
+    if (conductor_.reflectance) {
+        const Spectrum r = reflectance_at(*conductor_.reflectance, ctx, lambda);
+        const auto k_of = [](float x) {
+            x = std::min(x, 0.9999f);
+            return 2 * std::sqrt(x) / std::sqrt(1 - x);
+        };
+        k = Spectrum(k_of(r.r), k_of(r.g), k_of(r.b));
+    } else {
+        const Spectrum e = unbounded_at(*conductor_.eta, ctx, lambda);
+        eta = Spectrum(std::max(e.r, 1e-4f), std::max(e.g, 1e-4f), std::max(e.b, 1e-4f));
+        k = unbounded_at(*conductor_.k, ctx, lambda);
+    }
+    const float inv = 1 / coat_.eta;
+    const ConductorBsdf base(conductor_.roughness.at(ctx), eta * inv, k * inv);
+    return scratch.make<CoatedConductorBsdf>(make_coated_conductor(
+        DielectricBsdf(coat_.eta, coat_.roughness.at(ctx)), base, coat_.layer_at(ctx, lambda)));
+}
+
+} // namespace lumis

@@ -1,0 +1,36 @@
+// Alpha cut-outs (pbrt-v4's "alpha" shape parameter): a hit where the alpha texture is 0 is
+// skipped, one where it is 1 counts, and one in between counts with probability alpha, decided
+// by a hash of the ray and the hit distance (pbrt-v4 hashes the ray's origin and direction, which
+// it re-spawns at every skipped hit; hashing t as well plays that part here, where Embree goes on
+// along the same ray). So the same ray always makes the same choice, shadow rays see the surface
+// as camera rays do in expectation, and no sampler dimension is taken. The test runs inside
+// Embree's traversal (geometry/embree_scene.h, HitFilter), for shadow rays too.
+#pragma once
+
+#include <memory>
+
+#include "lumis/geometry/embree_scene.h"
+#include "lumis/geometry/sphere.h"
+#include "lumis/geometry/triangle_mesh.h"
+#include "lumis/textures/texture.h"
+
+namespace lumis {
+
+// The uniform number in [0, 1) a ray's hit at distance t is tested against.
+float alpha_test_sample(const Ray& ray, float t);
+
+class AlphaTest final : public HitFilter {
+  public:
+    // One of mesh and sphere (in render space, as the scene holds them).
+    AlphaTest(std::shared_ptr<const TriangleMesh> mesh, std::shared_ptr<const Sphere> sphere,
+              std::shared_ptr<const FloatTexture> alpha)
+        : mesh_(std::move(mesh)), sphere_(std::move(sphere)), alpha_(std::move(alpha)) {}
+    bool accept(const Ray& ray, const GeometryHit& hit) const override;
+
+  private:
+    std::shared_ptr<const TriangleMesh> mesh_;
+    std::shared_ptr<const Sphere> sphere_;
+    std::shared_ptr<const FloatTexture> alpha_;
+};
+
+} // namespace lumis

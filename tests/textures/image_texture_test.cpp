@@ -1,0 +1,174 @@
+// Image textures through OpenImageIO's texture system, on small images the tests write: the
+// texel values of an 8-bit PNG under each encoding, of float EXR and PFM files (never decoded),
+// each wrap mode, bilinear interpolation, MIP-mapping under a wide footprint, the image's
+// orientation (t up, as in pbrt-v4) and scale/invert, and a clear error for a missing file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lumis/image/exr_io.h"
+#include "lumis/image/image8.h"
+#include "lumis/image/pfm_io.h"
+#include "lumis/image/png_io.h"
+#include "lumis/image/texture_file.h"
+#include "lumis/image/tonemap.h"
+#include "lumis/math/error.h"
+#include "lumis/textures/image_texture.h"
+#include "support/temp_dir.h"
+
+namespace lumis {
+namespace {
+
+class ImageTextureTest : public testing_support::TempDirTest {
+  protected:
+    // A 4 × 2 PNG: red codes 0, 64, 128, 255 along the top row, 10, 20, 30, 40 along the bottom;
+    // green 200 everywhere, blue the column index.
+    std::string png() {
+        Image8 im(4, 2);
+        const uint8_t top[4] = {0, 64, 128, 255}, bottom[4] = {10, 20, 30, 40};
+        for (int x = 0; x < 4; ++x) {
+            im.set(x, 0, top[x], 200, uint8_t(x));
+            im.set(x, 1, bottom[x], 200, uint8_t(x));
+        }
+        const std::string path = file("t.png");
+        write_png8(path, im);
+        return path;
+    }
+    // A 4 × 2 float image with values above 1: texel (x, y) = (x + 1.5, 10 y, 0.25).
+    Image float_image() {
+        Image im(4, 2);
+        for (int y = 0; y < 2; ++y)
+            for (int x = 0; x < 4; ++x) im.at(x, y) = Rgb(x + 1.5f, 10.0f * y, 0.25f);
+        return im;
+    }
+    static TextureLookup texel(int x, int y, int w = 4, int h = 2) {
+        return {(x + 0.5f) / w, (y + 0.5f) / h};
+    }
+};
+
+TEST_F(ImageTextureTest, EightBitTexelsDecodeByTheirEncoding) {
+    const std::string path = png();
+    TextureFileOptions o;
+    o.filter = TextureFilter::point;
+    o.encoding = color_encoding_from_name("sRGB");
+    const TextureFile srgb(path, o);
+    EXPECT_EQ(srgb.width(), 4);
+    EXPECT_EQ(srgb.height(), 2);
+    EXPECT_NEAR(srgb.rgb(texel(1, 0)).r, srgb_decode(64 / 255.0f), 1e-5);
+    EXPECT_NEAR(srgb.rgb(texel(2, 0)).r, srgb_decode(128 / 255.0f), 1e-5);
+    EXPECT_NEAR(srgb.rgb(texel(3, 1)).r, srgb_decode(40 / 255.0f), 1e-5);
+    EXPECT_NEAR(srgb.rgb(texel(0, 1)).g, srgb_decode(200 / 255.0f), 1e-5);
+    o.encoding = color_encoding_from_name("linear");
+    const TextureFile linear(path, o);
+    EXPECT_NEAR(linear.rgb(texel(1, 0)).r, 64 / 255.0f, 1e-5);
+    EXPECT_NEAR(linear.first_channel(texel(3, 0)), 1.0f, 1e-5);
+    EXPECT_NEAR(linear.rgb(texel(2, 1)).b, 2 / 255.0f, 1e-5);
+    o.encoding = color_encoding_from_name("gamma 2.2");
+    const TextureFile gamma(path, o);
+    EXPECT_NEAR(gamma.rgb(texel(2, 0)).r, std::pow(128 / 255.0f, 2.2f), 1e-5);
+}
+
+TEST_F(ImageTextureTest, FloatTexelsAreLinearWhateverTheEncoding) {
+    write_exr(file("t.exr"), float_image());
+    write_pfm(file("t.pfm"), float_image());
+    for (const char* name : {"t.exr", "t.pfm"}) {
+        TextureFileOptions o;
+        o.filter = TextureFilter::point;
+        o.encoding = color_encoding_from_name("sRGB"); // ignored for float data
+        const TextureFile t(file(name), o);
+        for (int y = 0; y < 2; ++y)
+            for (int x = 0; x < 4; ++x) {
+                const Rgb v = t.rgb(texel(x, y));
+                EXPECT_NEAR(v.r, x + 1.5f, 1e-4) << name << " " << x << "," << y;
+                EXPECT_NEAR(v.g, 10.0f * y, 1e-4) << name << " " << x << "," << y;
+                EXPECT_NEAR(v.b, 0.25f, 1e-5) << name;
+            }
+    }
+}
+
+TEST_F(ImageTextureTest, WrapModesDecideOutsideTheImage) {
+    write_exr(file("t.exr"), float_image());
+    // One texel beyond the right edge, and one beyond the top, at texel centres.
+    const TextureLookup right = {1 + 0.5f / 4, 0.25f}, above = {0.125f, -0.25f};
+    TextureFileOptions o;
+    o.wrap = TextureWrap::repeat;
+    const TextureFile repeat(file("t.exr"), o);
+    EXPECT_NEAR(repeat.rgb(right).r, 1.5f, 1e-4);  // texel (0, 0)
+    EXPECT_NEAR(repeat.rgb(above).g, 10.0f, 1e-4); // texel (0, 1)
+    o.wrap = TextureWrap::clamp;
+    const TextureFile clamp(file("t.exr"), o);
+    EXPECT_NEAR(clamp.rgb(right).r, 4.5f, 1e-4); // texel (3, 0)
+    EXPECT_NEAR(clamp.rgb(above).g, 0.0f, 1e-4); // texel (0, 0)
+    o.wrap = TextureWrap::black;
+    const TextureFile black(file("t.exr"), o);
+    EXPECT_EQ(black.rgb(right).r, 0);
+    EXPECT_EQ(black.rgb(above).b, 0);
+    EXPECT_NEAR(black.rgb(texel(3, 0)).r, 4.5f, 1e-4); // inside, unchanged
+}
+
+TEST_F(ImageTextureTest, BilinearInterpolatesBetweenTexelCentres) {
+    write_exr(file("t.exr"), float_image());
+    const TextureFile t(file("t.exr"), {}); // pbrt-v4's default: bilinear
+    // A quarter of the way from texel (1, 0) to (2, 0), and halfway down to row 1.
+    const Rgb v = t.rgb({(1.5f + 0.25f) / 4, 0.5f});
+    EXPECT_NEAR(v.r, 2.5f + 0.25f, 1e-4);
+    EXPECT_NEAR(v.g, 5.0f, 1e-4);
+}
+
+TEST_F(ImageTextureTest, AWideFootprintReadsACoarseMipLevel) {
+    // 16 × 16 texels alternating 0 and 255 (linear): a footprint of the whole image averages
+    // them to ½, the finest level gives the texel itself.
+    Image8 im(16, 16);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const uint8_t v = (x + y) % 2 ? 255 : 0;
+            im.set(x, y, v, v, v);
+        }
+    write_png8(file("checks.png"), im);
+    TextureFileOptions o;
+    o.encoding = color_encoding_from_name("linear");
+    for (TextureFilter f :
+         {TextureFilter::bilinear, TextureFilter::trilinear, TextureFilter::ewa}) {
+        o.filter = f;
+        const TextureFile t(file("checks.png"), o);
+        EXPECT_NEAR(t.first_channel(texel(1, 0, 16, 16)), 1.0f, 1e-4) << int(f);
+        TextureLookup wide = texel(1, 0, 16, 16);
+        wide.dsdx = wide.dtdy = 1;
+        EXPECT_NEAR(t.first_channel(wide), 0.5f, 0.05f) << int(f);
+    }
+}
+
+TEST_F(ImageTextureTest, ImageTextureRunsTUpAndScalesAndInverts) {
+    const std::string path = png();
+    TextureFileOptions o;
+    o.filter = TextureFilter::point;
+    o.encoding = color_encoding_from_name("linear");
+    const auto f = std::make_shared<TextureFile>(path, o);
+    TextureEvalContext c;
+    c.uv = {0.375f, 0.75f}; // column 1, the upper half of the image: the top row
+    ImageTextureParams p;
+    EXPECT_NEAR(ImageTexture<Rgb>(f, p).evaluate(c).r, 64 / 255.0f, 1e-5);
+    c.uv = {0.375f, 0.25f}; // the bottom row
+    EXPECT_NEAR(ImageTexture<float>(f, p).evaluate(c), 20 / 255.0f, 1e-5);
+    p.scale = 2;
+    p.invert = true;
+    EXPECT_NEAR(ImageTexture<float>(f, p).evaluate(c), 1 - 40 / 255.0f, 1e-5);
+    c.uv = {0.875f, 0.75f}; // code 255: 1 − 2 < 0 → 0
+    EXPECT_EQ(ImageTexture<float>(f, p).evaluate(c), 0);
+}
+
+TEST_F(ImageTextureTest, BadInputThrowsNamingTheFile) {
+    try {
+        TextureFile(file("missing.png"), {});
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(color_encoding_from_name("gamma -1"), Error);
+    EXPECT_THROW(color_encoding_from_name("srgb"), Error);
+    EXPECT_THROW(texture_wrap_from_name("mirror"), Error);
+    EXPECT_THROW(texture_filter_from_name("gaussian"), Error);
+}
+
+} // namespace
+} // namespace lumis
