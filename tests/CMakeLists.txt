@@ -24,7 +24,7 @@ set(LUMIS_TEST_LINKS_image     lumis_image lumis_test_support OpenEXR::OpenEXR I
 set(LUMIS_TEST_LINKS_geometry  lumis_geometry)
 set(LUMIS_TEST_LINKS_bsdfs     lumis_bsdfs lumis_test_stats fmt::fmt)
 set(LUMIS_TEST_LINKS_textures  lumis_textures lumis_test_support)
-set(LUMIS_TEST_LINKS_materials lumis_materials)
+set(LUMIS_TEST_LINKS_materials lumis_materials lumis_test_support)
 set(LUMIS_TEST_LINKS_lights    lumis_lights lumis_test_stats fmt::fmt)
 set(LUMIS_TEST_LINKS_scene     lumis_scene)
 set(LUMIS_TEST_LINKS_render    lumis_render lumis_test_stats fmt::fmt)

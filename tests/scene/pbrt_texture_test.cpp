@@ -1,0 +1,235 @@
+// Textures, bump maps and alpha cut-outs as the pbrt-v4 reader builds them: a textured material
+// gives each point its own BSDF (a checkerboard's two colours, an image's texels), a missing
+// image names the path tried and the directive, a displacement image tilts the shading normal as
+// its gradient says, and alpha removes a shape where it is 0 and half of it where it is ½.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "lumis/image/exr_io.h"
+#include "lumis/image/image8.h"
+#include "lumis/image/png_io.h"
+#include "lumis/math/error.h"
+#include "lumis/sampling/rng.h"
+#include "lumis/scene/pbrt/pbrt_scene.h"
+#include "support/temp_dir.h"
+
+namespace lumis::pbrt {
+namespace {
+
+const std::string kCamera = R"(LookAt 0 0 -5  0 0 0  0 1 0
+Camera "perspective" "float fov" [ 45 ]
+Film "rgb" "integer xresolution" [ 16 ] "integer yresolution" [ 16 ]
+WorldBegin
+)";
+
+// The square z = 0, |x|, |y| ≤ 4, facing the camera, uv running from (0, 0) at (−4, −4) to
+// (1, 1) at (4, 4).
+const std::string kPlane = R"(Shape "trianglemesh" "point3 P" [ -4 -4 0  4 -4 0  4 4 0  -4 4 0 ]
+  "point2 uv" [ 0 0  1 0  1 1  0 1 ] "integer indices" [ 0 1 2  0 2 3 ]
+)";
+
+class PbrtTextures : public testing_support::TempDirTest {
+  protected:
+    std::unique_ptr<Scene> load(const std::string& text) {
+        std::ofstream(file("scene.pbrt")) << text;
+        return load_pbrt_scene(file("scene.pbrt"), {}, settings);
+    }
+    std::string error_of(const std::string& text) {
+        try {
+            load(text);
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "";
+    }
+    // The hit of the ray from the camera through the world point (x, y, 0).
+    static std::optional<SurfaceHit> hit_at(const Scene& scene, float x, float y) {
+        const Vec3 o(0, 0, -5);
+        return scene.intersect(scene.to_render(Ray{o, normalize(Vec3(x, y, 0) - o)}));
+    }
+    // A diffuse point's reflectance: π f for directions along the normal.
+    static Rgb reflectance_at(const Scene& scene, float x, float y) {
+        const auto hit = hit_at(scene, x, y);
+        if (!hit) return Rgb(-1.0f);
+        ScratchBuffer scratch;
+        const ShadingPoint sp = scene.shade(*hit, SampledWavelengths::rgb(), scratch);
+        if (!sp.bsdf) return Rgb(0.0f);
+        const Spectrum f = sp.bsdf->eval({0, 0, 1}, {0, 0, 1});
+        return Rgb(f.r, f.g, f.b) * kPi;
+    }
+    static void expect_rgb(Rgb a, Rgb b, float tol, const char* what) {
+        EXPECT_NEAR(a.r, b.r, tol) << what;
+        EXPECT_NEAR(a.g, b.g, tol) << what;
+        EXPECT_NEAR(a.b, b.b, tol) << what;
+    }
+    SceneFileSettings settings;
+};
+
+TEST_F(PbrtTextures, ACheckerboardGivesEachSquareItsColour) {
+    const auto scene = load(kCamera + R"(
+Texture "checks" "spectrum" "checkerboard" "float uscale" 2 "float vscale" 2
+  "rgb tex1" [ 0.8 0.1 0.1 ] "rgb tex2" [ 0.1 0.1 0.8 ]
+Material "diffuse" "texture reflectance" "checks"
+)" + kPlane);
+    const Rgb red(0.8f, 0.1f, 0.1f), blue(0.1f, 0.1f, 0.8f);
+    // st = 2 uv: the quadrant x, y < 0 is square (0, 0) (tex1), x > 0 > y is (1, 0) (tex2).
+    expect_rgb(reflectance_at(*scene, -2, -2), red, 1e-5f, "lower left");
+    expect_rgb(reflectance_at(*scene, 2, -2), blue, 1e-5f, "lower right");
+    expect_rgb(reflectance_at(*scene, -2, 2), blue, 1e-5f, "upper left");
+    expect_rgb(reflectance_at(*scene, 2, 2), red, 1e-5f, "upper right");
+}
+
+TEST_F(PbrtTextures, AnImageMapGivesItsTexels) {
+    // 2 × 2 texels, 8-bit, sRGB by pbrt-v4's default for PNG: the top row red and green.
+    Image8 im(2, 2);
+    im.set(0, 0, 255, 0, 0);
+    im.set(1, 0, 0, 255, 0);
+    im.set(0, 1, 0, 0, 255);
+    im.set(1, 1, 128, 128, 128);
+    write_png8(file("tex.png"), im);
+    const auto scene = load(kCamera + R"(
+Texture "img" "spectrum" "imagemap" "string filename" "tex.png" "string filter" "point"
+Material "diffuse" "texture reflectance" "img"
+)" + kPlane);
+    expect_rgb(reflectance_at(*scene, -2, 2), Rgb(1, 0, 0), 1e-5f, "top left");
+    expect_rgb(reflectance_at(*scene, 2, 2), Rgb(0, 1, 0), 1e-5f, "top right");
+    expect_rgb(reflectance_at(*scene, -2, -2), Rgb(0, 0, 1), 1e-5f, "bottom left");
+    const float grey = std::pow((128 / 255.0f + 0.055f) / 1.055f, 2.4f);
+    expect_rgb(reflectance_at(*scene, 2, -2), Rgb(grey), 1e-4f, "bottom right (sRGB-decoded)");
+}
+
+TEST_F(PbrtTextures, AMissingImageNamesThePathAndTheDirective) {
+    const std::string e = error_of(kCamera +
+                                   "\n\nTexture \"img\" \"spectrum\" \"imagemap\" "
+                                   "\"string filename\" \"nope.png\"\n" +
+                                   kPlane);
+    EXPECT_NE(e.find(file("nope.png")), std::string::npos) << e;
+    EXPECT_NE(e.find("scene.pbrt:7:"), std::string::npos) << e;
+    const std::string n = error_of(kCamera +
+                                   "Material \"diffuse\" \"string normalmap\" "
+                                   "\"gone.png\"\n" +
+                                   kPlane);
+    EXPECT_NE(n.find(file("gone.png")), std::string::npos) << n;
+    EXPECT_NE(error_of(kCamera + "Texture \"c\" \"float\" \"checkerboard\" \"string mapping\" "
+                                 "\"cubic\"\n")
+                  .find("unknown texture mapping"),
+              std::string::npos);
+    EXPECT_NE(error_of(kCamera + "Texture \"i\" \"float\" \"imagemap\" \"string filename\" "
+                                 "\"x.png\" \"string wrap\" \"mirror\"\n")
+                  .find("wrap"),
+              std::string::npos);
+}
+
+TEST_F(PbrtTextures, ADisplacementImageTiltsTheShadingNormalByItsGradient) {
+    // A float ramp in u: texels 0, 1, 2, 3 (linear, EXR), bilinear between texel centres, so
+    // with "scale" ¼ the displacement is d(u) = u − ⅛ there, ∂d/∂u = 1. On the plane
+    // ∂p/∂u = (8, 0, 0) and ∂p/∂v = (0, 8, 0); with n = (0, 0, n_z), ∂p'/∂u = (8, 0, n_z) and
+    // n' ∝ (8, 0, n_z) × (0, 8, 0) = (−8 n_z, 0, 64), on n's side.
+    Image ramp(4, 1);
+    for (int x = 0; x < 4; ++x) ramp.at(x, 0) = Rgb(float(x));
+    write_exr(file("ramp.exr"), ramp);
+    const auto scene = load(kCamera + R"(
+Texture "bump" "float" "imagemap" "string filename" "ramp.exr" "float scale" 0.25
+Material "diffuse" "texture displacement" "bump"
+)" + kPlane);
+    const auto hit = hit_at(*scene, 0.1f, 0.3f);
+    ASSERT_TRUE(hit);
+    ScratchBuffer scratch;
+    const ShadingPoint sp = scene->shade(*hit, SampledWavelengths::rgb(), scratch);
+    ASSERT_NE(sp.bsdf, nullptr);
+    const Vec3 n = hit->si.ng;
+    Vec3 expected = normalize(Vec3(-8 * n.z, 0, 64));
+    if (dot(expected, n) < 0) expected = -expected;
+    EXPECT_NEAR(sp.ns.x, expected.x, 2e-3) << "n " << n.x << " " << n.y << " " << n.z;
+    EXPECT_NEAR(sp.ns.y, expected.y, 2e-3);
+    EXPECT_NEAR(sp.ns.z, expected.z, 2e-3);
+    EXPECT_GT(std::abs(sp.ns.x), 0.1f); // it did tilt
+}
+
+TEST_F(PbrtTextures, AlphaZeroSquaresAreSeenThrough) {
+    // A checkerboard alpha of 0 and 1 on the front plane; a second plane behind it at z = 2.
+    const auto scene = load(kCamera + R"(
+Texture "cut" "float" "checkerboard" "float uscale" 2 "float vscale" 2
+  "float tex1" 0 "float tex2" 1
+Material "diffuse"
+Shape "trianglemesh" "point3 P" [ -4 -4 0  4 -4 0  4 4 0  -4 4 0 ]
+  "point2 uv" [ 0 0  1 0  1 1  0 1 ] "integer indices" [ 0 1 2  0 2 3 ] "texture alpha" "cut"
+Shape "trianglemesh" "point3 P" [ -9 -9 2  9 -9 2  9 9 2  -9 9 2 ] "integer indices" [ 0 1 2  0 2 3 ]
+)");
+    const auto behind = [&](float x, float y) {
+        const auto h = hit_at(*scene, x, y);
+        return h && h->si.t > 7; // the front plane is 5.7 away there, the back one 8
+    };
+    EXPECT_TRUE(behind(-2, -2)); // alpha 0 (tex1)
+    EXPECT_FALSE(behind(2, -2)); // alpha 1
+    EXPECT_TRUE(behind(2, 2));
+    EXPECT_FALSE(behind(-2, 2));
+    // Shadow rays from the camera to points just short of the back plane see the same.
+    const auto blocked = [&](float x, float y) {
+        const Ray r = scene->to_render(Ray{{0, 0, -5}, Vec3(1.4f * x, 1.4f * y, 7) * 0.95f, 0, 1});
+        std::array<uint8_t, 1> b{};
+        scene->occluded_batch(std::span(&r, 1), b, RayCoherence::incoherent);
+        return b[0] != 0;
+    };
+    EXPECT_FALSE(blocked(-2, -2));
+    EXPECT_TRUE(blocked(2, -2));
+}
+
+TEST_F(PbrtTextures, AlphaHalfLetsHalfTheRaysThrough) {
+    // Constant ½ and a texture reading ½ everywhere: each ray passes with probability ½, so of
+    // n = 4000 rays the number that pass is Binomial(n, ½); |k − n/2| < 4·√n/2 fails with
+    // probability 6e-5 (normal approximation) for each of the four counts. Fixed seed.
+    for (const std::string& alpha :
+         {std::string("\"float alpha\" 0.5"), std::string("\"texture alpha\" \"half\"")}) {
+        const auto scene = load(kCamera + R"(
+Texture "half" "float" "checkerboard" "float tex1" 0.5 "float tex2" 0.5
+Material "diffuse"
+Shape "trianglemesh" "point3 P" [ -4 -4 0  4 -4 0  4 4 0  -4 4 0 ]
+  "point2 uv" [ 0 0  1 0  1 1  0 1 ] "integer indices" [ 0 1 2  0 2 3 ] )" +
+                                alpha + "\n");
+        Pcg32 rng(7, 1);
+        const int n = 4000;
+        int hits = 0, blocked = 0;
+        std::vector<Ray> rays;
+        for (int i = 0; i < n; ++i) {
+            const Vec3 o(rng.next_float() * 2 - 1, rng.next_float() * 2 - 1, -3);
+            const Vec3 d = normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, 1));
+            const Ray r = scene->to_render(Ray{o, d});
+            hits += scene->intersect(r).has_value();
+            rays.push_back(Ray{r.o, d * 10, 0, 1});
+        }
+        std::vector<uint8_t> b(rays.size());
+        scene->occluded_batch(rays, b, RayCoherence::incoherent);
+        for (uint8_t x : b) blocked += x;
+        const double bound = 4 * std::sqrt(double(n)) / 2;
+        EXPECT_LT(std::abs(hits - n / 2.0), bound) << alpha << ": " << hits;
+        EXPECT_LT(std::abs(blocked - n / 2.0), bound) << alpha << ": " << blocked;
+    }
+}
+
+TEST_F(PbrtTextures, TexturedConductorsAndCoatsBuildPerPoint) {
+    const auto scene = load(kCamera + R"(
+Texture "r" "float" "checkerboard" "float uscale" 2 "float vscale" 2
+  "float tex1" 0.01 "float tex2" 0.5
+Texture "c" "spectrum" "checkerboard" "float uscale" 2 "float vscale" 2
+  "rgb tex1" [ 0.9 0.9 0.9 ] "rgb tex2" [ 0.1 0.1 0.1 ]
+MakeNamedMaterial "metal" "string type" "conductor" "texture roughness" "r"
+MakeNamedMaterial "coat" "string type" "coateddiffuse" "texture reflectance" "c"
+MakeNamedMaterial "both" "string type" "mix" "string materials" [ "metal" "coat" ]
+  "texture amount" "r"
+NamedMaterial "both"
+)" + kPlane);
+    // Each point builds a BSDF; the coat's albedo differs between squares.
+    for (float x : {-2.f, 2.f})
+        for (float y : {-2.f, 2.f}) {
+            const auto hit = hit_at(*scene, x, y);
+            ASSERT_TRUE(hit);
+            ScratchBuffer scratch;
+            EXPECT_NE(scene->shade(*hit, SampledWavelengths::rgb(), scratch).bsdf, nullptr);
+        }
+}
+
+} // namespace
+} // namespace lumis::pbrt
