@@ -231,5 +231,26 @@ NamedMaterial "both"
         }
 }
 
+TEST_F(PbrtTextures, DiffuseTransmissionReflectsAndTransmitsItsScaledColours) {
+    const auto scene = load(kCamera + R"(
+Texture "c" "spectrum" "checkerboard" "float uscale" 2 "float vscale" 2
+  "rgb tex1" [ 0.2 0.2 0.2 ] "rgb tex2" [ 0.4 0.4 0.4 ]
+Material "diffusetransmission" "texture reflectance" "c" "rgb transmittance" [ 0.1 0.3 0.5 ]
+  "float scale" 2
+)" + kPlane);
+    for (const auto [x, r] : {std::pair{-2.f, 0.4f}, std::pair{2.f, 0.8f}}) {
+        const auto hit = hit_at(*scene, x, -2);
+        ASSERT_TRUE(hit);
+        ScratchBuffer scratch;
+        const ShadingPoint sp = scene->shade(*hit, SampledWavelengths::rgb(), scratch);
+        ASSERT_NE(sp.bsdf, nullptr);
+        EXPECT_NEAR(sp.bsdf->eval({0, 0, 1}, {0.6f, 0, 0.8f}).r * kPi, r, 1e-5) << x;
+        const Spectrum t = sp.bsdf->eval({0, 0, 1}, {0, 0.6f, -0.8f}) * kPi;
+        EXPECT_NEAR(t.r, 0.2f, 1e-5);
+        EXPECT_NEAR(t.g, 0.6f, 1e-5);
+        EXPECT_NEAR(t.b, 1.0f, 1e-5); // 2 · 0.5, clamped to 1
+    }
+}
+
 } // namespace
 } // namespace lumis::pbrt

@@ -10,12 +10,15 @@
 
 namespace lumis {
 
-inline Spectrum reflectance_at(const SpectrumTexture& t, const TextureEvalContext& ctx,
-                               const SampledWavelengths& lambda) {
-    const Rgb c = t.evaluate(ctx);
+inline Spectrum reflectance_spectrum(Rgb c, const SampledWavelengths& lambda) {
     return to_spectrum(
         Rgb(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f)),
         lambda, ColorRole::reflectance);
+}
+
+inline Spectrum reflectance_at(const SpectrumTexture& t, const TextureEvalContext& ctx,
+                               const SampledWavelengths& lambda) {
+    return reflectance_spectrum(t.evaluate(ctx), lambda);
 }
 
 inline Spectrum unbounded_at(const SpectrumTexture& t, const TextureEvalContext& ctx,

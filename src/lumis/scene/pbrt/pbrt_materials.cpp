@@ -20,6 +20,7 @@
 #include "lumis/materials/conductor_material.h"
 #include "lumis/materials/dielectric_material.h"
 #include "lumis/materials/diffuse_material.h"
+#include "lumis/materials/diffuse_transmission_material.h"
 #include "lumis/materials/mix_material.h"
 #include "lumis/math/blackbody.h"
 #include "lumis/math/error.h"
@@ -372,6 +373,14 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                 result.material = std::make_shared<BsdfMaterial>(
                     std::make_shared<DielectricBsdf>(eta, roughness("")));
             }
+        } else if (type == "diffusetransmission") {
+            // pbrt-v4's defaults: reflectance and transmittance 0.25, scale 1.
+            const auto rgb = [&](const char* name) {
+                const auto t = spectrum_texture_param(params, name, false, loc);
+                return t ? t : constant_texture(Rgb(0.25f));
+            };
+            result.material = std::make_shared<DiffuseTransmissionMaterial>(
+                rgb("reflectance"), rgb("transmittance"), float(params.get_float("scale", 1)));
         } else if (type == "coateddiffuse" || type == "coatedconductor") {
             result.material = make_coated_material(type, params, loc);
         } else if (type == "mix") {

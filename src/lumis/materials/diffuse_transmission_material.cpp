@@ -1,0 +1,18 @@
+#include "lumis/materials/diffuse_transmission_material.h"
+
+#include "lumis/bsdfs/diffuse_transmission.h"
+#include "lumis/materials/material_inputs.h"
+
+namespace lumis {
+
+const Bsdf* DiffuseTransmissionMaterial::bsdf(const SurfaceInteraction& si,
+                                              const SampledWavelengths& lambda,
+                                              ScratchBuffer& scratch) const {
+    const TextureEvalContext ctx(si);
+    const Spectrum rs = reflectance_spectrum(r_->evaluate(ctx) * scale_, lambda);
+    const Spectrum ts = reflectance_spectrum(t_->evaluate(ctx) * scale_, lambda);
+    if (rs.is_black() && ts.is_black()) return nullptr;
+    return scratch.make<DiffuseTransmissionBsdf>(rs, ts);
+}
+
+} // namespace lumis
