@@ -209,6 +209,7 @@ std::unique_ptr<Scene> load_scene(RenderSetup& s) {
         scene->set_resolution(w, h);
     }
     apply_file_settings(s, loaded.settings);
+    scene->set_footprint_spp(s.spp);
     if (loaded.settings.crop_window && !s.given.count("--crop"))
         s.crop = crop_pixels(*loaded.settings.crop_window, scene->camera().width(),
                              scene->camera().height());

@@ -177,6 +177,30 @@ Shape "trianglemesh" "point3 P" [ -9 -9 2  9 -9 2  9 9 2  -9 9 2 ] "integer indi
     EXPECT_TRUE(blocked(2, -2));
 }
 
+TEST_F(PbrtTextures, AnAlphaCutSphereShowsItsFarSide) {
+    // A planar checkerboard in z (s = z): alpha 0 for z in [−1, 0), 1 for z in [0, 1). The
+    // sphere of radius 0.6 at the origin: its near side (z = −0.6) is cut out, its far side
+    // (z = 0.6) not; with alpha 0 everywhere the ray passes both.
+    for (const bool far_side_opaque : {true, false}) {
+        const auto scene = load(kCamera +
+                                "Texture \"cut\" \"float\" \"checkerboard\" "
+                                "\"string mapping\" \"planar\" "
+                                "\"vector3 v1\" [ 0 0 1 ] \"vector3 v2\" [ 0 0 0 ] "
+                                "\"float tex1\" " +
+                                std::string(far_side_opaque ? "1" : "0") +
+                                " \"float tex2\" 0\nMaterial \"diffuse\"\n"
+                                "Shape \"sphere\" \"float radius\" 0.6 \"texture alpha\" "
+                                "\"cut\"\n");
+        const auto h = hit_at(*scene, 0, 0);
+        ASSERT_EQ(h.has_value(), far_side_opaque);
+        if (h) EXPECT_NEAR(h->si.t, 5.6f, 1e-4);
+        const Ray r = scene->to_render(Ray{{0, 0, -5}, {0, 0, 10}, 0, 1});
+        std::array<uint8_t, 1> b{};
+        scene->occluded_batch(std::span(&r, 1), b, RayCoherence::incoherent);
+        EXPECT_EQ(b[0] != 0, far_side_opaque);
+    }
+}
+
 TEST_F(PbrtTextures, AlphaHalfLetsHalfTheRaysThrough) {
     // Constant ½ and a texture reading ½ everywhere: each ray passes with probability ½, so of
     // n = 4000 rays the number that pass is Binomial(n, ½); |k − n/2| < 4·√n/2 fails with

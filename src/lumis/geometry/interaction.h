@@ -13,6 +13,9 @@
 // material that asks (Material::needs_parametrisation: textures, bump maps).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "lumis/math/ray.h"
 #include "lumis/math/vec.h"
 
@@ -34,11 +37,35 @@ struct SurfaceInteraction {
     bool parametrised = false; // uv and the derivatives below are filled in
     Vec2 uv;
     Vec3 dpdu, dpdv, dndu, dndv;
+    // The pixel footprint here, for texture filtering: how p and uv change across a pixel
+    // (zero unless set_footprint was called; Scene::shade does so for textured materials).
+    Vec3 dpdx, dpdy;
+    float dudx = 0, dvdx = 0, dudy = 0, dvdy = 0;
     Vec3 wo; // unit, toward where the ray came from
     float t = 0;
     unsigned geometry_id = 0, primitive_id = 0;
 
     Receiver receiver() const { return {p, ng, p_error}; }
+
+    // Sets the footprint from ∂p/∂x, ∂p/∂y (parametrised interactions only): ∂u/∂x, ∂v/∂x are
+    // the least-squares solution of ∂p/∂x = ∂p/∂u ∂u/∂x + ∂p/∂v ∂v/∂x (likewise for y), clamped
+    // to ±10⁸ (PBRT 4th ed., sec. 10.1.1).
+    void set_footprint(Vec3 px, Vec3 py) {
+        dpdx = px;
+        dpdy = py;
+        const float a00 = dot(dpdu, dpdu), a01 = dot(dpdu, dpdv), a11 = dot(dpdv, dpdv);
+        float inv = 1 / (a00 * a11 - a01 * a01);
+        if (!std::isfinite(inv)) inv = 0;
+        const auto solve = [&](Vec3 d, float& du, float& dv) {
+            const float b0 = dot(dpdu, d), b1 = dot(dpdv, d);
+            du = (a11 * b0 - a01 * b1) * inv;
+            dv = (a00 * b1 - a01 * b0) * inv;
+            du = std::isfinite(du) ? std::clamp(du, -1e8f, 1e8f) : 0;
+            dv = std::isfinite(dv) ? std::clamp(dv, -1e8f, 1e8f) : 0;
+        };
+        solve(px, dudx, dvdx);
+        solve(py, dudy, dvdy);
+    }
 
     // A ray from this point along d (not necessarily unit).
     Ray spawn_ray(Vec3 d) const { return Ray{offset_ray_origin(p, p_error, ng, d), d}; }

@@ -36,7 +36,7 @@ SurfaceInteraction bump_mapped(const SurfaceInteraction& si, const FloatTexture&
     const ShadingTangents t = shading_tangents(si);
     const TextureEvalContext ctx(si);
     TextureEvalContext shifted = ctx;
-    // Zero footprint (textures/texture.h): pbrt-v4's fallback step.
+    // Half the footprint's extent in u, or pbrt-v4's fallback step without a footprint.
     const float du = 0.5f * (std::abs(ctx.dudx) + std::abs(ctx.dudy)) > 0
                          ? 0.5f * (std::abs(ctx.dudx) + std::abs(ctx.dudy))
                          : 0.0005f;

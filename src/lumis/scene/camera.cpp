@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "lumis/math/error.h"
+#include "lumis/math/frame.h"
 #include "lumis/sampling/warp.h"
 
 namespace lumis {
@@ -15,6 +16,45 @@ std::array<float, 4> default_screen_window(int width, int height) {
     if (aspect > 1) return {-aspect, aspect, -1, 1};
     return {-1, 1, -1 / aspect, 1 / aspect};
 }
+} // namespace
+
+namespace {
+
+// A rotation taking the unit vector `from` to the unit vector `to`, as the product of two
+// reflections, through an axis nearly perpendicular to both (pbrt-v4's RotateFromTo, PBRT 4th ed.,
+// sec. 3.9.7), in camera space.
+struct Rotation {
+    float m[3][3];
+    Vec3 apply(Vec3 v) const {
+        return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
+                m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+                m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
+    }
+    Vec3 apply_inverse(Vec3 v) const { // the transpose
+        return {m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
+                m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
+                m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z};
+    }
+};
+
+Rotation rotate_from_to(Vec3 from, Vec3 to) {
+    Vec3 refl;
+    if (std::abs(from.x) < 0.72f && std::abs(to.x) < 0.72f)
+        refl = {1, 0, 0};
+    else if (std::abs(from.y) < 0.72f && std::abs(to.y) < 0.72f)
+        refl = {0, 1, 0};
+    else
+        refl = {0, 0, 1};
+    const Vec3 u = refl - from, v = refl - to;
+    const float uu = dot(u, u), vv = dot(v, v), uv = dot(u, v);
+    Rotation r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            r.m[i][j] = (i == j ? 1.0f : 0.0f) - 2 / uu * u[i] * u[j] - 2 / vv * v[i] * v[j] +
+                        4 * uv / (uu * vv) * v[i] * u[j];
+    return r;
+}
+
 } // namespace
 
 PerspectiveCamera::PerspectiveCamera(const Transform& camera_to_world, float fov_degrees, int width,
@@ -43,6 +83,47 @@ PerspectiveCamera::PerspectiveCamera(const Transform& camera_to_world, float fov
     corner_ = camera_to_world_.vector(Vec3(x0 * t, y1 * t, 1.0f));
     lens_x_ = camera_to_world_.vector(Vec3(options.lens_radius, 0, 0));
     lens_y_ = camera_to_world_.vector(Vec3(0, options.lens_radius, 0));
+    find_minimum_differentials(x0 * t, y1 * t, (x1 - x0) * t / float(width),
+                               -(y1 - y0) * t / float(height));
+}
+
+// pbrt-v4's FindMinimumDifferentials: 512 pinhole rays along the film's diagonal (the lens centre
+// for a thin lens), each against the rays one raster step to the right and down, unit directions
+// compared in the frame of the ray (math/frame.h, Duff et al., as pbrt-v4's Frame::FromZ).
+void PerspectiveCamera::find_minimum_differentials(float x0, float y1, float sx, float sy) {
+    constexpr int n = 512;
+    float best_x = INFINITY, best_y = INFINITY;
+    for (int i = 0; i < n; ++i) {
+        const float rx = float(i) / (n - 1) * float(width_),
+                    ry = float(i) / (n - 1) * float(height_);
+        const Vec3 d(x0 + sx * rx, y1 + sy * ry, 1);
+        const Frame f(normalize(d));
+        const Vec3 dx = normalize(f.to_local(normalize(d + Vec3(sx, 0, 0)))) - Vec3(0, 0, 1);
+        const Vec3 dy = normalize(f.to_local(normalize(d + Vec3(0, sy, 0)))) - Vec3(0, 0, 1);
+        if (length(dx) < best_x) best_x = length(dx), min_dir_dx_ = dx;
+        if (length(dy) < best_y) best_y = length(dy), min_dir_dy_ = dy;
+    }
+}
+
+void PerspectiveCamera::approximate_dp_dxy(Vec3 p, Vec3 n, float scale, Vec3& dpdx,
+                                           Vec3& dpdy) const {
+    const Transform camera_from_world = camera_to_world_.inverse();
+    const Vec3 pc = camera_from_world.point(p);
+    const Vec3 nc = normalize(camera_from_world.normal(n));
+    dpdx = dpdy = Vec3{};
+    if (!(length_squared(pc) > 0)) return;
+    // Turn p onto the +z axis: the footprint's ray runs straight at it.
+    const Rotation down_z = rotate_from_to(normalize(pc), {0, 0, 1});
+    const Vec3 pz = down_z.apply(pc), nz = down_z.apply(nc);
+    const float plane = nz.z * pz.z; // the tangent plane: dot(nz, x) = plane
+    const auto offset = [&](Vec3 dir_differential) {
+        const Vec3 d = Vec3(0, 0, 1) + dir_differential;
+        const float t = plane / dot(nz, d);
+        if (!std::isfinite(t)) return Vec3{};
+        return camera_to_world_.vector(down_z.apply_inverse(d * t - pz)) * scale;
+    };
+    dpdx = offset(min_dir_dx_);
+    dpdy = offset(min_dir_dy_);
 }
 
 Ray PerspectiveCamera::generate_ray(Vec2 raster, Vec2 u_lens) const {

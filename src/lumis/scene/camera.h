@@ -52,6 +52,14 @@ class PerspectiveCamera {
     PerspectiveCamera transformed(const Transform& t) const;
     const Transform& camera_to_world() const { return camera_to_world_; }
     Vec3 position() const { return origin_; }
+    // pbrt-v4's estimate of a pixel's footprint at a surface point p with unit normal n (both in
+    // this camera's space of origin, i.e. render space; Camera::Approximate_dp_dxy, PBRT 4th ed.,
+    // sec. 10.1.1): the camera's smallest change of the unit ray direction per raster step
+    // (over the film's diagonal, found once at construction), applied to a ray aimed straight
+    // at p and met with p's tangent plane, times `scale` (pbrt-v4: max(1/8, 1/√spp)). Used at
+    // every depth, the camera's own hits included (pbrt-v4 uses the camera ray's exact
+    // differentials there). Zero where the tangent plane is edge-on to the ray.
+    void approximate_dp_dxy(Vec3 p, Vec3 n, float scale, Vec3& dpdx, Vec3& dpdy) const;
     // The sampler dimensions a camera sample takes: the film position (2), and the lens point
     // (2 more) for a thin lens. The integrator's dimensions start after these.
     uint32_t sample_dimensions() const { return has_lens() ? 4 : 2; }
@@ -61,6 +69,10 @@ class PerspectiveCamera {
     // Cached for generate_ray: the eye, the world-space offsets of one raster step in x and y
     // and of the top-left corner on the z = 1 plane of camera space, and the lens axes.
     Vec3 origin_, step_x_, step_y_, corner_, lens_x_, lens_y_;
+    // The smallest change of the unit ray direction per raster step in x and y, camera space, in
+    // the frame of the ray (approximate_dp_dxy).
+    Vec3 min_dir_dx_, min_dir_dy_;
+    void find_minimum_differentials(float x0, float y1, float sx, float sy);
     float fov_;
     int width_, height_;
     CameraOptions options_;

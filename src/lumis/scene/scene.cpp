@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -133,6 +134,16 @@ void Scene::parametrise(SurfaceInteraction& si) const {
         geo.sphere->parametrise(si);
 }
 
+void Scene::set_footprint(SurfaceInteraction& si) const {
+    Vec3 dpdx, dpdy;
+    camera_.approximate_dp_dxy(si.p, si.ng, footprint_scale_, dpdx, dpdy);
+    si.set_footprint(dpdx, dpdy);
+}
+
+void Scene::set_footprint_spp(int spp) {
+    footprint_scale_ = std::max(0.125f, 1 / std::sqrt(float(std::max(spp, 1))));
+}
+
 ShadingPoint Scene::shade(const SurfaceHit& hit, const SampledWavelengths& lambda,
                           ScratchBuffer& scratch) const {
     if (!hit.material) return {nullptr, hit.si.ns};
@@ -140,6 +151,7 @@ ShadingPoint Scene::shade(const SurfaceHit& hit, const SampledWavelengths& lambd
         return hit.material->shade(hit.si, lambda, scratch);
     SurfaceInteraction si = hit.si;
     parametrise(si);
+    set_footprint(si);
     return hit.material->shade(si, lambda, scratch);
 }
 

@@ -85,6 +85,11 @@ class Scene {
     std::optional<SurfaceHit> intersect(const Ray& ray) const;
     // Fills an interaction's uv and derivatives (interaction.h), once.
     void parametrise(SurfaceInteraction& si) const;
+    // Sets a parametrised interaction's pixel footprint, for texture filtering: the camera's
+    // estimate (PerspectiveCamera::approximate_dp_dxy) at pbrt-v4's scale max(1/8, 1/√spp).
+    void set_footprint(SurfaceInteraction& si) const;
+    // The samples per pixel that scale sets the footprint for (default 64: a scale of 1/8).
+    void set_footprint_spp(int spp);
     // The BSDF at a hit, by its material (null where nothing reflects), and the shading normal
     // of its frame (the hit's, or its material's bump-mapped one); the hit is parametrised first
     // when the material asks for it. The BSDF lives until `scratch` is reset.
@@ -139,6 +144,7 @@ class Scene {
     std::vector<uint32_t> infinite_;
     LightSampler light_sampler_;
     Bounds3 bounds_;
+    float footprint_scale_ = 0.125f;
     bool committed_ = false;
 };
 

@@ -1,8 +1,8 @@
 // pbrt-v4's 2D "checkerboard" texture (PBRT 4th ed., sec. 10.5): tex1 on the squares where
 // ⌊s⌋ + ⌊t⌋ is even, tex2 on the others, (s, t) from a 2D mapping. Filtered as pbrt-v4 filters
 // it by default: the checkerboard integrated in closed form against a triangle filter of
-// half-width 1.5·max(|∂s/∂x|, |∂s/∂y|) in s (and likewise in t). With lumis' zero footprint
-// (texture.h) this is the point value.
+// half-width 1.5·max(|∂s/∂x|, |∂s/∂y|) in s (and likewise in t); with a zero footprint, the
+// point value.
 #pragma once
 
 #include <memory>

@@ -6,9 +6,9 @@
 //
 // TextureEvalContext is what a texture may read of the point: its position in render space, the
 // geometric normal, the surface's (u, v), and the footprint of a pixel there (∂p/∂x, ∂p/∂y,
-// ∂u/∂x, …). lumis does not trace ray differentials yet: the footprint is zero, so image textures
-// are read at their finest MIP level (bilinear between texels by default) and the checkerboard is
-// point-sampled; pbrt-v4 estimates it at every hit (Camera::Approximate_dp_dxy).
+// ∂u/∂x, …), which image textures filter over (their MIP level) and the checkerboard integrates.
+// The scene estimates it at every textured hit as pbrt-v4 does (Scene::set_footprint, after
+// Camera::Approximate_dp_dxy); a zero footprint reads the finest level.
 #pragma once
 
 #include <memory>
@@ -28,7 +28,9 @@ struct TextureEvalContext {
 
     TextureEvalContext() = default;
     // The point of a parametrised interaction (interaction.h).
-    explicit TextureEvalContext(const SurfaceInteraction& si) : p(si.p), n(si.ng), uv(si.uv) {}
+    explicit TextureEvalContext(const SurfaceInteraction& si)
+        : p(si.p), dpdx(si.dpdx), dpdy(si.dpdy), n(si.ng), uv(si.uv), dudx(si.dudx), dudy(si.dudy),
+          dvdx(si.dvdx), dvdy(si.dvdy) {}
 };
 
 template <typename T>

@@ -25,8 +25,7 @@ Error error_at(const FileLocation& loc, const std::string& message) {
 }
 
 // pbrt-v4's TextureMapping2D::Create: "mapping" uv (default), spherical, cylindrical, planar.
-TextureMapping2D texture_mapping(const ParamList& params, const Transform& render_from_texture,
-                                 const FileLocation& loc) {
+TextureMapping2D texture_mapping(const ParamList& params, const Transform& render_from_texture) {
     const std::string type = params.get_string("mapping", "uv");
     const auto f = [&](const char* name, float fallback) {
         return float(params.get_float(name, fallback));
@@ -43,7 +42,6 @@ TextureMapping2D texture_mapping(const ParamList& params, const Transform& rende
                    fmt::format("unknown texture mapping \"{}\" (expected uv, spherical, "
                                "cylindrical or planar)",
                                type));
-    (void)loc;
 }
 
 // pbrt-v4's default encoding of an image file: sRGB for 8-bit formats (PNG, JPEG, TGA, …),
@@ -134,7 +132,7 @@ std::shared_ptr<const Texture<T>> SceneBuilder::make_texture(const std::string& 
     }
     if (c == "checkerboard" && params.get_int("dimension", 2) == 2)
         return std::make_shared<CheckerboardTexture<T>>(
-            texture_mapping(params, render_from_texture, loc), input("tex1", 1), input("tex2", 0));
+            texture_mapping(params, render_from_texture), input("tex1", 1), input("tex2", 0));
     if (c == "imagemap") {
         const std::string name = params.get_string("filename", "");
         if (name.empty()) throw error_at(loc, "imagemap: no \"string filename\"");
@@ -145,7 +143,7 @@ std::shared_ptr<const Texture<T>> SceneBuilder::make_texture(const std::string& 
         options.encoding =
             color_encoding_from_name(params.get_string("encoding", default_encoding(name)));
         ImageTextureParams p;
-        p.mapping = texture_mapping(params, render_from_texture, loc);
+        p.mapping = texture_mapping(params, render_from_texture);
         p.scale = float(params.get_float("scale", 1));
         p.invert = params.get_bool("invert", false);
         return std::make_shared<ImageTexture<T>>(texture_file(name, options, loc), p);
