@@ -140,16 +140,12 @@ std::optional<Rgb> SceneBuilder::spectrum_param(const ParamList& params, const s
             return reduce(read_spectrum_file(file, p->location));
         }
     case ParamType::texture: {
-        const auto it = spectrum_textures_.find(p->strings[0]);
-        if (it == spectrum_textures_.end())
-            throw error_at(p->location, fmt::format("texture '{}' is not defined (as a spectrum "
-                                                    "texture)",
-                                                    p->strings[0]));
-        if (!it->second->is_constant())
+        const auto& texture = named_spectrum_texture(*p);
+        if (!texture->is_constant())
             throw error_at(p->location, fmt::format("\"{}\" takes a constant here, not the "
                                                     "varying texture '{}'",
                                                     name, p->strings[0]));
-        return it->second->evaluate({});
+        return texture->evaluate({});
     }
     case ParamType::real:
         // A float where a spectrum is expected: pbrt-v4 takes it as a constant spectrum.
@@ -173,16 +169,12 @@ std::optional<float> SceneBuilder::float_param(const ParamList& params, const st
         return float(p->numbers[0]);
     }
     if (p->type == ParamType::texture) {
-        const auto it = float_textures_.find(p->strings[0]);
-        if (it == float_textures_.end())
-            throw error_at(p->location, fmt::format("texture '{}' is not defined (as a float "
-                                                    "texture)",
-                                                    p->strings[0]));
-        if (!it->second->is_constant())
+        const auto& texture = named_float_texture(*p);
+        if (!texture->is_constant())
             throw error_at(p->location, fmt::format("\"{}\" takes a constant here, not the "
                                                     "varying texture '{}'",
                                                     name, p->strings[0]));
-        return it->second->evaluate({});
+        return texture->evaluate({});
     }
     if (p->type == ParamType::spectrum || p->type == ParamType::rgb ||
         p->type == ParamType::blackbody) {

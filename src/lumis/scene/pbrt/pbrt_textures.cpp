@@ -53,21 +53,34 @@ std::string default_encoding(const std::string& file) {
     return "sRGB";
 }
 
+template <typename T>
+const std::shared_ptr<const T>&
+named_texture(const std::map<std::string, std::shared_ptr<const T>>& table, const Param& p,
+              const char* kind) {
+    const auto it = table.find(p.strings[0]);
+    if (it == table.end())
+        throw error_at(p.location, fmt::format("texture '{}' is not defined (as a {} texture)",
+                                               p.strings[0], kind));
+    return it->second;
+}
+
 } // namespace
+
+const std::shared_ptr<const FloatTexture>& SceneBuilder::named_float_texture(const Param& p) const {
+    return named_texture(float_textures_, p, "float");
+}
+
+const std::shared_ptr<const SpectrumTexture>&
+SceneBuilder::named_spectrum_texture(const Param& p) const {
+    return named_texture(spectrum_textures_, p, "spectrum");
+}
 
 std::shared_ptr<const FloatTexture> SceneBuilder::float_texture_param(const ParamList& params,
                                                                       const std::string& name,
                                                                       const FileLocation& loc) {
     const Param* p = params.find(name);
     if (!p) return nullptr;
-    if (p->type == ParamType::texture) {
-        const auto it = float_textures_.find(p->strings[0]);
-        if (it == float_textures_.end())
-            throw error_at(p->location, fmt::format("texture '{}' is not defined (as a float "
-                                                    "texture)",
-                                                    p->strings[0]));
-        return it->second;
-    }
+    if (p->type == ParamType::texture) return named_float_texture(*p);
     return constant_texture(*float_param(params, name, loc));
 }
 
@@ -76,14 +89,7 @@ SceneBuilder::spectrum_texture_param(const ParamList& params, const std::string&
                                      bool unbounded, const FileLocation& loc) {
     const Param* p = params.find(name);
     if (!p) return nullptr;
-    if (p->type == ParamType::texture) {
-        const auto it = spectrum_textures_.find(p->strings[0]);
-        if (it == spectrum_textures_.end())
-            throw error_at(p->location, fmt::format("texture '{}' is not defined (as a spectrum "
-                                                    "texture)",
-                                                    p->strings[0]));
-        return it->second;
-    }
+    if (p->type == ParamType::texture) return named_spectrum_texture(*p);
     return constant_texture(*spectrum_param(params, name, unbounded, loc));
 }
 

@@ -150,6 +150,10 @@ class SceneBuilder final : public ParserTarget {
     // name; null if absent.
     std::shared_ptr<const FloatTexture>
     float_texture_param(const ParamList& params, const std::string& name, const FileLocation& loc);
+    // The texture a "texture" parameter names; lumis::Error at the parameter when there is none
+    // of that name (and kind).
+    const std::shared_ptr<const FloatTexture>& named_float_texture(const Param& p) const;
+    const std::shared_ptr<const SpectrumTexture>& named_spectrum_texture(const Param& p) const;
     std::shared_ptr<const SpectrumTexture> spectrum_texture_param(const ParamList& params,
                                                                   const std::string& name,
                                                                   bool unbounded,
