@@ -32,6 +32,10 @@
 //   (e) determinism and two-sidedness: eval, pdf and sample are functions of their arguments,
 //       and f(−wo, −wi) = f(wo, wi), pdf likewise, sample(−wo) the mirror of sample(wo); f = 0
 //       across the surface; sample() says pdf_is_proportional; flags().
+//   (f) an analog random walk in the slab, written in the test from the interfaces' own sample(),
+//       agrees with sample()'s albedo for rough coats over Lambert and over a conductor;
+//   (g) pbrt-v4's exit weight (LayeredExitWeight::pbrt_v4) is brighter than the consistent one
+//       only where the coat is rough.
 // No chi-square of sample() against pdf(): pdf() is not sample()'s density (layered.h), so such
 // a test would fail for a correct implementation. (a)'s rings play its role: they compare where
 // sample()'s weight goes against what eval() predicts there.
@@ -239,6 +243,70 @@ TEST(LayeredExitWeight, PbrtV4sWeightIsBrighterOnlyWhereTheCoatIsRough) {
     EXPECT_EQ(layered_exit_weight_from_name("pbrt-v4"), LayeredExitWeight::pbrt_v4);
     EXPECT_EQ(layered_exit_weight_from_name("consistent"), LayeredExitWeight::consistent);
     EXPECT_THROW(layered_exit_weight_from_name("pbrt"), Error);
+}
+
+// An independent estimate: the analog random walk in the slab, written here from the interfaces'
+// own sample() (both lobes, each with its Fresnel choice) and Tr = exp(−thickness/|cos θ|) per
+// crossing: enter or reflect at the coat, bounce off the base, leave or reflect back at the coat,
+// until the walk leaves (or 200 events). Its mean weight is the directional albedo
+// ∫ f |cos θi| dωi, which sample()'s weights (max depth raised to 200 so that neither walk is
+// cut) must match — the check of the layered walk's bookkeeping that (a) cannot make, since
+// there eval() and sample() share it. Rough coats (the killeroo's and a conductor's), θo ∈ {0°,
+// 45°, 70°}; 4.5 standard errors (the file's kZ).
+Spectrum analog_walk(const DielectricBsdf& top, const Bsdf& bottom, float thickness, Vec3 wo,
+                     Pcg32& rng) {
+    const auto next = [&rng] { return std::min(rng.next_float(), 0x1.fffffep-1f); };
+    auto s = top.sample(wo, next(), {next(), next()});
+    if (!s) return {};
+    Spectrum beta = s->f * (std::abs(s->wi.z) / s->pdf);
+    if (s->wi.z > 0) return beta; // reflected by the coat
+    Vec3 w = s->wi;
+    for (int event = 0; event < 200; ++event) {
+        beta *= std::exp(-thickness / std::abs(w.z));
+        const auto b = bottom.sample(-w, next(), {next(), next()});
+        if (!b || b->wi.z <= 0) return {};
+        beta *= b->f * (std::abs(b->wi.z) / b->pdf);
+        w = b->wi;
+        beta *= std::exp(-thickness / std::abs(w.z));
+        const auto t = top.sample(-w, next(), {next(), next()});
+        if (!t) return {};
+        beta *= t->f * (std::abs(t->wi.z) / t->pdf);
+        if (t->wi.z > 0) return beta; // out through the coat
+        w = t->wi;
+    }
+    return {};
+}
+
+TEST(LayeredAnalogWalk, AlbedoMatchesABruteForceWalkInTheSlab) {
+    LayerParams deep;
+    deep.max_depth = 200;
+    const DielectricBsdf rough_coat = coat(roughness_to_alpha(0.15f));
+    const Lambert base(Spectrum(0.4f, 0.5f, 0.4f));
+    const ConductorBsdf copper = copper_under_coat(0.3f);
+    struct Pair {
+        const char* name;
+        const Bsdf& bottom;
+        std::shared_ptr<const Bsdf> layered;
+    } pairs[] = {
+        {"coated diffuse", base,
+         share(make_coated_diffuse(rough_coat, Spectrum(0.4f, 0.5f, 0.4f), deep))},
+        {"coated conductor", copper, share(make_coated_conductor(coat(0.2f), copper, deep))},
+    };
+    const DielectricBsdf coats[] = {rough_coat, coat(0.2f)};
+    for (int k = 0; k < 2; ++k)
+        for (double theta : {0.0, 45.0, 70.0}) {
+            const Vec3 wo = direction_deg(theta, 30, 1);
+            const Tally layered = sample_tally(*pairs[k].layered, wo, 200000, 40 + k, true);
+            stats::RunningStats analog[3];
+            Pcg32 rng(mix_bits(uint64_t(90 + k)), uint64_t(theta));
+            for (int n = 0; n < 200000; ++n) {
+                const Spectrum a = analog_walk(coats[k], pairs[k].bottom, deep.thickness, wo, rng);
+                for (int c = 0; c < 3; ++c) analog[c].add(a[c]);
+            }
+            for (int c = 0; c < 3; ++c)
+                EXPECT_TRUE(agree(layered.s[c][kRings], analog[c]))
+                    << pairs[k].name << " at θo " << theta << "°, channel " << c;
+        }
 }
 
 // ---------------------------------------------------------------------------------------------
