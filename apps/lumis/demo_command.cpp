@@ -38,6 +38,27 @@ struct Rendered {
 };
 
 // Path tracing: the Cornell box at depth 65, MIS at every vertex.
+// builtin:materials, path traced at the demo's spp: every reflection model side by side.
+int render_materials(const DemoArgs& a) {
+    RenderSetup s = a.setup;
+    s.scene = "builtin:materials";
+    s.integrator = "path";
+    s.max_depth = 8;
+    const auto scene = load_scene(s);
+    const auto integrator = make_integrator(s);
+    Film film(scene->camera().width(), scene->camera().height());
+    if (!s.quiet) fmt::print(stderr, "materials: {}\n", integrator->describe());
+    const RenderStats stats =
+        render(*scene, *integrator, *make_sampler(s), film, render_options(s));
+    const std::string base = a.output_dir + "/materials";
+    write_film(base + ".exr", film);
+    write_image(base + ".png", film.mean(), {}, a.exposure);
+    if (!s.quiet)
+        fmt::print(stderr, "  wrote {}.exr and .png ({} spp, {:.2f} s)\n", base, s.spp,
+                   stats.seconds);
+    return stats.interrupted ? kExitInterrupted : 0;
+}
+
 int render_cornell_box(const DemoArgs& a) {
     RenderSetup s = a.setup;
     s.scene = "builtin:cornell-box";
@@ -171,7 +192,8 @@ int run_demo(DemoArgs a) {
     write_png8(montage, make_montage({top, bottom}));
     if (!a.setup.quiet) fmt::print(stderr, "wrote {}\n", montage);
     if (int rc = render_light_sampling_comparisons(a)) return rc;
-    return render_cornell_box(a);
+    if (int rc = render_cornell_box(a)) return rc;
+    return render_materials(a);
 }
 
 } // namespace
@@ -182,8 +204,8 @@ Run add_demo_command(CLI::App& app) {
     args->setup.integrator = "direct"; // Veach's comparison is of direct-lighting estimators
     CLI::App* cmd = app.add_subcommand(
         "demo", "Veach's MIS comparison: every strategy on builtin:veach-mis, and a montage; "
-                "the light-sampling comparisons (area-light, env-spheres, many-lights); then the "
-                "Cornell box, path traced");
+                "the light-sampling comparisons (area-light, env-spheres, many-lights); the "
+                "Cornell box, path traced; builtin:materials, every reflection model");
     cmd->add_option("--scene", args->setup.scene, "scene to render")->capture_default_str();
     cmd->add_option("--output-dir", args->output_dir, "where the images go")->capture_default_str();
     cmd->add_option("--exposure", args->exposure, "exposure in stops for the PNGs")

@@ -186,6 +186,31 @@ TEST(BuiltinScenes, SphereOverPlaneUsesEveryParameter) {
     EXPECT_NEAR(up->si.t, 3.0f - 0.25f - 0.1f, 1e-5f);
 }
 
+// builtin:materials: a camera ray through the middle of each sphere, in order from the left of
+// the image, finds that model's BSDF (by its description).
+TEST(BuiltinScenes, MaterialsSceneShowsEveryModelLeftToRight) {
+    const auto scene = make_materials_scene({});
+    const char* const models[] = {
+        "lambert",    "phong", "blinn-phong",          "conductor", "conductor", "dielectric",
+        "dielectric", "thin",  "diffuse transmission", "layered",   "layered"};
+    const PerspectiveCamera& camera = scene->camera();
+    const int n = int(std::size(models));
+    int found = 0;
+    for (int x = 0, k = 0; x < camera.width() && k < n; ++x) {
+        const auto hit = scene->intersect(camera.generate_ray(Vec2(x + 0.5f, 123.5f)));
+        if (!hit || scene->to_world(hit->si.p).y < 0.01f) continue; // the sky or the floor
+        const Bsdf* b = bsdf_of(*hit);
+        ASSERT_NE(b, nullptr);
+        // A sphere's first pixel: the model expected next (spheres are ~60 pixels wide).
+        if (b->describe().rfind(models[k], 0) == 0) {
+            ++found;
+            ++k;
+            x += 40;
+        }
+    }
+    EXPECT_EQ(found, n);
+}
+
 TEST(BuiltinScenes, UnknownNameListsTheValidOnes) {
     try {
         make_builtin_scene("veach", {});
