@@ -666,9 +666,10 @@ TEST_F(CliTest, DemoWritesEveryStrategyAndAMontage) {
     for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
     const std::vector<std::string> expected = {
-        "area-light.png",  "bsdf.exr",      "bsdf.png",      "cornell-box.exr", "cornell-box.png",
-        "env-spheres.png", "light.exr",     "light.png",     "many-lights.png", "mis-balance.exr",
-        "mis-balance.png", "mis-power.exr", "mis-power.png", "montage.png"};
+        "area-light.png",  "bsdf.exr",        "bsdf.png",      "cornell-box.exr",
+        "cornell-box.png", "env-spheres.png", "light.exr",     "light.png",
+        "many-lights.png", "materials.exr",   "materials.png", "mis-balance.exr",
+        "mis-balance.png", "mis-power.exr",   "mis-power.png", "montage.png"};
     EXPECT_EQ(names, expected);
     // The light-sampling comparisons: one labeled row of 3, 4 and 3 renders.
     for (const auto& [name, cells] :
@@ -676,6 +677,7 @@ TEST_F(CliTest, DemoWritesEveryStrategyAndAMontage) {
         const Image row = read_image(out + "/" + name + ".png");
         EXPECT_GT(row.width(), cells * 48) << name;
     }
+    expect_plausible_render(read_image(out + "/materials.exr"), 48, 32);
     for (const char* v : {"bsdf", "light", "mis-balance", "mis-power"}) {
         SCOPED_TRACE(v);
         expect_plausible_render(read_image(out + "/" + v + ".exr"), 48, 32);
