@@ -17,6 +17,10 @@ class BsdfMaterial final : public Material {
                      ScratchBuffer&) const override {
         return bsdf_.get();
     }
+    ShadingPoint shade(const SurfaceInteraction& si, const SampledWavelengths&,
+                       ScratchBuffer&) const override {
+        return {bsdf_.get(), si.ns}; // one virtual call per shading point instead of two
+    }
     std::string describe() const override { return bsdf_ ? bsdf_->describe() : "black"; }
 
   private:

@@ -1,5 +1,7 @@
 #include "lumis/materials/diffuse_material.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "lumis/bsdfs/lambert.h"
@@ -8,7 +10,8 @@
 
 namespace lumis {
 
-DiffuseMaterial::DiffuseMaterial(Rgb reflectance) : reflectance_(constant_texture(reflectance)) {
+DiffuseMaterial::DiffuseMaterial(Rgb reflectance)
+    : reflectance_(constant_texture(reflectance)), constant_(reflectance) {
     for (int c = 0; c < 3; ++c)
         if (!(reflectance[c] >= 0 && reflectance[c] <= 1))
             throw Error(fmt::format("diffuse reflectance must be in [0, 1], got {} {} {}",
@@ -16,14 +19,21 @@ DiffuseMaterial::DiffuseMaterial(Rgb reflectance) : reflectance_(constant_textur
 }
 
 DiffuseMaterial::DiffuseMaterial(std::shared_ptr<const SpectrumTexture> reflectance)
-    : reflectance_(std::move(reflectance)) {}
+    : reflectance_(std::move(reflectance)) {
+    if (reflectance_->is_constant()) {
+        const Rgb c = reflectance_->evaluate({});
+        constant_ =
+            Rgb(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f));
+    }
+}
 
-const Bsdf* DiffuseMaterial::bsdf(const SurfaceInteraction& si, const SampledWavelengths& lambda,
-                                  ScratchBuffer& scratch) const {
-    const Spectrum r = reflectance_at(*reflectance_, TextureEvalContext(si), lambda);
+ShadingPoint DiffuseMaterial::shade(const SurfaceInteraction& si, const SampledWavelengths& lambda,
+                                    ScratchBuffer& scratch) const {
+    const Spectrum r = constant_ ? to_spectrum(*constant_, lambda, ColorRole::reflectance)
+                                 : reflectance_at(*reflectance_, TextureEvalContext(si), lambda);
     // A black surface reflects nothing: the path ends there without drawing a direction.
-    if (r.max_component() == 0) return nullptr;
-    return scratch.make<Lambert>(r);
+    if (r.max_component() == 0) return {nullptr, si.ns};
+    return {scratch.make<Lambert>(r), si.ns};
 }
 
 std::string DiffuseMaterial::describe() const {

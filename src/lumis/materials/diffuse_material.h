@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "lumis/materials/material.h"
 #include "lumis/math/rgb.h"
@@ -17,8 +18,13 @@ class DiffuseMaterial final : public Material {
     explicit DiffuseMaterial(Rgb reflectance);
     explicit DiffuseMaterial(std::shared_ptr<const SpectrumTexture> reflectance);
     const Bsdf* bsdf(const SurfaceInteraction& si, const SampledWavelengths& lambda,
-                     ScratchBuffer& scratch) const override;
-    bool needs_parametrisation() const override { return !reflectance_->is_constant(); }
+                     ScratchBuffer& scratch) const override {
+        return shade(si, lambda, scratch).bsdf;
+    }
+    // The scene's one call per shading point (the diffuse material does not bump).
+    ShadingPoint shade(const SurfaceInteraction& si, const SampledWavelengths& lambda,
+                       ScratchBuffer& scratch) const override;
+    bool needs_parametrisation() const override { return !constant_; }
     std::string describe() const override;
     // The reflectance at a point (anywhere, for a constant one).
     Rgb reflectance(const TextureEvalContext& ctx = {}) const {
@@ -27,6 +33,8 @@ class DiffuseMaterial final : public Material {
 
   private:
     std::shared_ptr<const SpectrumTexture> reflectance_;
+    // A constant reflectance, read once: shading skips the texture (as fast as a fixed colour).
+    std::optional<Rgb> constant_;
 };
 
 } // namespace lumis
