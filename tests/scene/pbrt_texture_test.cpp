@@ -81,6 +81,37 @@ Material "diffuse" "texture reflectance" "checks"
     expect_rgb(reflectance_at(*scene, 2, 2), red, 1e-5f, "upper right");
 }
 
+TEST_F(PbrtTextures, BilerpAndThreeDimensionalCheckerboardsReadTheirInputs) {
+    // Bilerp over uv: reflectance (1 − u) v · 0.6 + u v · 0.2 in green (v00 = v10 = 0).
+    const auto bilerp = load(kCamera + R"(
+Texture "b" "spectrum" "bilerp" "rgb v00" [ 0 0 0 ] "rgb v10" [ 0 0 0 ]
+  "rgb v01" [ 0 0.6 0 ] "rgb v11" [ 0 0.2 0 ]
+Material "diffuse" "texture reflectance" "b"
+)" + kPlane);
+    // (−2, 2) is uv (¼, ¾): ¾ · (¾ · 0.6 + ¼ · 0.2) = 0.375.
+    expect_rgb(reflectance_at(*bilerp, -2, 2), Rgb(0, 0.375f, 0), 1e-5f, "bilerp");
+    // A 3D checkerboard declared under Translate 0 0 −½, Scale 2: texture space is
+    // (p + (0, 0, ½)) / 2, so the plane z = 0 lies at z = ¼, inside the cubes of ⌊z⌋ = 0.
+    const auto cubes = load(kCamera + R"(
+AttributeBegin
+  Translate 0 0 -0.5
+  Scale 2 2 2
+  Texture "c" "spectrum" "checkerboard" "integer dimension" 3
+    "rgb tex1" [ 0.9 0.9 0.9 ] "rgb tex2" [ 0.1 0.1 0.1 ]
+AttributeEnd
+Material "diffuse" "texture reflectance" "c"
+)" + kPlane);
+    // (x, y) / 2 → cubes (−2, 1, 0) odd, (1, 1, 0) even, (0, −1, 0) odd, (−1, −1, 0) even.
+    expect_rgb(reflectance_at(*cubes, -2.5f, 2.5f), Rgb(0.1f), 1e-5f, "cube (-2, 1, 0)");
+    expect_rgb(reflectance_at(*cubes, 2.5f, 2.5f), Rgb(0.9f), 1e-5f, "cube (1, 1, 0)");
+    expect_rgb(reflectance_at(*cubes, 1.5f, -1.5f), Rgb(0.1f), 1e-5f, "cube (0, -1, 0)");
+    expect_rgb(reflectance_at(*cubes, -1.5f, -1.5f), Rgb(0.9f), 1e-5f, "cube (-1, -1, 0)");
+    EXPECT_NE(error_of(kCamera + "Texture \"c\" \"float\" \"checkerboard\" "
+                                 "\"integer dimension\" 4\n")
+                  .find("must be 2 or 3"),
+              std::string::npos);
+}
+
 TEST_F(PbrtTextures, AnImageMapGivesItsTexels) {
     // 2 × 2 texels, 8-bit, sRGB by pbrt-v4's default for PNG: the top row red and green.
     Image8 im(2, 2);

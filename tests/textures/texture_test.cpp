@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lumis/textures/bilerp_texture.h"
 #include "lumis/textures/checkerboard_texture.h"
 #include "lumis/textures/mix_texture.h"
 #include "lumis/textures/scale_texture.h"
@@ -126,6 +127,30 @@ TEST(Texture, CheckerboardIsFilteredAcrossAnEdge) {
     c.st = {0.3f, 0.4f};
     c.dsdx = 20;
     EXPECT_NEAR(checkerboard_weight(c), 0.5f, 0.02f);
+}
+
+TEST(Texture, BilerpInterpolatesTheFourCorners) {
+    // v00 = 0, v01 = 1, v10 = 2, v11 = 4 at (s, t) = (¼, ½): ⅜·0 + ⅛·2 + ⅜·1 + ⅛·4 = 1.125.
+    const BilerpTexture<float> t(TextureMapping2D::uv(1, 1, 0, 0), 0, 1, 2, 4);
+    EXPECT_FLOAT_EQ(t.evaluate(at_uv(0.25f, 0.5f)), 1.125f);
+    EXPECT_FLOAT_EQ(t.evaluate(at_uv(1, 0)), 2);
+    EXPECT_FLOAT_EQ(t.evaluate(at_uv(0, 1)), 1);
+    EXPECT_FLOAT_EQ(t.evaluate(at_uv(2, 0)), 4); // not wrapped: extrapolated
+}
+
+TEST(Texture, ThreeDimensionalCheckerboardAlternatesOnUnitCubes) {
+    const CheckerboardTexture<float> t(Transform::scale({2, 2, 2}), constant_texture(1.f),
+                                       constant_texture(0.f));
+    // Texture space is twice render space: ⌊2x⌋ + ⌊2y⌋ + ⌊2z⌋ even → tex1.
+    EXPECT_EQ(t.evaluate(at_p({0.25f, 0.25f, 0.25f})), 1);  // 0 + 0 + 0
+    EXPECT_EQ(t.evaluate(at_p({0.75f, 0.25f, 0.25f})), 0);  // 1 + 0 + 0
+    EXPECT_EQ(t.evaluate(at_p({0.75f, 0.75f, 0.25f})), 1);  // 1 + 1 + 0
+    EXPECT_EQ(t.evaluate(at_p({0.75f, 0.75f, 0.75f})), 0);  // 1 + 1 + 1
+    EXPECT_EQ(t.evaluate(at_p({-0.25f, 0.25f, 0.25f})), 0); // −1 + 0 + 0
+    // On the face x = ½ (texture x = 1) with a footprint across it: half of each.
+    TextureEvalContext c = at_p({0.5f, 0.25f, 0.25f});
+    c.dpdx = {0.05f, 0, 0};
+    EXPECT_NEAR(t.evaluate(c), 0.5f, 1e-6);
 }
 
 } // namespace

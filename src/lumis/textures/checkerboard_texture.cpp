@@ -29,4 +29,11 @@ float checkerboard_weight(const TexCoord2D& c) {
     return 0.5f - filtered_check(c.st.x, ds) * filtered_check(c.st.y, dt) / 2;
 }
 
+float checkerboard_weight_3d(Vec3 p, Vec3 dpdx, Vec3 dpdy) {
+    float w = 1;
+    for (int axis = 0; axis < 3; ++axis)
+        w *= filtered_check(p[axis], 1.5f * std::max(std::abs(dpdx[axis]), std::abs(dpdy[axis])));
+    return 0.5f - w / 2;
+}
+
 } // namespace lumis

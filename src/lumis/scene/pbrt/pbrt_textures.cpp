@@ -1,9 +1,10 @@
 // pbrt-v4's Texture directive: float and spectrum textures evaluated at each shading point
-// (textures/): constant, scale, mix, directionmix, checkerboard (2D) and imagemap, with pbrt-v4's
-// parameter names and defaults (https://pbrt.org/fileformat-v4, "Textures"). A parameter of a
+// (textures/): constant, scale, mix, directionmix, checkerboard (2D and 3D), bilerp and
+// imagemap, with pbrt-v4's parameter names and defaults (https://pbrt.org/fileformat-v4,
+// "Textures"). A parameter of a
 // material or shape that names a texture reads it per point; one given as a value is a constant
-// texture. The procedural textures pbrt-v4 also has (fbm, wrinkled, windy, marble, dots, bilerp,
-// ptex, 3D checkerboards) are not supported yet: each stands for a constant, with a warning.
+// texture. The procedural textures pbrt-v4 also has (fbm, wrinkled, windy, marble, dots) and ptex
+// are not supported yet: each stands for a constant, with a warning.
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "lumis/image/texture_file.h"
 #include "lumis/math/error.h"
 #include "lumis/scene/pbrt/scene_builder.h"
+#include "lumis/textures/bilerp_texture.h"
 #include "lumis/textures/checkerboard_texture.h"
 #include "lumis/textures/image_texture.h"
 #include "lumis/textures/mix_texture.h"
@@ -130,9 +132,30 @@ std::shared_ptr<const Texture<T>> SceneBuilder::make_texture(const std::string& 
         return std::make_shared<DirectionMixTexture<T>>(input("tex1", 0), input("tex2", 1),
                                                         normalize(render_from_texture.vector(dir)));
     }
-    if (c == "checkerboard" && params.get_int("dimension", 2) == 2)
+    if (c == "checkerboard") {
+        const int dimension = params.get_int("dimension", 2);
+        if (dimension == 3)
+            return std::make_shared<CheckerboardTexture<T>>(render_from_texture.inverse(),
+                                                            input("tex1", 1), input("tex2", 0));
+        if (dimension != 2)
+            throw error_at(
+                params.find("dimension")->location,
+                fmt::format("checkerboard: \"dimension\" must be 2 or 3, got {}", dimension));
         return std::make_shared<CheckerboardTexture<T>>(
             texture_mapping(params, render_from_texture), input("tex1", 1), input("tex2", 0));
+    }
+    if (c == "bilerp") {
+        // Constants, as in pbrt-v4 (not textures).
+        const auto corner = [&](const char* n, float fallback) {
+            if constexpr (spectrum)
+                return spectrum_param(params, n, true, loc).value_or(Rgb(fallback));
+            else
+                return float_param(params, n, loc).value_or(fallback);
+        };
+        return std::make_shared<BilerpTexture<T>>(texture_mapping(params, render_from_texture),
+                                                  corner("v00", 0), corner("v01", 1),
+                                                  corner("v10", 0), corner("v11", 1));
+    }
     if (c == "imagemap") {
         const std::string name = params.get_string("filename", "");
         if (name.empty()) throw error_at(loc, "imagemap: no \"string filename\"");
@@ -166,10 +189,9 @@ void SceneBuilder::texture(const std::string& name, const std::string& value_typ
                 ? bool(spectrum_textures_[name] = make_texture<Rgb>(texture_class, params, loc))
                 : bool(float_textures_[name] = make_texture<float>(texture_class, params, loc));
         if (!made) {
-            warnings_.warn(loc, fmt::format("Texture class \"{}\"{} is not supported yet; it "
-                                            "stands for 0.5",
-                                            texture_class,
-                                            texture_class == "checkerboard" ? " (3D)" : ""));
+            warnings_.warn(loc, fmt::format("Texture class \"{}\" is not supported yet; it stands "
+                                            "for 0.5",
+                                            texture_class));
             spectrum_textures_[name] = constant_texture(Rgb(0.5f));
             float_textures_[name] = constant_texture(0.5f);
             return; // its parameters are not reported as unused
