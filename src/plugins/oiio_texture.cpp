@@ -12,7 +12,6 @@ OIIO::TextureSystem* texture_system() {
     static OIIO::TextureSystem* ts = [] {
         OIIO::TextureSystem* s = OIIO::TextureSystem::create(true);
         s->attribute("automip", 1);
-        s->attribute("gray_to_rgb", 1);
         // pbrt-v4 keeps an image's colour as stored: no premultiplication by its alpha.
         s->attribute("unassociatedalpha", 1);
         return s;

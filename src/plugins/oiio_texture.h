@@ -25,8 +25,8 @@ struct LumisOiioTexture {
 bool lumis_oiio_texture_open(const char* path, LumisOiioTexture* out);
 
 // Filtered lookup at (s, t) in OpenImageIO's convention (t = 0 at the top row, texel centres at
-// (i + ½) / width) with the footprint's derivatives; writes `channels` floats (a grey image is
-// replicated to three). Returns false if the lookup failed.
+// (i + ½) / width) with the footprint's derivatives; writes the first `channels` channels (0 for
+// those the image lacks). Returns false if the lookup failed.
 bool lumis_oiio_texture_lookup(const LumisOiioTexture* texture,
                                const LumisOiioTextureOptions* options, float s, float t, float dsdx,
                                float dtdx, float dsdy, float dtdy, int channels, float* result);

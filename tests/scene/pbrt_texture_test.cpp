@@ -129,6 +129,20 @@ Material "diffuse" "texture reflectance" "img"
     expect_rgb(reflectance_at(*scene, -2, -2), Rgb(0, 0, 1), 1e-5f, "bottom left");
     const float grey = std::pow((128 / 255.0f + 0.055f) / 1.055f, 2.4f);
     expect_rgb(reflectance_at(*scene, 2, -2), Rgb(grey), 1e-4f, "bottom right (sRGB-decoded)");
+    // A PNG's "encoding" is taken as given.
+    for (const auto& [encoding, value] :
+         {std::pair{std::string("linear"), 128 / 255.0f},
+          std::pair{std::string("gamma 2.2"), std::pow(128 / 255.0f, 2.2f)}}) {
+        const auto s = load(kCamera +
+                            "Texture \"img\" \"spectrum\" \"imagemap\" \"string "
+                            "filename\" \"tex.png\" \"string filter\" \"point\" "
+                            "\"string encoding\" \"" +
+                            encoding +
+                            "\"\nMaterial \"diffuse\" \"texture reflectance\" "
+                            "\"img\"\n" +
+                            kPlane);
+        expect_rgb(reflectance_at(*s, 2, -2), Rgb(value), 1e-4f, encoding.c_str());
+    }
 }
 
 TEST_F(PbrtTextures, AMissingImageNamesThePathAndTheDirective) {

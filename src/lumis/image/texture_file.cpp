@@ -80,6 +80,8 @@ void TextureFile::lookup(const TextureLookup& at, int channels, float* out) cons
 }
 
 Rgb TextureFile::rgb(const TextureLookup& at) const {
+    // One channel, or grey and alpha: grey (pbrt-v4 reads the Y channel of both).
+    if (texture_.channels < 3) return Rgb(first_channel(at));
     float v[3];
     lookup(at, 3, v);
     return Rgb(v[0], v[1], v[2]);

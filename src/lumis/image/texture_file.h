@@ -7,10 +7,11 @@
 //           anisotropic filter (up to max_anisotropy probes), OIIO's nearest to EWA.
 //   wrap    repeat → periodic, black, clamp.
 //   encoding of integer texels: sRGB (the default of 8-bit images), linear, or "gamma g"
-//           (v^g); float texels are linear whatever the name says, as in pbrt-v4. The decoding
-//           is applied to the filtered value (OIIO filters the stored codes), so between texels
-//           it differs slightly from pbrt-v4, which decodes each texel before filtering; at a
-//           texel centre, or with point sampling, the two agree.
+//           (v^g); float texels are linear whatever the name says, as in pbrt-v4 (whose reader
+//           takes the encoding asked for from PNG files only: scene/pbrt decides which). The
+//           decoding is applied to the filtered value (OIIO filters the stored codes), so between
+//           texels it differs slightly from pbrt-v4, which decodes each texel before filtering; at
+//           a texel centre, or with point sampling, the two agree.
 #pragma once
 
 #include <string>
@@ -55,7 +56,8 @@ class TextureFile {
     TextureFile(const std::string& path, const TextureFileOptions& options);
 
     // In OIIO's image convention: t = 0 is the top row, texel i covers [i, i + 1) / size.
-    // A grey image gives grey; a fourth channel (alpha) is left out.
+    // A grey image (one channel, or grey and alpha) gives grey; a fourth channel (alpha) is
+    // left out.
     Rgb rgb(const TextureLookup& at) const;
     // The first channel (pbrt-v4's float image textures read channel 0).
     float first_channel(const TextureLookup& at) const;

@@ -95,10 +95,11 @@ std::shared_ptr<const Material> SceneBuilder::bump_mapped(std::shared_ptr<const 
                                                           const FileLocation& loc) {
     std::shared_ptr<const TextureFile> normal_map;
     if (const Param* p = params.find("normalmap")) {
-        // pbrt-v4 reads normal maps as linear RGB, bilinearly filtered and repeating.
+        // pbrt-v4 reads normal maps as linear RGB (if PNG), bilinearly filtered and repeating.
+        const std::string file = params.get_string("normalmap", "");
         TextureFileOptions options;
-        options.encoding = {ColorEncoding::linear, 1};
-        normal_map = texture_file(params.get_string("normalmap", ""), options, p->location);
+        options.encoding = image_encoding(file, "linear");
+        normal_map = texture_file(file, options, p->location);
         if (normal_map->channels() < 3)
             throw error_at(p->location, fmt::format("normal map '{}' has {} channel(s); it needs "
                                                     "R, G and B",

@@ -5,6 +5,7 @@
 // material or shape that names a texture reads it per point; one given as a value is a constant
 // texture. The procedural textures pbrt-v4 also has (fbm, wrinkled, windy, marble, dots) and ptex
 // are not supported yet: each stands for a constant, with a warning.
+#include <cctype>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -46,16 +47,17 @@ TextureMapping2D texture_mapping(const ParamList& params, const Transform& rende
                                type));
 }
 
-// pbrt-v4's default encoding of an image file: sRGB for 8-bit formats (PNG, JPEG, TGA, …),
-// linear for the float ones; the file's own kind decides, so a float PNG cannot occur.
-std::string default_encoding(const std::string& file) {
-    const std::string ext = std::filesystem::path(file).extension().string();
-    for (const char* linear : {".exr", ".pfm", ".hdr", ".EXR", ".PFM", ".HDR"})
-        if (ext == linear) return "linear";
-    return "sRGB";
-}
-
 } // namespace
+
+// The encoding of an image's integer texels as pbrt-v4 reads them: a PNG's is the one asked for,
+// every other 8-bit format's (JPEG, TGA, BMP, …) is sRGB whatever was asked; float texels are
+// linear anyway (image/texture_file.h).
+ColorEncoding SceneBuilder::image_encoding(const std::string& file, const std::string& requested) {
+    const ColorEncoding asked = color_encoding_from_name(requested); // a typo is an error
+    std::string ext = std::filesystem::path(file).extension().string();
+    for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    return ext == ".png" ? asked : ColorEncoding{ColorEncoding::srgb, 1};
+}
 
 std::shared_ptr<const FloatTexture> SceneBuilder::float_texture_param(const ParamList& params,
                                                                       const std::string& name,
@@ -163,8 +165,7 @@ std::shared_ptr<const Texture<T>> SceneBuilder::make_texture(const std::string& 
         options.filter = texture_filter_from_name(params.get_string("filter", "bilinear"));
         options.wrap = texture_wrap_from_name(params.get_string("wrap", "repeat"));
         options.max_anisotropy = float(params.get_float("maxanisotropy", 8));
-        options.encoding =
-            color_encoding_from_name(params.get_string("encoding", default_encoding(name)));
+        options.encoding = image_encoding(name, params.get_string("encoding", "sRGB"));
         ImageTextureParams p;
         p.mapping = texture_mapping(params, render_from_texture);
         p.scale = float(params.get_float("scale", 1));

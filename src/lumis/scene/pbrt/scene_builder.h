@@ -159,6 +159,7 @@ class SceneBuilder final : public ParserTarget {
     std::shared_ptr<const TextureFile> texture_file(const std::string& name,
                                                     const TextureFileOptions& options,
                                                     const FileLocation& loc);
+    static ColorEncoding image_encoding(const std::string& file, const std::string& requested);
     // A texture of a supported class, or null.
     template <typename T>
     std::shared_ptr<const Texture<T>> make_texture(const std::string& texture_class,
