@@ -56,6 +56,37 @@ TEST(Footprint, AnObliquePlaneStretchesIt) {
     EXPECT_NEAR(std::abs(dot(gx, Vec3(-sn, 0, -c))), 0, 1e-4); // still in the tangent plane
 }
 
+TEST(Footprint, ACameraRaysFootprintIsOneRasterStepAtItsHit) {
+    // Straight ahead at distance 5 the neighbouring rays through raster + (1, 0) and + (0, 1)
+    // land 5 s away on a fronto-parallel plane (s = 2 tan 22.5° / 16), a quarter of that at
+    // scale ¼; the pinhole's estimate for deeper hits is smaller (the film corner's step).
+    const float s = 2 * std::tan(22.5f * kPi / 180) / 16;
+    Vec3 dx, dy;
+    camera().ray_dp_dxy({0, 0, 0}, {0, 0, 5}, {0, 0, -1}, 1, dx, dy);
+    EXPECT_NEAR(dx.x, 5 * s, 1e-5);
+    EXPECT_NEAR(dx.y, 0, 1e-6);
+    EXPECT_NEAR(dy.y, -5 * s, 1e-5); // raster y runs down
+    camera().ray_dp_dxy({0, 0, 0}, {0, 0, 5}, {0, 0, -1}, 0.25f, dx, dy);
+    EXPECT_NEAR(dx.x, 1.25f * s, 1e-6);
+    // A thin lens focused on the plane: from any lens point the neighbours meet the plane where
+    // the pinhole's do, so the footprint is the same.
+    CameraOptions lens;
+    lens.lens_radius = 0.5f;
+    lens.focal_distance = 5;
+    const PerspectiveCamera thin(Transform{}, 45, 16, 16, lens);
+    thin.ray_dp_dxy({0.3f, -0.2f, 0}, {1, 0.5f, 5}, {0, 0, -1}, 1, dx, dy);
+    EXPECT_NEAR(dx.x, 5 * s, 1e-5);
+    EXPECT_NEAR(dx.y, 0, 1e-5);
+    EXPECT_NEAR(dy.y, -5 * s, 1e-5);
+    // Out of focus (at 10) on a tilted plane the neighbours leave the lens point at another
+    // angle than the pinhole's and meet the plane elsewhere.
+    const Vec3 tilted = normalize(Vec3(-1, 0, -1));
+    Vec3 px, py;
+    camera().ray_dp_dxy({0, 0, 0}, {2, 1, 10}, tilted, 1, px, py);
+    thin.ray_dp_dxy({0.3f, -0.2f, 0}, {2, 1, 10}, tilted, 1, dx, dy);
+    EXPECT_GT(length(dx - px), 0.01f * length(px));
+}
+
 TEST(Footprint, UvDerivativesSolveTheTangentPlane) {
     SurfaceInteraction si;
     si.dpdu = {8, 0, 0};

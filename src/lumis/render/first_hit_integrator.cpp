@@ -28,7 +28,7 @@ Spectrum FirstHitIntegrator::view(const Scene& scene, const std::optional<Surfac
         return Spectrum(hit->si.t); // camera rays have unit directions
     case FirstHitView::albedo: {
         scratch.reset();
-        const ShadingPoint sp = scene.shade(*hit, SampledWavelengths::rgb(), scratch);
+        const ShadingPoint sp = scene.shade(*hit, SampledWavelengths::rgb(), scratch, true);
         if (!sp.bsdf) return {};
         const Frame frame(sp.ns);
         const auto s = sp.bsdf->sample(frame.to_local(hit->si.wo), u_lobe, u);

@@ -245,7 +245,7 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     if (!hit || path.depth >= opt_.max_depth) return false;
     ws.scratch.reset();
     const SampledWavelengths lambda = SampledWavelengths::rgb();
-    const ShadingPoint sp = scene.shade(*hit, lambda, ws.scratch);
+    const ShadingPoint sp = scene.shade(*hit, lambda, ws.scratch, path.depth == 0);
     if (!sp.bsdf) return false; // a surface that reflects nothing
     const Frame frame(sp.ns);
     const Shading sh{sp.bsdf, frame, frame.to_local(hit->si.wo)};

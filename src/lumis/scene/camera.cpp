@@ -83,8 +83,9 @@ PerspectiveCamera::PerspectiveCamera(const Transform& camera_to_world, float fov
     corner_ = camera_to_world_.vector(Vec3(x0 * t, y1 * t, 1.0f));
     lens_x_ = camera_to_world_.vector(Vec3(options.lens_radius, 0, 0));
     lens_y_ = camera_to_world_.vector(Vec3(0, options.lens_radius, 0));
-    find_minimum_differentials(x0 * t, y1 * t, (x1 - x0) * t / float(width),
-                               -(y1 - y0) * t / float(height));
+    raster_step_x_ = (x1 - x0) * t / float(width);
+    raster_step_y_ = -(y1 - y0) * t / float(height);
+    find_minimum_differentials(x0 * t, y1 * t, raster_step_x_, raster_step_y_);
 }
 
 // pbrt-v4's FindMinimumDifferentials: 512 pinhole rays along the film's diagonal (the lens centre
@@ -134,6 +135,30 @@ Ray PerspectiveCamera::generate_ray(Vec2 raster, Vec2 u_lens) const {
     const Vec3 from = origin_ + lens_x_ * l.x + lens_y_ * l.y;
     const Vec3 focus = origin_ + d * options_.focal_distance;
     return Ray{from, normalize(focus - from)};
+}
+
+void PerspectiveCamera::ray_dp_dxy(Vec3 origin, Vec3 p, Vec3 n, float scale, Vec3& dpdx,
+                                   Vec3& dpdy) const {
+    const Transform camera_from_world = camera_to_world_.inverse();
+    const Vec3 oc = has_lens() ? camera_from_world.point(origin) : Vec3{};
+    const Vec3 pc = camera_from_world.point(p);
+    const Vec3 nc = normalize(camera_from_world.normal(n));
+    dpdx = dpdy = Vec3{};
+    const Vec3 d = pc - oc;
+    if (!(d.z > 0)) return;
+    // The ray's raster position as a point of the z = 1 plane: where the pinhole ray through it
+    // goes (for a thin lens, its point on the plane of focus, which the pinhole ray shares).
+    const float f = options_.focal_distance;
+    const Vec3 v = has_lens() ? (oc + d * ((f - oc.z) / d.z)) / f : d / d.z;
+    const auto offset = [&](Vec3 step) {
+        const Vec3 target = has_lens() ? (v + step * scale) * f : v + step * scale;
+        const Vec3 dir = target - oc;
+        const float t = dot(nc, d) / dot(nc, dir);
+        if (!std::isfinite(t)) return Vec3{};
+        return camera_to_world_.vector(oc + dir * t - pc);
+    };
+    dpdx = offset({raster_step_x_, 0, 0});
+    dpdy = offset({0, raster_step_y_, 0});
 }
 
 PerspectiveCamera PerspectiveCamera::transformed(const Transform& t) const {

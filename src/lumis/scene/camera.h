@@ -56,10 +56,15 @@ class PerspectiveCamera {
     // this camera's space of origin, i.e. render space; Camera::Approximate_dp_dxy, PBRT 4th ed.,
     // sec. 10.1.1): the camera's smallest change of the unit ray direction per raster step
     // (over the film's diagonal, found once at construction), applied to a ray aimed straight
-    // at p and met with p's tangent plane, times `scale` (pbrt-v4: max(1/8, 1/√spp)). Used at
-    // every depth, the camera's own hits included (pbrt-v4 uses the camera ray's exact
-    // differentials there). Zero where the tangent plane is edge-on to the ray.
+    // at p and met with p's tangent plane, times `scale` (pbrt-v4: max(1/8, 1/√spp)). For the
+    // hits of rays that are not camera rays. Zero where the tangent plane is edge-on to the ray.
     void approximate_dp_dxy(Vec3 p, Vec3 n, float scale, Vec3& dpdx, Vec3& dpdy) const;
+    // The footprint at p of the camera ray that left `origin` (the eye, or its point on the
+    // lens) and hit p: its neighbours one raster step to the right and down, `scale` steps
+    // long (toward the same plane of focus for a thin lens), met with p's tangent plane
+    // (pbrt-v4's camera ray differentials, GenerateRayDifferential, and
+    // SurfaceInteraction::ComputeDifferentials). Zero where the tangent plane is edge-on.
+    void ray_dp_dxy(Vec3 origin, Vec3 p, Vec3 n, float scale, Vec3& dpdx, Vec3& dpdy) const;
     // The sampler dimensions a camera sample takes: the film position (2), and the lens point
     // (2 more) for a thin lens. The integrator's dimensions start after these.
     uint32_t sample_dimensions() const { return has_lens() ? 4 : 2; }
@@ -72,6 +77,7 @@ class PerspectiveCamera {
     // The smallest change of the unit ray direction per raster step in x and y, camera space, in
     // the frame of the ray (approximate_dp_dxy).
     Vec3 min_dir_dx_, min_dir_dy_;
+    float raster_step_x_ = 0, raster_step_y_ = 0; // camera space, on the z = 1 plane
     void find_minimum_differentials(float x0, float y1, float sx, float sy);
     float fov_;
     int width_, height_;

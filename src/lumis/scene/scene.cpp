@@ -134,9 +134,13 @@ void Scene::parametrise(SurfaceInteraction& si) const {
         geo.sphere->parametrise(si);
 }
 
-void Scene::set_footprint(SurfaceInteraction& si) const {
+void Scene::set_footprint(SurfaceInteraction& si, bool camera_hit) const {
     Vec3 dpdx, dpdy;
-    camera_.approximate_dp_dxy(si.p, si.ng, footprint_scale_, dpdx, dpdy);
+    if (camera_hit)
+        // The ray came from p + t·wo (wo is unit, t the distance along it).
+        camera_.ray_dp_dxy(si.p + si.wo * si.t, si.p, si.ng, footprint_scale_, dpdx, dpdy);
+    else
+        camera_.approximate_dp_dxy(si.p, si.ng, footprint_scale_, dpdx, dpdy);
     si.set_footprint(dpdx, dpdy);
 }
 
@@ -145,13 +149,13 @@ void Scene::set_footprint_spp(int spp) {
 }
 
 ShadingPoint Scene::shade(const SurfaceHit& hit, const SampledWavelengths& lambda,
-                          ScratchBuffer& scratch) const {
+                          ScratchBuffer& scratch, bool camera_hit) const {
     if (!hit.material) return {nullptr, hit.si.ns};
     if (!hit.material->needs_parametrisation() || hit.si.parametrised)
         return hit.material->shade(hit.si, lambda, scratch);
     SurfaceInteraction si = hit.si;
     parametrise(si);
-    set_footprint(si);
+    set_footprint(si, camera_hit);
     return hit.material->shade(si, lambda, scratch);
 }
 

@@ -85,16 +85,18 @@ class Scene {
     std::optional<SurfaceHit> intersect(const Ray& ray) const;
     // Fills an interaction's uv and derivatives (interaction.h), once.
     void parametrise(SurfaceInteraction& si) const;
-    // Sets a parametrised interaction's pixel footprint, for texture filtering: the camera's
-    // estimate (PerspectiveCamera::approximate_dp_dxy) at pbrt-v4's scale max(1/8, 1/√spp).
-    void set_footprint(SurfaceInteraction& si) const;
+    // Sets a parametrised interaction's pixel footprint, for texture filtering, at pbrt-v4's
+    // scale max(1/8, 1/√spp): the camera ray's own differentials at the hit of a camera ray
+    // (PerspectiveCamera::ray_dp_dxy), the camera's estimate elsewhere (approximate_dp_dxy).
+    void set_footprint(SurfaceInteraction& si, bool camera_hit) const;
     // The samples per pixel that scale sets the footprint for (default 64: a scale of 1/8).
     void set_footprint_spp(int spp);
     // The BSDF at a hit, by its material (null where nothing reflects), and the shading normal
     // of its frame (the hit's, or its material's bump-mapped one); the hit is parametrised first
-    // when the material asks for it. The BSDF lives until `scratch` is reset.
+    // when the material asks for it, with its footprint (set_footprint; `camera_hit` for the hit
+    // of a camera ray). The BSDF lives until `scratch` is reset.
     ShadingPoint shade(const SurfaceHit& hit, const SampledWavelengths& lambda,
-                       ScratchBuffer& scratch) const;
+                       ScratchBuffer& scratch, bool camera_hit = false) const;
     // The same for a batch of rays, traced together (see EmbreeScene).
     void intersect_batch(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits,
                          RayCoherence coherence) const;

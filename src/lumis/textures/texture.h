@@ -7,8 +7,9 @@
 // TextureEvalContext is what a texture may read of the point: its position in render space, the
 // geometric normal, the surface's (u, v), and the footprint of a pixel there (∂p/∂x, ∂p/∂y,
 // ∂u/∂x, …), which image textures filter over (their MIP level) and the checkerboard integrates.
-// The scene estimates it at every textured hit as pbrt-v4 does (Scene::set_footprint, after
-// Camera::Approximate_dp_dxy); a zero footprint reads the finest level.
+// The scene sets it at every textured hit as pbrt-v4 does (Scene::set_footprint: the camera ray's
+// differentials at its hit, Camera::Approximate_dp_dxy deeper); a zero footprint reads the
+// finest level.
 #pragma once
 
 #include <memory>
