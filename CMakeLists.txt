@@ -13,6 +13,20 @@ add_compile_options(-Wall -Wextra)
 # that sets it, and sqrt cannot become one instruction.
 add_compile_options(-fno-math-errno)
 
+# The sanitizer build (`make sanitize`, in a build directory of its own): every library and test
+# with AddressSanitizer (and LeakSanitizer) and UndefinedBehaviorSanitizer; undefined behaviour
+# aborts the test instead of printing and going on, so a report cannot pass unseen.
+option(LUMIS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(LUMIS_SANITIZE)
+  set(LUMIS_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                           -fno-sanitize-recover=undefined)
+  # -g1: line tables only, so reports name file and line at little cost in build time.
+  add_compile_options(${LUMIS_SANITIZE_FLAGS} -g1)
+  add_link_options(${LUMIS_SANITIZE_FLAGS})
+endif()
+# The libFuzzer targets of fuzz/ (`make fuzz`; clang only).
+option(LUMIS_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
+
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenEXR REQUIRED)
@@ -126,8 +140,12 @@ target_link_libraries(lumis_cli PRIVATE lumis_math lumis_samplers lumis_image lu
 
 enable_testing()
 add_subdirectory(tests)
+if(LUMIS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
+# The sanitizer build is for the tests: timings under it mean nothing.
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT LUMIS_SANITIZE)
   add_subdirectory(bench)
 endif()

@@ -1,8 +1,13 @@
 # Thin wrapper over CMake + Ninja. `make demo` and `make test` do all the set-up themselves.
 BUILD ?= build
 JOBS ?= 2
+# The sanitizer and fuzz builds live in directories of their own (README.md, "Tests").
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_CTEST_ARGS ?=
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build demo test bench format clean
+.PHONY: all deps configure build demo test sanitize fuzz bench format clean
 
 all: build
 
@@ -21,6 +26,20 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (g++).
+sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DLUMIS_SANITIZE=ON
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
+
+# Each libFuzzer target for FUZZ_SECONDS (clang, -fsanitize=fuzzer,address,undefined).
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
+	  -DLUMIS_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target pbrt_parser_fuzz ply_reader_fuzz
+	scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 bench: build
 	$(BUILD)/lumis bench builtin:veach-mis
 	@if [ -x $(BUILD)/bench/lumis_bench_kernels ]; then $(BUILD)/bench/lumis_bench_kernels; fi
@@ -29,4 +48,4 @@ format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD)

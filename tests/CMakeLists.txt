@@ -31,6 +31,57 @@ set(LUMIS_TEST_LINKS_render    lumis_render lumis_test_stats fmt::fmt)
 set(LUMIS_TEST_LINKS_apps      lumis lumis_test_support nlohmann_json::nlohmann_json
                                Threads::Threads)
 
+# Every test has one label by kind, and a time budget (TIMEOUT, seconds) by label; the sanitizer
+# build (LUMIS_SANITIZE) labels its tests `sanitize` too and gives them LUMIS_SANITIZE_SLOWDOWN
+# times as long. Kinds are told apart by GoogleTest name patterns (--gtest_filter syntax, matched
+# against "Suite.Test", parametrized ones as "Prefix/Suite.Test/N"); a test no pattern matches
+# is a `unit` test. README.md, "Tests", lists the budgets with the measured times.
+#   image        renders compared against reference images (tests/render/cornell_box_test.cpp,
+#                pbrt_scenes_test.cpp)
+#   fuzz         the fuzz targets' seed corpora, one test per file (fuzz/corpus/)
+#   statistical  chi-square tests of samplers and pdfs, convergence rates, furnace tests and
+#                Monte Carlo estimates checked against closed forms or against each other
+#   unit         everything else: deterministic values, errors, round trips
+set(LUMIS_TEST_PATTERNS_image "CornellBox.*:*PbrtSceneReference.*")
+set(LUMIS_TEST_PATTERNS_fuzz "*Corpus/*")
+set(LUMIS_TEST_PATTERNS_statistical
+    "*.*Chi2*:*Furnace*:*.*Unbiased*:*.*Beats*:*.*Falls*:*.*Estimate*:*.*Converge*"
+    ":*.*LowerVariance*:*.*LessVariance*:*.*VarianceRanks*:*.*LowersItsVariance*"
+    ":*.*VariancesFall*:*.*FollowPmf*:*.*ByTheirPdf*:*.*ByItsPdf*:*.*Calibrated*"
+    ":*.*AtLeastAsGood*:*.*MatchTheClosedForm*:*.*MatchesTheClosedForm*"
+    ":Convergence.*:QmcConvergence.*:SamplerRates.*:SphereHarness.*:DiskHarness.*")
+string(JOIN "" LUMIS_TEST_PATTERNS_statistical ${LUMIS_TEST_PATTERNS_statistical})
+set(LUMIS_TEST_TIMEOUT_unit 60)
+set(LUMIS_TEST_TIMEOUT_fuzz 60)
+set(LUMIS_TEST_TIMEOUT_statistical 300)
+set(LUMIS_TEST_TIMEOUT_image 600)
+# The kinds in the order they claim a test: a test matching image and statistical is an image test.
+set(LUMIS_TEST_KINDS image fuzz statistical)
+set(LUMIS_SANITIZE_SLOWDOWN 5)
+if(LUMIS_SANITIZE)
+  set_property(DIRECTORY PROPERTY LABELS sanitize)
+  foreach(kind unit ${LUMIS_TEST_KINDS})
+    math(EXPR LUMIS_TEST_TIMEOUT_${kind} "${LUMIS_TEST_TIMEOUT_${kind}} * ${LUMIS_SANITIZE_SLOWDOWN}")
+  endforeach()
+endif()
+
+# lumis_discover_tests(<target>): gtest_discover_tests once per kind, each with its filter.
+function(lumis_discover_tests target)
+  set(claimed "")
+  foreach(kind ${LUMIS_TEST_KINDS})
+    set(filter "${LUMIS_TEST_PATTERNS_${kind}}")
+    if(claimed)
+      string(APPEND filter "-${claimed}")
+      string(APPEND claimed ":")
+    endif()
+    string(APPEND claimed "${LUMIS_TEST_PATTERNS_${kind}}")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
+                         PROPERTIES LABELS ${kind} TIMEOUT ${LUMIS_TEST_TIMEOUT_${kind}})
+  endforeach()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${claimed}"
+                       PROPERTIES LABELS unit TIMEOUT ${LUMIS_TEST_TIMEOUT_unit})
+endfunction()
+
 foreach(layer ${LUMIS_LAYERS} apps)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${layer}/*_test.cpp)
   if(layer_sources)
@@ -42,8 +93,9 @@ foreach(layer ${LUMIS_LAYERS} apps)
     target_link_libraries(test_${layer} PRIVATE ${LUMIS_TEST_LINKS_${layer}}
                           GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${layer} PRIVATE
-      LUMIS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+      LUMIS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+      LUMIS_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus")
+    lumis_discover_tests(test_${layer})
   endif()
 endforeach()
 
@@ -63,3 +115,4 @@ target_include_directories(test_apps PRIVATE ${CMAKE_SOURCE_DIR}/apps/lumis)
 add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DLUMIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layering PROPERTIES LABELS unit TIMEOUT ${LUMIS_TEST_TIMEOUT_unit})

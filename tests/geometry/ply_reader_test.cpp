@@ -190,6 +190,22 @@ TEST_F(PlyReader, ReadsTheMeshInEveryEncodingWithAndWithoutNormalsAndUvs) {
                 }
 }
 
+// The in-memory entry point (the fuzz target's) reads the bytes exactly as read_ply reads the
+// file, and its errors name the name it is given.
+TEST_F(PlyReader, FromMemoryIsTheSameReaderUnderTheGivenName) {
+    for (Encoding enc : {Encoding::ascii, Encoding::little, Encoding::big}) {
+        SCOPED_TRACE(int(enc));
+        expect_mesh(read_ply_from_memory(ply_bytes(enc, mesh_elements(true, true)), "m.ply"), true,
+                    true);
+    }
+    try {
+        read_ply_from_memory("ply\nformat ascii 1.0\n", "in-memory.ply");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()), "in-memory.ply:2:1: the header has no end_header line");
+    }
+}
+
 TEST_F(PlyReader, TakesEveryNamingOfTheUvPair) {
     for (const auto& [u, v] : std::vector<std::pair<std::string, std::string>>{
              {"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}}) {

@@ -134,7 +134,7 @@ class HeaderParser {
   public:
     HeaderParser(const std::string& path) : path_(path) {}
 
-    Header parse(const std::vector<char>& bytes) {
+    Header parse(std::string_view bytes) {
         size_t pos = 0;
         while (pos < bytes.size()) {
             const char* begin = bytes.data() + pos;
@@ -609,6 +609,10 @@ void read_data(const std::string& path, const Header& h, const MeshLayout& layou
 
 TriangleMesh read_ply(const std::string& path) {
     const std::vector<char> bytes = read_bytes(path);
+    return read_ply_from_memory({bytes.data(), bytes.size()}, path);
+}
+
+TriangleMesh read_ply_from_memory(std::string_view bytes, const std::string& path) {
     const Header header = HeaderParser(path).parse(bytes);
     const MeshLayout layout = mesh_layout(path, header);
     const char* begin = bytes.data() + header.data_begin;

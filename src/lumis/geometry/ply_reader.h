@@ -20,6 +20,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "lumis/geometry/triangle_mesh.h"
 
@@ -28,5 +29,8 @@ namespace lumis {
 // The mesh of the PLY file at `path`, in the file's own (object) space; positions and indices
 // always, normals and uvs when the file has them (else empty).
 TriangleMesh read_ply(const std::string& path);
+// The mesh of a PLY file already in memory (not gzipped); `name` stands for the file in errors.
+// The fuzz target (fuzz/ply_reader_fuzz.cpp) reads this way, with no file in between.
+TriangleMesh read_ply_from_memory(std::string_view bytes, const std::string& name);
 
 } // namespace lumis
