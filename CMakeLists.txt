@@ -20,8 +20,10 @@ option(LUMIS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(LUMIS_SANITIZE)
   set(LUMIS_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
                            -fno-sanitize-recover=undefined)
-  # -g1: line tables only, so reports name file and line at little cost in build time.
-  add_compile_options(${LUMIS_SANITIZE_FLAGS} -g1)
+  # -O1 after the build type's -O3: instrumented code at -O3 takes three times as long to
+  # compile as plain -O3, at -O1 half as long again (measured on tests/render/); the whole
+  # CI run must fit its 30 minutes. Reports still name each function of the stack.
+  add_compile_options(${LUMIS_SANITIZE_FLAGS} -O1)
   add_link_options(${LUMIS_SANITIZE_FLAGS})
 endif()
 # The libFuzzer targets of fuzz/ (`make fuzz`; clang only).

@@ -2,6 +2,7 @@
 // every parameter type keeps its values, malformed files fail at the right line and column with a
 // message naming what was expected and what was found, and Include follows relative paths.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -394,6 +395,24 @@ TEST_F(PbrtInclude, AMissingFileNamesThePathTriedAndTheInclude) {
                                              file("missing.pbrt") + "'");
     }
     EXPECT_THROW(parse_file(file("nothing-here.pbrt"), r), Error);
+}
+
+// A pipe has no size to seek to (tellg() is -1): the parser once asked for a string of
+// SIZE_MAX bytes and threw std::length_error. Found by reading read_whole_file while writing
+// the fuzz target, which cannot follow an Include safely. The pipe's text is written, and its
+// writing end closed, before it is parsed: it fits in the pipe's buffer.
+TEST_F(PbrtInclude, APipeIsReadToItsEnd) {
+    int fds[2];
+    ASSERT_EQ(pipe(fds), 0);
+    const std::string text = "Translate 1 2 3\n";
+    ASSERT_EQ(::write(fds[1], text.data(), text.size()), ssize_t(text.size()));
+    close(fds[1]);
+    const std::string path = "/dev/fd/" + std::to_string(fds[0]);
+    write("top.pbrt", "Include \"" + path + "\"\nIdentity");
+    Recorder r;
+    EXPECT_NO_THROW(parse_file(file("top.pbrt"), r));
+    close(fds[0]);
+    EXPECT_EQ(r.calls, (Calls{"translate 1 2 3", "identity", "end_of_files"}));
 }
 
 TEST_F(PbrtInclude, ACycleFailsWithAClearError) {

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 
 #include "lumis/math/error.h"
@@ -96,7 +97,12 @@ std::optional<std::string> read_whole_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return std::nullopt;
     in.seekg(0, std::ios::end);
-    std::string text(static_cast<size_t>(in.tellg()), '\0');
+    const std::streamoff size = in.tellg();
+    if (size < 0) { // a pipe has no size to seek to: read it to its end
+        in.clear();
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }
+    std::string text(static_cast<size_t>(size), '\0');
     in.seekg(0);
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     if (!in) return std::nullopt;
