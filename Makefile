@@ -3,7 +3,9 @@ BUILD ?= build
 JOBS ?= 2
 # The sanitizer and fuzz builds live in directories of their own (README.md, "Tests").
 SANITIZE_BUILD ?= build-sanitize
-SANITIZE_CTEST_ARGS ?=
+# The statistical and image tests take 1100 of the sanitizer pass's 1900 s (CPU) and run at
+# full size in `make test`; `make sanitize SANITIZE_CTEST_ARGS=` runs them under it too.
+SANITIZE_CTEST_ARGS ?= -LE "statistical|image"
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 
@@ -30,8 +32,8 @@ test: build
 sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DLUMIS_SANITIZE=ON
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	cd $(SANITIZE_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=allocator_may_return_null=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
 
 # Each libFuzzer target for FUZZ_SECONDS (clang, -fsanitize=fuzzer,address,undefined).
 fuzz: deps

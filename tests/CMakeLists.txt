@@ -37,19 +37,20 @@ set(LUMIS_TEST_LINKS_apps      lumis lumis_test_support nlohmann_json::nlohmann_
 # against "Suite.Test", parametrized ones as "Prefix/Suite.Test/N"); a test no pattern matches
 # is a `unit` test. README.md, "Tests", lists the budgets with the measured times.
 #   image        renders compared against reference images (tests/render/cornell_box_test.cpp,
-#                pbrt_scenes_test.cpp)
+#                pbrt_scenes_test.cpp) or against each other (robustness_test.cpp)
 #   fuzz         the fuzz targets' seed corpora, one test per file (fuzz/corpus/)
 #   statistical  chi-square tests of samplers and pdfs, convergence rates, furnace tests and
 #                Monte Carlo estimates checked against closed forms or against each other
 #   unit         everything else: deterministic values, errors, round trips
-set(LUMIS_TEST_PATTERNS_image "CornellBox.*:*PbrtSceneReference.*")
+set(LUMIS_TEST_PATTERNS_image "CornellBox.*:*PbrtSceneReference.*:Robustness.*")
 set(LUMIS_TEST_PATTERNS_fuzz "*Corpus/*")
 set(LUMIS_TEST_PATTERNS_statistical
     "*.*Chi2*:*Furnace*:*.*Unbiased*:*.*Beats*:*.*Falls*:*.*Estimate*:*.*Converge*"
     ":*.*LowerVariance*:*.*LessVariance*:*.*VarianceRanks*:*.*LowersItsVariance*"
     ":*.*VariancesFall*:*.*FollowPmf*:*.*ByTheirPdf*:*.*ByItsPdf*:*.*Calibrated*"
     ":*.*AtLeastAsGood*:*.*MatchTheClosedForm*:*.*MatchesTheClosedForm*"
-    ":Convergence.*:QmcConvergence.*:SamplerRates.*:SphereHarness.*:DiskHarness.*")
+    ":Convergence.*:QmcConvergence.*:SamplerRates.*:SphereHarness.*:DiskHarness.*"
+    ":EnvironmentRender.*")
 string(JOIN "" LUMIS_TEST_PATTERNS_statistical ${LUMIS_TEST_PATTERNS_statistical})
 set(LUMIS_TEST_TIMEOUT_unit 60)
 set(LUMIS_TEST_TIMEOUT_fuzz 60)
