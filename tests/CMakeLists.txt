@@ -51,7 +51,8 @@ set(LUMIS_TEST_PATTERNS_statistical
     ":*.*VariancesFall*:*.*FollowPmf*:*.*ByTheirPdf*:*.*ByItsPdf*:*.*Calibrated*"
     ":*.*AtLeastAsGood*:*.*MatchTheClosedForm*:*.*MatchesTheClosedForm*"
     ":Convergence.*:QmcConvergence.*:SamplerRates.*:SphereHarness.*:DiskHarness.*"
-    ":EnvironmentRender.*")
+    ":EnvironmentRender.*:LayeredConsistency/*:LayeredAnalogWalk.*:LayeredRender.*"
+    ":LayeredExitWeight.*:BlinnPhong.Albedo*")
 string(JOIN "" LUMIS_TEST_PATTERNS_statistical ${LUMIS_TEST_PATTERNS_statistical})
 set(LUMIS_TEST_TIMEOUT_unit 60)
 set(LUMIS_TEST_TIMEOUT_fuzz 60)
