@@ -107,12 +107,13 @@ TEST(Footprint, UvDerivativesSolveTheTangentPlane) {
 class FootprintScene : public testing_support::TempDirTest {};
 
 TEST_F(FootprintScene, AWideFootprintAveragesAFineImageANarrowOneDoesNot) {
-    // 512² texels alternating 0 and 255 (linear) on the 8 × 8 plane 5 away: a texel is 0.016
-    // wide, the footprint at one sample per pixel 0.21 (13 texels: the mean, ½), at the default
-    // 64 spp and more 0.026 (1.7 texels: a bilinear mix of the finest or next level, not ½).
-    Image8 im(512, 512);
-    for (int y = 0; y < 512; ++y)
-        for (int x = 0; x < 512; ++x) {
+    // 256² texels alternating 0 and 255 (linear) on the 8 × 8 plane 5 away: a texel is 0.031
+    // wide, the footprint at one sample per pixel 0.21 (6.6 texels: trilinear between levels 3
+    // and 4, the mean ½), at the default 64 spp and more 0.026 (0.83 texels: 27 % of the finest
+    // level, whose texels are 0 or 1, and 73 % of the next, ½).
+    Image8 im(256, 256);
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
             const uint8_t v = (x + y) % 2 ? 255 : 0;
             im.set(x, y, v, v, v);
         }

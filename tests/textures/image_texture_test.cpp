@@ -138,6 +138,33 @@ TEST_F(ImageTextureTest, AWideFootprintReadsACoarseMipLevel) {
     }
 }
 
+TEST_F(ImageTextureTest, TheMipLevelIsPbrtV4s) {
+    // 64² texels alternating 0 and 1: level 0 gives a texel's own value, every coarser level ½.
+    // pbrt-v4 with a footprint of w texels: bilinear reads level ⌊1 + log2 w⌋ (0 for w = 0.9,
+    // 1 for w = 1.2); trilinear blends levels 0 and 1 by 1 + log2 w (w = 0.75: 0.58 of level 1,
+    // a value of 0.71).
+    Image8 im(64, 64);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const uint8_t v = (x + y) % 2 ? 255 : 0;
+            im.set(x, y, v, v, v);
+        }
+    write_png8(file("c.png"), im);
+    const auto at = [](float w) {
+        TextureLookup l = texel(1, 0, 64, 64); // a texel of value 1
+        l.dsdx = l.dtdy = w / 64;
+        return l;
+    };
+    TextureFileOptions o;
+    o.encoding = color_encoding_from_name("linear");
+    const TextureFile bilinear(file("c.png"), o);
+    EXPECT_NEAR(bilinear.first_channel(at(0.9f)), 1.0f, 1e-3);
+    EXPECT_NEAR(bilinear.first_channel(at(1.2f)), 0.5f, 1e-2);
+    o.filter = TextureFilter::trilinear;
+    const TextureFile trilinear(file("c.png"), o);
+    EXPECT_NEAR(trilinear.first_channel(at(0.75f)), 1 - 0.5f * (1 + std::log2(0.75f)), 0.05f);
+}
+
 TEST_F(ImageTextureTest, ImageTextureRunsTUpAndScalesAndInverts) {
     const std::string path = png();
     TextureFileOptions o;

@@ -73,8 +73,14 @@ TextureFile::TextureFile(const std::string& path, const TextureFileOptions& opti
 }
 
 void TextureFile::lookup(const TextureLookup& at, int channels, float* out) const {
-    if (!lookup_function()(&texture_, &oiio_options_, at.s, at.t, at.dsdx, at.dtdx, at.dsdy,
-                           at.dtdy, channels, out))
+    // The MIP level a footprint selects: pbrt-v4's bilinear and point filters take level
+    // ⌊1 + log2 w⌋ for a footprint of w texels, its EWA and trilinear filters blend the levels
+    // around log2 w and 1 + log2 w. OIIO's one-level and anisotropic modes pick the same levels
+    // (measured: level 0 up to w = 1, level 1 for 1 < w ≤ 2), its trilinear mode blends the
+    // levels around log2 w: trilinear lookups pass a footprint twice as wide to match.
+    const float k = oiio_options_.filter == int(TextureFilter::trilinear) ? 2.0f : 1.0f;
+    if (!lookup_function()(&texture_, &oiio_options_, at.s, at.t, k * at.dsdx, k * at.dtdx,
+                           k * at.dsdy, k * at.dtdy, channels, out))
         for (int c = 0; c < channels; ++c) out[c] = 0;
     for (int c = 0; c < channels; ++c) out[c] = encoding_.decode(out[c]);
 }

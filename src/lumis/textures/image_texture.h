@@ -6,6 +6,7 @@
 // for a one-channel image).
 #pragma once
 
+#include <algorithm>
 #include <memory>
 
 #include "lumis/image/texture_file.h"
