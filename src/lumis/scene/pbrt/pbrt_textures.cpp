@@ -60,15 +60,6 @@ named_texture(const std::map<std::string, std::shared_ptr<const T>>& table, cons
 
 } // namespace
 
-const std::shared_ptr<const FloatTexture>& SceneBuilder::named_float_texture(const Param& p) const {
-    return named_texture(float_textures_, p, "float");
-}
-
-const std::shared_ptr<const SpectrumTexture>&
-SceneBuilder::named_spectrum_texture(const Param& p) const {
-    return named_texture(spectrum_textures_, p, "spectrum");
-}
-
 // The encoding of an image's integer texels as pbrt-v4 reads them: a PNG's is the one asked for,
 // every other 8-bit format's (JPEG, TGA, BMP, …) is sRGB whatever was asked; float texels are
 // linear anyway (image/texture_file.h).
@@ -77,6 +68,15 @@ ColorEncoding SceneBuilder::image_encoding(const std::string& file, const std::s
     std::string ext = std::filesystem::path(file).extension().string();
     for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
     return ext == ".png" ? asked : ColorEncoding{ColorEncoding::srgb, 1};
+}
+
+const std::shared_ptr<const FloatTexture>& SceneBuilder::named_float_texture(const Param& p) const {
+    return named_texture(float_textures_, p, "float");
+}
+
+const std::shared_ptr<const SpectrumTexture>&
+SceneBuilder::named_spectrum_texture(const Param& p) const {
+    return named_texture(spectrum_textures_, p, "spectrum");
 }
 
 std::shared_ptr<const FloatTexture> SceneBuilder::float_texture_param(const ParamList& params,
