@@ -3,13 +3,14 @@ BUILD ?= build
 JOBS ?= 2
 # The sanitizer and fuzz builds live in directories of their own (README.md, "Tests").
 SANITIZE_BUILD ?= build-sanitize
-# The statistical and image tests take 1100 of the sanitizer pass's 1900 s (CPU) and run at
-# full size in `make test`; `make sanitize SANITIZE_CTEST_ARGS=` runs them under it too.
+# sanitize-all: the statistical and image tests take 1100 of its 1900 s (CPU) and run at full
+# size in `make test`; `make sanitize-all SANITIZE_CTEST_ARGS=` runs them under it too.
 SANITIZE_CTEST_ARGS ?= -LE "statistical|image"
+SANITIZE_TARGETS ?= test_math test_image test_geometry test_scene
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build demo test sanitize fuzz bench format clean
+.PHONY: all deps configure build demo test sanitize-configure sanitize sanitize-all fuzz bench format clean
 
 all: build
 
@@ -28,12 +29,22 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (g++).
-sanitize: deps
+SANITIZE_ENV = ASAN_OPTIONS=allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1
+
+sanitize-configure: deps
 	cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DLUMIS_SANITIZE=ON
+
+# CI's pass: the test suites of the layers that read files (scene files, meshes, images, spectra)
+# built with AddressSanitizer and UndefinedBehaviorSanitizer (g++), run whole. The whole suite
+# under them (sanitize-all) takes some 45 CPU-minutes on top of `make test`, beyond CI's budget.
+sanitize: sanitize-configure
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target $(SANITIZE_TARGETS)
+	for t in $(SANITIZE_TARGETS); do $(SANITIZE_ENV) $(SANITIZE_BUILD)/tests/$$t || exit 1; done
+
+# The whole test suite under the sanitizers.
+sanitize-all: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=allocator_may_return_null=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
+	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
 
 # Each libFuzzer target for FUZZ_SECONDS (clang, -fsanitize=fuzzer,address,undefined).
 fuzz: deps
