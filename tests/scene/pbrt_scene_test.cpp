@@ -327,6 +327,9 @@ TEST_F(PbrtScene, ErrorsNameTheFileLineAndColumn) {
         {kCamera + "Material \"diffuse\" \"texture reflectance\" \"nope\"\n",
          "texture 'nope' is not defined"},
         {kCamera + "Scale 1 0 1\n", "scene.pbrt:5:1: Scale by 0"},
+        {kCamera + "Texture \"c\" \"float\" \"checkerboard\"\n"
+                   "Material \"dielectric\" \"texture eta\" \"c\"\n",
+         "scene.pbrt:6:23: \"eta\" takes a constant here, not the varying texture 'c'"},
         {"Camera \"orthographic\"\nWorldBegin\n",
          "scene.pbrt:1:1: Camera \"orthographic\" is not supported"},
         {kCamera + "ObjectInstance \"nope\"\n", "scene.pbrt:5:1: object 'nope' is not defined"},

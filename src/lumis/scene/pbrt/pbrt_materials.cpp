@@ -75,6 +75,16 @@ MicrofacetDistribution distribution(float u_roughness, float v_roughness, bool r
                                   method == VndfMethod::bounded ? VndfMethod::heitz : method);
 }
 
+// The value of the texture a parameter names where only a constant will do.
+template <typename TexturePtr>
+auto constant_value(const TexturePtr& texture, const Param& p, const std::string& name) {
+    if (!texture->is_constant())
+        throw error_at(p.location, fmt::format("\"{}\" takes a constant here, not the varying "
+                                               "texture '{}'",
+                                               name, p.strings[0]));
+    return texture->evaluate({});
+}
+
 } // namespace
 
 bool SceneBuilder::textured(const ParamList& params,
@@ -141,12 +151,7 @@ std::optional<Rgb> SceneBuilder::spectrum_param(const ParamList& params, const s
             return reduce(read_spectrum_file(file, p->location));
         }
     case ParamType::texture: {
-        const auto& texture = named_spectrum_texture(*p);
-        if (!texture->is_constant())
-            throw error_at(p->location, fmt::format("\"{}\" takes a constant here, not the "
-                                                    "varying texture '{}'",
-                                                    name, p->strings[0]));
-        return texture->evaluate({});
+        return constant_value(named_spectrum_texture(*p), *p, name);
     }
     case ParamType::real:
         // A float where a spectrum is expected: pbrt-v4 takes it as a constant spectrum.
@@ -170,12 +175,7 @@ std::optional<float> SceneBuilder::float_param(const ParamList& params, const st
         return float(p->numbers[0]);
     }
     if (p->type == ParamType::texture) {
-        const auto& texture = named_float_texture(*p);
-        if (!texture->is_constant())
-            throw error_at(p->location, fmt::format("\"{}\" takes a constant here, not the "
-                                                    "varying texture '{}'",
-                                                    name, p->strings[0]));
-        return texture->evaluate({});
+        return constant_value(named_float_texture(*p), *p, name);
     }
     if (p->type == ParamType::spectrum || p->type == ParamType::rgb ||
         p->type == ParamType::blackbody) {
