@@ -190,6 +190,16 @@ std::optional<float> SceneBuilder::float_param(const ParamList& params, const st
                                             param_type_name(p->type), name));
 }
 
+MicrofacetDistribution SceneBuilder::constant_roughness(const ParamList& params,
+                                                        const std::string& prefix,
+                                                        const FileLocation& loc) {
+    const bool remap = params.get_bool("remaproughness", true);
+    const float r = float_param(params, prefix + "roughness", loc).value_or(0);
+    const float u = float_param(params, prefix + "uroughness", loc).value_or(r);
+    const float v = float_param(params, prefix + "vroughness", loc).value_or(r);
+    return distribution(u, v, remap, options_.vndf);
+}
+
 // pbrt-v4's coated materials: a dielectric coat (η default 1.5) over a Lambertian or a conductor
 // base, with the slab's thickness (0.01), albedo (0), g (0), maxdepth (10) and nsamples (1). The
 // conductor's η and k are relative to the coat, so pbrt-v4 divides them by the coat's η; a
@@ -198,13 +208,6 @@ std::optional<float> SceneBuilder::float_param(const ParamList& params, const st
 std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::string& type,
                                                                    const ParamList& params,
                                                                    const FileLocation& loc) {
-    const bool remap = params.get_bool("remaproughness", true);
-    const auto roughness = [&](const std::string& prefix) {
-        const float r = float_param(params, prefix + "roughness", loc).value_or(0);
-        const float u = float_param(params, prefix + "uroughness", loc).value_or(r);
-        const float v = float_param(params, prefix + "vroughness", loc).value_or(r);
-        return distribution(u, v, remap, options_.vndf);
-    };
     if (textured(params, {"roughness", "uroughness", "vroughness", "thickness", "g", "albedo",
                           "reflectance", "interface.roughness", "interface.uroughness",
                           "interface.vroughness", "conductor.eta", "conductor.k",
@@ -223,7 +226,7 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
         if (eta == 0) eta = 1;
         const Rgb r = spectrum_param(params, "reflectance", false, loc).value_or(Rgb(0.5f));
         return std::make_shared<BsdfMaterial>(std::make_shared<CoatedDiffuseBsdf>(
-            make_coated_diffuse(DielectricBsdf(eta, roughness("")),
+            make_coated_diffuse(DielectricBsdf(eta, constant_roughness(params, "", loc)),
                                 to_spectrum(r, {}, ColorRole::reflectance), layer)));
     }
     float eta = float_param(params, "interface.eta", loc).value_or(1.5f);
@@ -242,11 +245,12 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
         ck = spectrum_param(params, "conductor.k", true, loc)
                  .value_or(reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
     }
-    const ConductorBsdf base(roughness("conductor."),
+    const ConductorBsdf base(constant_roughness(params, "conductor.", loc),
                              to_spectrum(ce / eta, {}, ColorRole::unbounded),
                              to_spectrum(ck / eta, {}, ColorRole::unbounded));
-    return std::make_shared<BsdfMaterial>(std::make_shared<CoatedConductorBsdf>(
-        make_coated_conductor(DielectricBsdf(eta, roughness("interface.")), base, layer)));
+    return std::make_shared<BsdfMaterial>(
+        std::make_shared<CoatedConductorBsdf>(make_coated_conductor(
+            DielectricBsdf(eta, constant_roughness(params, "interface.", loc)), base, layer)));
 }
 
 RoughnessTextures SceneBuilder::roughness_textures(const ParamList& params,
@@ -306,13 +310,6 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                                                          const ParamList& params,
                                                          const FileLocation& loc) {
     const std::string where = fmt::format("Material \"{}\"", type);
-    const bool remap = params.get_bool("remaproughness", true);
-    const auto roughness = [&](const std::string& prefix) {
-        const float r = float_param(params, prefix + "roughness", loc).value_or(0);
-        const float u = float_param(params, prefix + "uroughness", loc).value_or(r);
-        const float v = float_param(params, prefix + "vroughness", loc).value_or(r);
-        return distribution(u, v, remap, options_.vndf);
-    };
     MaterialResult result;
     try {
         if (type == "diffuse" && textured(params, {"reflectance"})) {
@@ -333,7 +330,7 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
             if (!in.k) in.k = constant_texture(reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
             result.material = std::make_shared<ConductorMaterial>(in);
         } else if (type == "conductor") {
-            const MicrofacetDistribution d = roughness("");
+            const MicrofacetDistribution d = constant_roughness(params, "", loc);
             std::shared_ptr<const Bsdf> bsdf;
             if (const auto r = spectrum_param(params, "reflectance", false, loc)) {
                 bsdf = std::make_shared<ConductorBsdf>(ConductorBsdf::from_reflectance(
@@ -364,7 +361,7 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                     std::make_shared<BsdfMaterial>(std::make_shared<ThinDielectricBsdf>(eta));
             } else {
                 result.material = std::make_shared<BsdfMaterial>(
-                    std::make_shared<DielectricBsdf>(eta, roughness("")));
+                    std::make_shared<DielectricBsdf>(eta, constant_roughness(params, "", loc)));
             }
         } else if (type == "diffusetransmission") {
             // pbrt-v4's defaults: reflectance and transmittance 0.25, scale 1.

@@ -146,6 +146,10 @@ class SceneBuilder final : public ParserTarget {
                                       bool unbounded, const FileLocation& loc);
     std::optional<float> float_param(const ParamList& params, const std::string& name,
                                      const FileLocation& loc);
+    // The constant GGX roughness of "<prefix>roughness" / "uroughness" / "vroughness" (default
+    // 0), through "remaproughness" (default true), as pbrt-v4's materials read it.
+    MicrofacetDistribution constant_roughness(const ParamList& params, const std::string& prefix,
+                                              const FileLocation& loc);
     // pbrt_textures.cpp: a parameter given as a value (a constant texture) or as a texture's
     // name; null if absent.
     std::shared_ptr<const FloatTexture>
