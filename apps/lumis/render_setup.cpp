@@ -179,8 +179,14 @@ std::string crop_pixels(const std::array<float, 4>& c, int w, int h) {
 std::unique_ptr<Scene> load_scene(RenderSetup& s) {
     SceneOptions options;
     options.light_sampling = area_sampling_from_name(s.light_sampling);
-    if (s.light_selection != "auto")
-        options.light_selection = light_selection_from_name(s.light_selection);
+    if (s.light_selection != "auto") {
+        try {
+            options.light_selection = light_selection_from_name(s.light_selection);
+        } catch (const Error&) { // the library's names, and the option's own default
+            throw Error("unknown light selection '" + s.light_selection +
+                        "' (expected auto, uniform, power or bvh)");
+        }
+    }
     if (s.plates != "phong" && s.plates != "ggx")
         throw Error("unknown plates '" + s.plates + "' (expected phong or ggx)");
     options.plates = s.plates == "ggx" ? PlateModel::ggx : PlateModel::phong;

@@ -225,7 +225,10 @@ INSTANTIATE_TEST_SUITE_P(
             "NegativeEnvConstant", render_args({"--env-constant", "1,-2,3"}), {"--env-constant"}},
         BadInputCase{"UnknownLightSelection",
                      render_args({"--light-selection", "random"}),
-                     {"random", "uniform", "power"}},
+                     {"random", "auto", "uniform", "power", "bvh"}},
+        BadInputCase{"MissingEnvironmentMap",
+                     render_args({"--env", "@/missing.hdr"}, "builtin:env-spheres"),
+                     {"lumis: error: ", "missing.hdr: "}},
         BadInputCase{"MalformedCrop", render_args({"--crop", "1,2,3"}), {"--crop", "X0,X1,Y0,Y1"}},
         BadInputCase{
             "CropOutsideTheImage", render_args({"--crop", "0,5000,0,4"}), {"crop", "outside"}},

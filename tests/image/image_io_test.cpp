@@ -108,23 +108,32 @@ std::string read_error(const std::string& path) {
     return "no error";
 }
 
+// Whatever reads it (lumis' own readers for EXR, PFM and PNG, OpenImageIO for the rest), a file
+// that is missing, empty, not an image or cut in half is an error that begins with its name.
 TEST_F(ImageIoTest, BadTruncatedAndEmptyFilesAreErrorsNamingTheFile) {
-    // Missing.
-    EXPECT_EQ(read_error(file("none.hdr")).rfind(file("none.hdr") + ": ", 0), 0u);
-    // Zero bytes.
-    { std::ofstream(file("empty.hdr")); }
-    EXPECT_EQ(read_error(file("empty.hdr")).rfind(file("empty.hdr") + ": ", 0), 0u);
-    // Not an image at all.
-    { std::ofstream(file("junk.tga")) << "this is not a picture"; }
-    EXPECT_EQ(read_error(file("junk.tga")).rfind(file("junk.tga") + ": ", 0), 0u);
-    // A real file cut in half.
-    std::vector<float> px(64 * 64 * 3, 0.5f);
-    write_with_oiio(file("whole.hdr"), 64, 64, px, OIIO::TypeDesc::FLOAT);
-    const auto size = fs::file_size(file("whole.hdr"));
-    fs::copy_file(file("whole.hdr"), file("cut.hdr"));
-    fs::resize_file(file("cut.hdr"), size / 2);
-    EXPECT_EQ(read_error(file("cut.hdr")).rfind(file("cut.hdr") + ": ", 0), 0u)
-        << read_error(file("cut.hdr"));
+    Image whole(64, 64);
+    for (Rgb& c : whole.pixels()) c = {0.5f, 0.25f, 0.125f};
+    for (const std::string ext : {".exr", ".pfm", ".png", ".hdr", ".tga", ".jpg"}) {
+        const auto named = [&](const std::string& path) {
+            const std::string what = read_error(path);
+            EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+        };
+        named(file("none" + ext));
+        { std::ofstream(file("empty" + ext)); }
+        named(file("empty" + ext));
+        { std::ofstream(file("junk" + ext)) << "this is not a picture, only some text"; }
+        named(file("junk" + ext));
+        const std::string path = file("whole" + ext);
+        if (ext == ".hdr" || ext == ".tga" || ext == ".jpg")
+            write_with_oiio(path, 64, 64, std::vector<float>(64 * 64 * 3, 0.5f),
+                            ext == ".hdr" ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+        else
+            write_image(path, whole);
+        EXPECT_EQ(read_image(path).width(), 64) << path; // the whole file reads
+        fs::copy_file(path, file("cut" + ext));
+        fs::resize_file(file("cut" + ext), fs::file_size(path) / 2);
+        named(file("cut" + ext));
+    }
 }
 
 } // namespace

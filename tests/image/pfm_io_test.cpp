@@ -145,7 +145,7 @@ TEST_F(PfmIoTest, BadHeadersAreErrorsSayingWhatWasExpected) {
     for (const auto& c : cases) {
         const std::string path = write_bytes("bad.pfm", c.bytes);
         const std::string what = error_of([&] { read_pfm(path); });
-        EXPECT_NE(what.find("invalid PFM file '" + path + "'"), std::string::npos)
+        EXPECT_NE(what.find(path + ": invalid PFM file"), std::string::npos)
             << "header " << testing::PrintToString(c.bytes) << ": " << what;
         EXPECT_NE(what.find(c.expected), std::string::npos)
             << "header " << testing::PrintToString(c.bytes) << ": " << what;

@@ -93,7 +93,7 @@ WindowSize window_size(const Imath::Box2i& box, const char* which, const std::st
     const int64_t w = int64_t(box.max.x) - box.min.x + 1;
     const int64_t h = int64_t(box.max.y) - box.min.y + 1;
     if (w < 1 || h < 1 || w * h > max_window_pixels)
-        throw Error("cannot read EXR file '" + path + "': " + which + " window of " +
+        throw Error(path + ": not a readable EXR file: " + which + " window of " +
                     std::to_string(w) + "x" + std::to_string(h) + " pixels, expected at most " +
                     std::to_string(max_window_pixels) + " pixels");
     return {int(w), int(h)};
@@ -145,7 +145,7 @@ auto with_exr_errors(const std::string& what, const std::string& path, F body) {
     } catch (const Error&) {
         throw;
     } catch (const std::exception& e) {
-        throw Error("cannot " + what + " EXR file '" + path + "': " + e.what());
+        throw Error(path + ": cannot " + what + " EXR file: " + e.what());
     }
 }
 
@@ -173,7 +173,7 @@ Image read_exr(const std::string& path) {
         Imf::InputFile file(path.c_str());
         RgbSources sources;
         if (!find_rgb_sources(file.header().channels(), "", sources))
-            throw Error("cannot read EXR file '" + path + "': expected channels R, G, B (or Y)");
+            throw Error(path + ": not a readable EXR file: expected channels R, G, B (or Y)");
         return read_group(file, sources, path);
     });
 }

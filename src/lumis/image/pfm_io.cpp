@@ -35,7 +35,7 @@ class HeaderReader {
     HeaderReader(const std::string& path, const std::string& bytes) : path_(path), bytes_(bytes) {}
 
     [[noreturn]] void fail(const std::string& expected) const {
-        throw Error("invalid PFM file '" + path_ + "': expected " + expected + " at byte " +
+        throw Error(path_ + ": invalid PFM file: expected " + expected + " at byte " +
                     std::to_string(pos_));
     }
 
@@ -97,13 +97,13 @@ std::string read_whole_file(const std::string& path) {
     // Checked first: a directory opens as a stream and fails only when read.
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
-        throw Error("cannot read PFM file '" + path + "': no such file (or not a regular file)");
+        throw Error(path + ": cannot read PFM file: no such file (or not a regular file)");
     std::ifstream in(path, std::ios::binary | std::ios::ate);
     const std::streamoff size = in.tellg();
-    if (!in || size < 0) throw Error("cannot open PFM file '" + path + "'");
+    if (!in || size < 0) throw Error(path + ": cannot open PFM file");
     std::string bytes(size_t(size), '\0');
     in.seekg(0);
-    if (!in.read(bytes.data(), size)) throw Error("cannot read PFM file '" + path + "'");
+    if (!in.read(bytes.data(), size)) throw Error(path + ": cannot read PFM file");
     return bytes;
 }
 
@@ -138,7 +138,7 @@ Image read_pfm(const std::string& path) {
     // gigabytes.
     const uint64_t needed = uint64_t(width) * uint64_t(height) * channels * sizeof(float);
     if (bytes.size() - offset < needed)
-        throw Error("truncated PFM file '" + path + "': expected " + std::to_string(needed) +
+        throw Error(path + ": truncated PFM file: expected " + std::to_string(needed) +
                     " bytes of pixel data for " + std::to_string(width) + "x" +
                     std::to_string(height) + (channels == 3 ? " RGB" : " grey") + ", found " +
                     std::to_string(bytes.size() - offset));

@@ -46,7 +46,7 @@ Image8 read_png8(const std::string& path) {
     if (!png_image_begin_read_from_file(&png, path.c_str())) {
         const std::string message = png.message;
         png_image_free(&png);
-        throw Error("cannot read PNG file '" + path + "': " + message);
+        throw Error(path + ": cannot read PNG file: " + message);
     }
     // Ask for RGBA so that alpha is simply dropped; asking for RGB would composite it onto a
     // background, changing the colours of transparent pixels.
@@ -55,7 +55,7 @@ Image8 read_png8(const std::string& path) {
     if (!png_image_finish_read(&png, nullptr, rgba.data(), 0, nullptr)) {
         const std::string message = png.message;
         png_image_free(&png);
-        throw Error("cannot read PNG file '" + path + "': " + message);
+        throw Error(path + ": cannot read PNG file: " + message);
     }
     Image8 image(static_cast<int>(png.width), static_cast<int>(png.height));
     for (size_t i = 0; i < size_t(image.width) * image.height; ++i)
