@@ -228,10 +228,13 @@ TEST(ImageEnvironment, EqualAreaMapsAreSampledByTheirPdf) {
 
 TEST(ImageEnvironment, TheSharedMapsAreSampledByTheirPdf) {
     const Receiver up{{0, 0, 0}, {0, 0, 1}};
-    expect_follows_pdf(make_env(shared_map("venice_sunset_1k.hdr", 8), EnvSampling::image), up, 9,
-                       "venice, image");
-    expect_follows_pdf(make_env(shared_map("quarry_01_1k.hdr", 8), EnvSampling::compensated), up,
-                       10, "quarry, compensated");
+    // Each shared map by each image-driven mode (seeds fixed per pair).
+    uint64_t seed = 9;
+    for (const char* map : {"venice_sunset_1k.hdr", "quarry_01_1k.hdr"})
+        for (EnvSampling mode : {EnvSampling::image, EnvSampling::compensated})
+            expect_follows_pdf(
+                make_env(shared_map(map, 8), mode), up, seed++,
+                (std::string(map) + ", " + std::string(env_sampling_name(mode))).c_str());
 }
 
 // ---------------------------------------------------------------------------------------------

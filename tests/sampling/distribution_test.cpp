@@ -29,8 +29,9 @@ using stats::probabilities;
 using stats::report;
 using stats::rng_for;
 
-// 1D continuous, 1D discrete, 1D (cell, u_remapped) joint, 2D sub-cell grid, 2D random table.
-constexpr int kChi2Tests = 5;
+// 1D continuous, 1D discrete, 1D (cell, u_remapped) joint, 2D sub-cell grid, 2D random table,
+// 2D discrete.
+constexpr int kChi2Tests = 6;
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 constexpr double kReject = 1e-6;
 constexpr int kSamples = 1'000'000;
@@ -380,6 +381,46 @@ TEST(PiecewiseConstant2D, Chi2RandomTable) {
     EXPECT_GT(g.p_value, kAlpha) << "grid p " << g.grid.p_value << ", rows " << g.rows.p_value
                                  << ", columns " << g.columns.p_value;
     EXPECT_EQ(h.in_zero_cells, 0);
+}
+
+// The discrete 2D sample picks cells in proportion to |f|, with the pmf it reports, never a
+// zero cell, and hands back a u uniform within the cell's slice.
+TEST(PiecewiseConstant2D, DiscreteChi2) {
+    constexpr int nu = 16, nv = 8;
+    Pcg32 values = rng_for(8);
+    std::vector<float> f(nu * nv);
+    for (float& x : f) x = values.next_float() < 0.3f ? 0.0f : std::exp(3 * values.next_float());
+    const PiecewiseConstant2D d(f, nu, nv, Vec2(-1, 2), Vec2(3, 4));
+    const std::vector<double> p = probabilities(f);
+    std::vector<double> observed(f.size(), 0.0), expected;
+    for (double pi : p) expected.push_back(kSamples * pi);
+    double pmf_sum = 0;
+    for (int iv = 0; iv < nv; ++iv)
+        for (int iu = 0; iu < nu; ++iu) {
+            EXPECT_NEAR(d.discrete_pmf(iu, iv), p[iv * nu + iu], 1e-6) << iu << " " << iv;
+            pmf_sum += d.discrete_pmf(iu, iv);
+        }
+    EXPECT_NEAR(pmf_sum, 1.0, 1e-5);
+    EXPECT_EQ(d.discrete_pmf(nu, 0), 0.0f);
+    EXPECT_EQ(d.discrete_pmf(0, -1), 0.0f);
+    Pcg32 rng = rng_for(204);
+    for (int k = 0; k < kSamples; ++k) {
+        const DiscreteSample2D s = d.sample_discrete({rng.next_float(), rng.next_float()});
+        observed[s.iv * nu + s.iu] += 1;
+        ASSERT_EQ(s.pmf, d.discrete_pmf(s.iu, s.iv));
+        ASSERT_TRUE(s.u_remapped.x >= 0 && s.u_remapped.x < 1 && s.u_remapped.y >= 0 &&
+                    s.u_remapped.y < 1);
+    }
+    const auto r = chi2_nonzero(observed, expected);
+    report("PiecewiseConstant2D.DiscreteChi2", r.p_value);
+    EXPECT_GT(r.p_value, kAlpha) << "X² = " << r.statistic << ", dof = " << r.dof;
+    for (size_t i = 0; i < f.size(); ++i)
+        if (f[i] == 0) {
+            EXPECT_EQ(observed[i], 0) << i;
+        }
+    size_t big = 0; // the largest cell: a pmf 5 % off there is rejected by the same counts
+    for (size_t i = 0; i < f.size(); ++i) big = f[i] > f[big] ? i : big;
+    EXPECT_LT(chi2_nonzero(observed, with_error(expected, big)).p_value, kReject);
 }
 
 TEST(PiecewiseConstant2D, PdfMatchesTableAndIntegratesToOne) {

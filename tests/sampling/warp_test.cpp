@@ -14,12 +14,14 @@
 #include "stats/chi2.h"
 #include "stats/disk_chi2.h"
 #include "stats/sphere_chi2.h"
+#include "stats/square_chi2.h"
 
 namespace lumis {
 namespace {
 
-// uniform hemisphere, uniform sphere, cosine, 3 cones, 6 power-cosine lobes, concentric disk.
-constexpr int kChi2Tests = 13;
+// uniform hemisphere, uniform sphere, cosine, 3 cones, 6 power-cosine lobes, concentric disk,
+// uniform triangle.
+constexpr int kChi2Tests = 14;
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
 // A grid of u over [0,1)² including both edges (0 and the largest float below 1).
@@ -225,6 +227,24 @@ TEST(Warp, ConcentricDiskGeometry) {
         const Vec2 p = sample_concentric_disk({0.0f, t});
         EXPECT_NEAR(std::sqrt(p.x * p.x + p.y * p.y), 1.0f, 1e-6f) << t;
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The uniform triangle (Heitz's low-distortion map), in the barycentrics (b1, b2): density 2 on
+// the half of the square where b1 + b2 ≤ 1, and no point in the other half.
+
+TEST(Warp, UniformTriangleChi2) {
+    stats::SquareChi2Config cfg;
+    cfg.seed = 61;
+    const auto r = stats::chi2_square_test(
+        [](Vec2 u) -> std::optional<Vec2> {
+            const Vec3 b = sample_uniform_triangle(u);
+            return Vec2(b.y, b.z);
+        },
+        [](double x, double y) { return x + y <= 1 ? 2.0 : 0.0; }, cfg);
+    EXPECT_NEAR(r.density_integral, 1.0, 1e-3);
+    EXPECT_GT(r.p_value, kAlpha) << r.message;
+    EXPECT_EQ(r.outside, 0) << r.message;
 }
 
 // ---------------------------------------------------------------------------------------------

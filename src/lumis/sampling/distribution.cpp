@@ -218,6 +218,19 @@ float PiecewiseConstant2D::pdf(Vec2 p) const {
     return static_cast<float>(double(pv) * conditional_[marginal_.cell_of(p.y)].pdf(p.x));
 }
 
+DiscreteSample2D PiecewiseConstant2D::sample_discrete(Vec2 u) const {
+    const DiscreteSample v = marginal_.sample_discrete(u.y);
+    const DiscreteSample x = conditional_[v.index].sample_discrete(u.x);
+    return {x.index, v.index, static_cast<float>(double(v.pmf) * x.pmf),
+            Vec2(x.u_remapped, v.u_remapped)};
+}
+
+float PiecewiseConstant2D::discrete_pmf(int iu, int iv) const {
+    if (iu < 0 || iu >= nu_ || iv < 0 || iv >= nv()) return 0;
+    return static_cast<float>(double(marginal_.discrete_pmf(iv)) *
+                              conditional_[iv].discrete_pmf(iu));
+}
+
 std::optional<Vec2> PiecewiseConstant2D::invert(Vec2 p) const {
     const std::optional<float> uv = marginal_.invert(p.y);
     if (!uv) return std::nullopt;

@@ -79,6 +79,12 @@ struct DistributionSample2D {
     float pdf = 0; // per unit area
 };
 
+struct DiscreteSample2D {
+    int iu = 0, iv = 0; // the cell: column along a row, and row
+    float pmf = 0;      // its probability, > 0
+    Vec2 u_remapped;    // uniform in [0, 1)² given the cell
+};
+
 // A 2D table sampled as p(u, v) = p(v) · p(u | v): the marginal density of the rows, then the
 // conditional density along the chosen row (PBRT 4th ed., sec. A.4.3). The first coordinate of
 // the domain goes along a row (u), the second across rows (v).
@@ -99,6 +105,11 @@ class PiecewiseConstant2D {
     DistributionSample2D sample(Vec2 u) const;
     float pdf(Vec2 p) const;
     std::optional<Vec2> invert(Vec2 p) const;
+
+    // Cell (iu, iv) with probability |f(iu, iv)| / Σ|f|: the row from the marginal, then the cell
+    // in it, as the continuous sample does (a texel of a map, for instance).
+    DiscreteSample2D sample_discrete(Vec2 u) const;
+    float discrete_pmf(int iu, int iv) const;
 
   private:
     int nu_;
