@@ -52,7 +52,7 @@ set(LUMIS_TEST_PATTERNS_statistical
     ":*.*AtLeastAsGood*:*.*MatchTheClosedForm*:*.*MatchesTheClosedForm*"
     ":Convergence.*:QmcConvergence.*:SamplerRates.*:SphereHarness.*:DiskHarness.*"
     ":EnvironmentRender.*:LayeredConsistency/*:LayeredAnalogWalk.*:LayeredRender.*"
-    ":LayeredExitWeight.*:BlinnPhong.Albedo*")
+    ":LayeredExitWeight.*:LayeredReciprocity.*:BlinnPhong.Albedo*")
 string(JOIN "" LUMIS_TEST_PATTERNS_statistical ${LUMIS_TEST_PATTERNS_statistical})
 set(LUMIS_TEST_TIMEOUT_unit 60)
 set(LUMIS_TEST_TIMEOUT_fuzz 60)

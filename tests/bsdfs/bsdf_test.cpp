@@ -41,7 +41,7 @@
 namespace lumis {
 namespace {
 
-const float kThetaO[] = {0.0f, 30.0f, 60.0f, 80.0f};
+const float kThetaO[] = {0.0f, 30.0f, 45.0f, 60.0f, 80.0f, 85.0f};
 const float kPhongExponents[] = {1.0f, 10.0f, 50.0f, 300.0f, 2000.0f};
 // Sharp lobes: the built-in scenes use n = 80 000; 100 000 is beyond it.
 const float kSharpExponents[] = {80000.0f, 100000.0f};
@@ -62,7 +62,7 @@ Vec3 direction_deg(float theta_deg, float phi_deg) {
 
 Vec3 mirror(Vec3 wo) { return {-wo.x, -wo.y, wo.z}; }
 
-// Lambert ×4 θo, Phong 5 exponents ×4 θo, mixture ×4 θo, sharp Phong 2 exponents ×4 θo (last,
+// Lambert ×6 θo, Phong 5 exponents ×6 θo, mixture ×6 θo, sharp Phong 2 exponents ×6 θo (last,
 // so that the earlier cases keep their φo and seeds); φo varies from case to case.
 std::vector<Case> all_cases() {
     std::vector<Case> cases;
@@ -96,7 +96,7 @@ std::vector<Case> all_cases() {
     return cases;
 }
 
-const int kChi2Tests = int(all_cases().size()); // 36
+const int kChi2Tests = int(all_cases().size()); // 54
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
 // The grid: the whole sphere around the normal for broad lobes; for Phong lobes with n ≥ 50

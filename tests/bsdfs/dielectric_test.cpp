@@ -1,8 +1,8 @@
 // The dielectric BSDF (bsdfs/dielectric.h), smooth and rough, from both sides:
 //   (a) the rough sample() draws wi with density pdf() over the WHOLE sphere, reflection and
 //       transmission together — chi-square, viewer outside (wo.z > 0) and inside (wo.z < 0),
-//       θo ∈ {2°, 45°, 85°}, α ∈ {0.1, 0.5} (GGX, heitz), and a few Beckmann / caps / full
-//       (normals facing away) cases and α ∈ {0.05, 0.01};
+//       θo ∈ {2°, 45°, 85°}, α ∈ {0.01, 0.1, 0.5, 1} (GGX, heitz), Beckmann / caps / full
+//       (normals facing away) at every θo, α = 0.05, and an anisotropic α = (0.1, 0.4);
 //   (b) sample() returns exactly eval() and pdf() at its direction, eval_pdf() is both, the flags
 //       and η' say which side wi is on, and f·|cos θi|/pdf estimates ∫ f |cos θi| dωi (quadrature
 //       over the sphere): catches f, pdf or sampling faults the chi-square is blind to;
@@ -20,7 +20,7 @@
 //   (g) refract() itself: Snell, unit length, coplanar, nullopt on total internal reflection.
 //
 // Significance: kChi2Tests chi-square tests ((a), one per case), each at
-// α = sidak_alpha(0.01, kChi2Tests) = sidak_alpha(0.01, 22); fixed seeds (tests/stats/chi2.h).
+// α = sidak_alpha(0.01, kChi2Tests) = sidak_alpha(0.01, 46); fixed seeds (tests/stats/chi2.h).
 // The z-tests use 4 standard errors (not part of the Šidák budget, as in conductor_test.cpp).
 #include <cmath>
 #include <vector>
@@ -49,9 +49,10 @@ struct Case {
     VndfMethod method;
     float alpha;
     float theta_o_deg;
-    float side; // +1: the viewer outside, −1: inside the glass
+    float side;        // +1: the viewer outside, −1: inside the glass
+    float alpha_y = 0; // 0: isotropic (alpha_y = alpha)
     MicrofacetDistribution distribution() const {
-        return MicrofacetDistribution(type, alpha, alpha, method);
+        return MicrofacetDistribution(type, alpha, alpha_y > 0 ? alpha_y : alpha, method);
     }
     Vec3 wo(float phi_deg = 30.0f) const {
         const Vec3 w = direction_deg(theta_o_deg, phi_deg);
@@ -59,30 +60,33 @@ struct Case {
     }
 };
 
+// GGX (heitz) at every roughness from 0.01 to 1 and every θo; each other sampling method and
+// Beckmann at every θo; an anisotropic case; all from both sides.
 std::vector<Case> chi2_cases() {
     std::vector<Case> cases;
-    for (float side : {1.0f, -1.0f})
-        for (float t : {2.0f, 45.0f, 85.0f})
-            for (float a : {0.1f, 0.5f})
-                cases.push_back({MicrofacetType::ggx, VndfMethod::heitz, a, t, side});
     for (float side : {1.0f, -1.0f}) {
-        cases.push_back({MicrofacetType::beckmann, VndfMethod::heitz, 0.3f, 45.0f, side});
-        cases.push_back({MicrofacetType::ggx, VndfMethod::caps, 0.3f, 60.0f, side});
-        cases.push_back({MicrofacetType::ggx, VndfMethod::full, 0.3f, 45.0f, side});
+        for (float t : {2.0f, 45.0f, 85.0f}) {
+            for (float a : {0.01f, 0.1f, 0.5f, 1.0f})
+                cases.push_back({MicrofacetType::ggx, VndfMethod::heitz, a, t, side});
+            cases.push_back({MicrofacetType::beckmann, VndfMethod::heitz, 0.3f, t, side});
+            cases.push_back({MicrofacetType::ggx, VndfMethod::caps, 0.3f, t, side});
+            cases.push_back({MicrofacetType::ggx, VndfMethod::full, 0.3f, t, side});
+        }
         cases.push_back({MicrofacetType::ggx, VndfMethod::heitz, 0.05f, 30.0f, side});
-        cases.push_back({MicrofacetType::ggx, VndfMethod::heitz, 0.01f, 45.0f, side});
+        cases.push_back({MicrofacetType::ggx, VndfMethod::heitz, 0.1f, 45.0f, side, 0.4f});
     }
     return cases;
 }
 
-const int kChi2Tests = int(chi2_cases().size()); // 22
+const int kChi2Tests = int(chi2_cases().size()); // 46
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
 std::string case_name(const ::testing::TestParamInfo<int>& info) {
     const Case c = chi2_cases()[info.param];
     std::string s =
-        fmt::format("{}_{}_a{}_t{}_{}", microfacet_type_name(c.type), vndf_method_name(c.method),
-                    c.alpha, c.theta_o_deg, c.side > 0 ? "outside" : "inside");
+        fmt::format("{}_{}_a{}{}_t{}_{}", microfacet_type_name(c.type), vndf_method_name(c.method),
+                    c.alpha, c.alpha_y > 0 ? fmt::format("x{}", c.alpha_y) : "", c.theta_o_deg,
+                    c.side > 0 ? "outside" : "inside");
     for (char& ch : s)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
     return s;
@@ -140,7 +144,10 @@ TEST_P(DielectricCase, SampleAgreesWithEvalAndPdfAndEstimatesTheIntegral) {
         ASSERT_EQ(e.f, b.eval(wo, s->wi));
         weight.add(double(s->f.g) * std::abs(s->wi.z) / s->pdf);
     }
-    EXPECT_GT(transmitted, 0) << "no sample went through";
+    // Beyond the critical angle inside the glass only the rough tail of the NDF lets light out;
+    // the light Beckmann tail may not in 20 000 samples.
+    const bool beyond_critical = wo.z < 0 && std::sin(c().theta_o_deg * kPi / 180) * kEta > 1;
+    if (!beyond_critical) EXPECT_GT(transmitted, 0) << "no sample went through";
     const auto integral = stats::integrate_sphere(
         [&](Vec3 wi) { return b.eval(wo, wi).g * std::abs(wi.z); }, whole_sphere(), 1e-3);
     EXPECT_TRUE(stats::within_z(weight.mean(), weight.standard_error(), integral.value, 4.0,
@@ -247,23 +254,62 @@ stats::MeanEstimate furnace(const DielectricBsdf& b, Vec3 wo, int n, uint64_t se
 
 TEST(Dielectric, RoughWhiteFurnaceAtMostOneAndNearOneWhenSmooth) {
     int seed = 0;
-    for (float side : {1.0f, -1.0f})
-        for (float alpha : {0.01f, 0.1f, 0.5f, 1.0f})
-            for (float t : {0.0f, 30.0f, 60.0f, 80.0f}) {
-                const DielectricBsdf b(kEta,
-                                       MicrofacetDistribution(MicrofacetType::ggx, alpha, alpha));
-                const Vec3 w = direction_deg(t, 50);
-                const Vec3 wo(w.x, w.y, side * w.z);
-                float max = 0;
-                const auto e = furnace(b, wo, 20000, 300 + seed++, max);
-                // Visible-normal sampling makes each weight G(wo, wi)/G1(wo) ≤ 1.
-                EXPECT_LE(max, 1.0f + 1e-4f) << "α " << alpha << " θo " << t << " side " << side;
-                EXPECT_LE(e.mean, 1.0 + 4 * e.standard_error + 1e-5);
-                EXPECT_GT(e.mean, 0.3) << "α " << alpha << " θo " << t;
-                if (alpha == 0.01f && t <= 60) {
-                    EXPECT_NEAR(e.mean, 1.0, 5e-3) << "θo " << t << " side " << side;
+    for (MicrofacetType type : {MicrofacetType::ggx, MicrofacetType::beckmann})
+        for (float side : {1.0f, -1.0f})
+            for (float alpha : {0.01f, 0.1f, 0.5f, 1.0f})
+                for (float t : {0.0f, 30.0f, 60.0f, 80.0f, 85.0f}) {
+                    const DielectricBsdf b(kEta, MicrofacetDistribution(type, alpha, alpha));
+                    const Vec3 w = direction_deg(t, 50);
+                    const Vec3 wo(w.x, w.y, side * w.z);
+                    float max = 0;
+                    const auto e = furnace(b, wo, 20000, 300 + seed++, max);
+                    const std::string what = fmt::format(
+                        "{} α {} θo {} side {}", microfacet_type_name(type), alpha, t, side);
+                    // Visible-normal sampling makes each weight G(wo, wi)/G1(wo) ≤ 1.
+                    EXPECT_LE(max, 1.0f + 1e-4f) << what;
+                    EXPECT_LE(e.mean, 1.0 + 4 * e.standard_error + 1e-5) << what;
+                    EXPECT_GT(e.mean, 0.3) << what;
+                    if (alpha == 0.01f && t <= 60) {
+                        EXPECT_NEAR(e.mean, 1.0, 5e-3) << what;
+                    }
                 }
-            }
+}
+
+// Every visible-normal method estimates the same integral (equal means within 4 standard errors
+// of their difference): a method whose pdf disagreed with its draws would shift its mean.
+TEST(Dielectric, VndfMethodsAreUnbiasedAgainstEachOther) {
+    struct Method {
+        MicrofacetType type;
+        VndfMethod method;
+    };
+    const Method methods[] = {{MicrofacetType::ggx, VndfMethod::heitz},
+                              {MicrofacetType::ggx, VndfMethod::full},
+                              {MicrofacetType::ggx, VndfMethod::caps},
+                              {MicrofacetType::beckmann, VndfMethod::heitz},
+                              {MicrofacetType::beckmann, VndfMethod::full}};
+    int seed = 0;
+    for (MicrofacetType type : {MicrofacetType::ggx, MicrofacetType::beckmann})
+        for (float side : {1.0f, -1.0f})
+            for (float alpha : {0.1f, 0.5f, 1.0f})
+                for (float t : {2.0f, 45.0f, 85.0f}) {
+                    const Vec3 w = direction_deg(t, 20);
+                    const Vec3 wo(w.x, w.y, side * w.z);
+                    std::vector<stats::MeanEstimate> e;
+                    for (const Method& m : methods) {
+                        if (m.type != type) continue;
+                        float max = 0;
+                        const DielectricBsdf b(
+                            kEta, MicrofacetDistribution(type, alpha, alpha, m.method));
+                        e.push_back(furnace(b, wo, 30000, 7000 + seed++, max));
+                    }
+                    for (size_t i = 1; i < e.size(); ++i) {
+                        const double se = std::hypot(e[0].standard_error, e[i].standard_error);
+                        EXPECT_TRUE(stats::within_z(e[i].mean, se, e[0].mean, 4.0, 1e-5))
+                            << microfacet_type_name(type) << " method " << i << " α " << alpha
+                            << " θo " << t << " side " << side << ": " << e[i].mean << " vs "
+                            << e[0].mean;
+                    }
+                }
 }
 
 // ---------------------------------------------------------------------------------------------

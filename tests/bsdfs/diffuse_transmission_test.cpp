@@ -9,12 +9,13 @@
 #include "bsdf_chi2.h"
 #include "lumis/bsdfs/diffuse_transmission.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/warp.h"
 #include "stats/chi2.h"
 
 namespace lumis {
 namespace {
 
-constexpr int kChi2Tests = 4;
+constexpr int kChi2Tests = 8; // 4 θo × 2 sides
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
 Vec3 direction(float theta_deg, float side) {
@@ -33,12 +34,25 @@ TEST(DiffuseTransmission, EvalIsRorTOverPiBySide) {
               kBsdfReflection | kBsdfDiffuse);
 }
 
+// Both sides see the same medium, so reflection and transmission are reciprocal:
+// f(wo, wi) = f(wi, wo) for every pair, through the sheet or not.
+TEST(DiffuseTransmission, IsReciprocal) {
+    const DiffuseTransmissionBsdf b(Spectrum(0.2f, 0.3f, 0.4f), Spectrum(0.6f, 0.1f, 0.1f));
+    Pcg32 rng(8, 8);
+    for (int k = 0; k < 10000; ++k) {
+        const Vec3 wo = sample_uniform_sphere({rng.next_float(), rng.next_float()});
+        const Vec3 wi = sample_uniform_sphere({rng.next_float(), rng.next_float()});
+        ASSERT_EQ(b.eval(wo, wi), b.eval(wi, wo)) << k;
+        ASSERT_EQ(b.pdf(wo, wi) > 0, b.pdf(wi, wo) > 0) << k;
+    }
+}
+
 TEST(DiffuseTransmission, SampleFollowsPdfOverTheSphere) {
     const DiffuseTransmissionBsdf b(Spectrum(0.2f, 0.3f, 0.4f), Spectrum(0.6f, 0.1f, 0.1f));
     stats::SphereChi2Config cfg;
     cfg.samples = 400'000;
     for (float side : {1.0f, -1.0f})
-        for (float t : {0.0f, 70.0f}) {
+        for (float t : {0.0f, 45.0f, 70.0f, 85.0f}) {
             cfg.seed = uint64_t(t + 3 * side + 10);
             test::expect_sample_follows_pdf(b, direction(t, side), cfg, kAlpha);
         }

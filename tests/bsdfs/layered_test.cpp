@@ -485,6 +485,33 @@ TEST(LayeredDeterminism, FunctionsOfTheirArgumentsAndTwoSided) {
     }
 }
 
+// Reciprocity in expectation: eval() is a random estimate, but its mean, the slab's BSDF, obeys
+// f(wo, wi) = f(wi, wo) (the medium above both is the same). The BSDF is isotropic, so turning
+// both directions about the normal leaves the mean alone and changes the walks' seeds: the mean
+// of many turned evaluations estimates f with a standard error. 4.5 σ of the difference.
+TEST(LayeredReciprocity, EvalIsReciprocalInExpectation) {
+    constexpr int kTurns = 20000;
+    const auto mean_eval = [](const Bsdf& b, Vec3 wo, Vec3 wi) {
+        return stats::mean_and_stderr(kTurns, [&](int64_t k) {
+            const float a = 2 * kPi * (float(k) + 0.5f) / kTurns, c = std::cos(a), s = std::sin(a);
+            const auto turn = [&](Vec3 w) {
+                return Vec3(c * w.x - s * w.y, s * w.x + c * w.y, w.z);
+            };
+            return double(b.eval(turn(wo), turn(wi)).g);
+        });
+    };
+    for (const Case& c : cases())
+        for (const auto& [to, ti] : {std::pair{20.0, 60.0}, std::pair{75.0, 10.0}}) {
+            const auto b = c.make();
+            const Vec3 wo = direction_deg(to, 0, 1), wi = direction_deg(ti, 130, 1);
+            const auto fwd = mean_eval(*b, wo, wi), back = mean_eval(*b, wi, wo);
+            const double se = std::hypot(fwd.standard_error, back.standard_error);
+            EXPECT_TRUE(stats::within_z(fwd.mean, se, back.mean, kZ, 1e-6))
+                << c.name << " θo " << to << " θi " << ti << ": " << fwd.mean << " ± "
+                << fwd.standard_error << " against " << back.mean << " ± " << back.standard_error;
+        }
+}
+
 TEST(LayeredFlags, AsTheInterfacesAre) {
     const uint8_t refl = kBsdfReflection;
     EXPECT_EQ(make_coated_diffuse(coat(0), Spectrum(0.5f)).flags(),
