@@ -91,8 +91,10 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
                    "--strategy mis only; Karlik et al. 2019)")
         ->capture_default_str();
     cmd.add_option("--plates", s.plates,
-                   "builtin:veach-mis plates: phong (Phong over a dark diffuse base) or ggx (the "
-                   "pbrt-v4 scene's GGX conductors, alpha 0.01 0.05 0.1 0.25)")
+                   "builtin:veach-mis plates: phong (Phong over a dark diffuse base), ggx (the "
+                   "same look with GGX lobes of the Beckmann alpha 0.005 0.02 0.05 0.1 the Phong "
+                   "exponents come from, Fresnel F(0) = 0.25) or pbrt (the pbrt-v4 scene's GGX "
+                   "conductors, alpha 0.01 0.05 0.1 0.25)")
         ->capture_default_str();
     cmd.add_option("--vndf", s.vndf,
                    "microfacet visible-normal sampling: full (D cos) | heitz (2018) | caps "
@@ -187,9 +189,14 @@ std::unique_ptr<Scene> load_scene(RenderSetup& s) {
                         "' (expected auto, uniform, power or bvh)");
         }
     }
-    if (s.plates != "phong" && s.plates != "ggx")
-        throw Error("unknown plates '" + s.plates + "' (expected phong or ggx)");
-    options.plates = s.plates == "ggx" ? PlateModel::ggx : PlateModel::phong;
+    if (s.plates == "phong")
+        options.plates = PlateModel::phong;
+    else if (s.plates == "ggx")
+        options.plates = PlateModel::ggx;
+    else if (s.plates == "pbrt")
+        options.plates = PlateModel::pbrt;
+    else
+        throw Error("unknown plates '" + s.plates + "' (expected phong, ggx or pbrt)");
     options.vndf = vndf_method_from_name(s.vndf);
     options.layered_exit = layered_exit_weight_from_name(s.layered_exit_weight);
     if (!s.env_constant.empty()) options.environment = parse_rgb("--env-constant", s.env_constant);

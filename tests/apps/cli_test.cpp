@@ -226,6 +226,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"UnknownLightSelection",
                      render_args({"--light-selection", "random"}),
                      {"random", "auto", "uniform", "power", "bvh"}},
+        BadInputCase{
+            "UnknownPlates", render_args({"--plates", "foo"}), {"foo", "phong", "ggx", "pbrt"}},
+        BadInputCase{"UnknownVndf",
+                     render_args({"--vndf", "foo"}),
+                     {"foo", "full", "heitz", "caps", "bounded"}},
         BadInputCase{"MissingEnvironmentMap",
                      render_args({"--env", "@/missing.hdr"}, "builtin:env-spheres"),
                      {"lumis: error: ", "missing.hdr: "}},

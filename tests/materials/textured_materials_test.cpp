@@ -2,6 +2,8 @@
 // (the hit stays as cheap as before), a varying one does, and each builds the BSDF of its point:
 // a diffuse reflectance, a conductor's reflectance, a coat's base and a mix's amount read where
 // the point is.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "lumis/materials/coated_material.h"
@@ -76,6 +78,32 @@ TEST(TexturedMaterials, EachPointGetsItsOwnBsdf) {
                           std::make_shared<Halves<float>>(0.f, 1.f));
     EXPECT_NEAR(pi_f(mix, 0.25f), 0.1f, 1e-6);
     EXPECT_NEAR(pi_f(mix, 0.75f), 0.9f, 1e-6);
+}
+
+// pbrt-v4's mix chooses per point by a hash: over many points the second material's share is the
+// amount (binomial, 4.5 σ), the same point and direction always choose the same, and a change of
+// direction alone re-draws the choice.
+TEST(MixMaterial, TheSecondMaterialsShareIsTheAmount) {
+    const auto plain = std::make_shared<DiffuseMaterial>(Rgb(0.5f));
+    constexpr int n = 200000;
+    for (float amount : {0.1f, 0.37f, 0.5f, 0.9f}) {
+        const MixMaterial mix(plain, plain, amount);
+        int second = 0, changed_with_wo = 0;
+        for (int k = 0; k < n; ++k) {
+            SurfaceInteraction si = at_u(0.5f);
+            si.p = {0.001f * float(k % 500), 0.003f * float(k / 500), 0.25f};
+            const int c = mix.choose(si);
+            second += c;
+            ASSERT_EQ(mix.choose(si), c);
+            si.wo = normalize(Vec3(0.2f, 0.1f, 1));
+            changed_with_wo += mix.choose(si) != c;
+        }
+        const double sd = std::sqrt(n * amount * (1.0 - amount));
+        EXPECT_NEAR(second, n * amount, 4.5 * sd) << "amount " << amount;
+        // Independent draws differ with probability 2a(1 − a).
+        const double q = 2.0 * amount * (1.0 - amount);
+        EXPECT_NEAR(changed_with_wo, n * q, 4.5 * std::sqrt(n * q * (1 - q))) << amount;
+    }
 }
 
 } // namespace

@@ -19,8 +19,9 @@ struct Result {
     RenderStats stats;
 };
 
-Result render_veach(int w, int h, int spp, uint64_t seed, int threads, DirectOptions opt = {}) {
-    auto scene = make_veach_mis_scene({});
+Result render_veach(int w, int h, int spp, uint64_t seed, int threads, DirectOptions opt = {},
+                    SceneOptions scene_options = {}) {
+    auto scene = make_veach_mis_scene(scene_options);
     scene->set_resolution(w, h);
     const DirectIntegrator integrator(opt);
     Film film(w, h, technique_channel_names());
@@ -45,6 +46,23 @@ TEST(Renderer, BitIdenticalForAnyThreadCountAndSameSeed) {
     EXPECT_FALSE(identical(two.mean, other.mean));
     EXPECT_EQ(one.stats.camera_samples, 96u * 64u * 5u);
     EXPECT_EQ(one.stats.rays, two.stats.rays);
+}
+
+// --plates ggx keeps the Phong look: the image means agree within 8 % (measured 5 %: GGX's
+// longer tails and the rising Fresnel factor), while the pbrt-v4 scene's bright conductors
+// differ by 30 %.
+TEST(Renderer, GgxPlatesKeepThePhongLook) {
+    const auto mean_with = [](PlateModel p) {
+        SceneOptions o;
+        o.plates = p;
+        const Image m = render_veach(96, 64, 16, 5, 2, {}, o).mean;
+        double sum = 0;
+        for (const Rgb& c : m.pixels()) sum += c.average();
+        return sum / double(m.pixels().size());
+    };
+    const double phong = mean_with(PlateModel::phong);
+    EXPECT_NEAR(mean_with(PlateModel::ggx) / phong, 1.0, 0.08);
+    EXPECT_GT(mean_with(PlateModel::pbrt) / phong, 1.15);
 }
 
 TEST(Renderer, TechniqueLayersSumToTheImage) {

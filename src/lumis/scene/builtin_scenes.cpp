@@ -57,21 +57,30 @@ std::unique_ptr<Scene> make_veach_mis_scene(const SceneOptions& options) {
                                {-3.28825f, 1.36972f, -2.83856f, 0.476536f},
                                {-3.73096f, 2.70046f, -3.43378f, 1.74564f},
                                {-3.99615f, 4.0667f, -3.82069f, 3.08221f}};
-    // --plates ggx: the conductors of ../shared/scenes/veach-mis/scene-v4.pbrt instead, GGX of
+    // --plates ggx: the same look with microfacet lobes: the dark base plus a GGX lobe of the
+    // Beckmann α the exponents came from (GGX and Beckmann agree near the peak at these α),
+    // reflecting by the Fresnel factor of η = 3, k = 0, whose F(0) = ((η − 1)/(η + 1))² = 0.25
+    // is Phong's ρs and which rises towards grazing as the original's plastic does.
+    // --plates pbrt: the conductors of ../shared/scenes/veach-mis/scene-v4.pbrt instead, GGX of
     // α = 0.01, 0.05, 0.1, 0.25 (its roughness, not remapped) with its η and k, back to front.
-    const float ggx_alpha[4] = {0.01f, 0.05f, 0.1f, 0.25f};
+    const float beckmann_alpha[4] = {0.005f, 0.02f, 0.05f, 0.1f};
+    const float pbrt_alpha[4] = {0.01f, 0.05f, 0.1f, 0.25f};
     const Spectrum eta(0.200438f, 0.924033f, 1.102212f), k(3.912949f, 2.452848f, 2.142188f);
+    const auto ggx = [&](float alpha) {
+        return MicrofacetDistribution(MicrofacetType::ggx, alpha, alpha, options.vndf);
+    };
     for (int i = 0; i < 4; ++i) {
         std::shared_ptr<const Bsdf> bsdf;
-        if (options.plates == PlateModel::ggx)
-            bsdf = std::make_shared<ConductorBsdf>(
-                MicrofacetDistribution(MicrofacetType::ggx, ggx_alpha[i], ggx_alpha[i],
-                                       options.vndf),
-                eta, k);
+        const auto diffuse = std::make_shared<Lambert>(base);
+        if (options.plates == PlateModel::pbrt)
+            bsdf = std::make_shared<ConductorBsdf>(ggx(pbrt_alpha[i]), eta, k);
+        else if (options.plates == PlateModel::ggx)
+            bsdf = std::make_shared<MixtureBsdf>(
+                diffuse, std::make_shared<ConductorBsdf>(ggx(beckmann_alpha[i]), Spectrum(3.0f),
+                                                         Spectrum(0.0f)));
         else
             bsdf = std::make_shared<MixtureBsdf>(
-                std::make_shared<Lambert>(base),
-                std::make_shared<Phong>(Spectrum(0.25f), exponents[i]));
+                diffuse, std::make_shared<Phong>(Spectrum(0.25f), exponents[i]));
         scene->add_mesh(plate(edges[i][0], edges[i][1], edges[i][2], edges[i][3]), bsdf);
     }
 

@@ -26,9 +26,9 @@ struct EnvironmentMapOptions {
     EnvSampling sampling = EnvSampling::image;
 };
 
-// The Veach scene's plates: Phong lobes over a dark diffuse base (the classic look), or the GGX
-// conductors of the pbrt-v4 version of the scene.
-enum class PlateModel { phong, ggx };
+// The Veach scene's plates: Phong lobes over a dark diffuse base (the classic look), the same
+// look with GGX lobes, or the GGX conductors of the pbrt-v4 version of the scene.
+enum class PlateModel { phong, ggx, pbrt };
 
 // Choices that shape how a scene is built rather than how it is rendered.
 struct SceneOptions {

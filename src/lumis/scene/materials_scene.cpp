@@ -1,8 +1,9 @@
 // builtin:materials: one sphere per reflection model of bsdfs/, left to right, on a grey floor
-// (left to right as the camera sees them) under a sphere light and the procedural sky: Lambert, modified Phong, Blinn–Phong, a rough
-// and a smooth conductor (gold, copper), a rough and a smooth dielectric (glass), a thin
-// dielectric, diffuse transmission, coated diffuse and coated conductor (pbrt-v4's layered
-// models). y-up; the sky turns and samples as --env-* say.
+// (left to right as the camera sees them) under a sphere light and the procedural sky: Lambert,
+// modified Phong, Blinn–Phong, a rough and a smooth conductor (gold, copper), a rough and a smooth
+// dielectric (glass), a thin dielectric, diffuse transmission, coated diffuse and coated conductor
+// (pbrt-v4's layered models), and pbrt-v4's mix (half the points the first sphere's red Lambert,
+// half the gold). y-up; the sky turns and samples as --env-* say.
 #include <memory>
 
 #include "lumis/bsdfs/blinn_phong.h"
@@ -15,6 +16,8 @@
 #include "lumis/bsdfs/phong.h"
 #include "lumis/bsdfs/thin_dielectric.h"
 #include "lumis/lights/procedural_sky.h"
+#include "lumis/materials/bsdf_material.h"
+#include "lumis/materials/mix_material.h"
 #include "lumis/scene/builtin_scenes.h"
 
 namespace lumis {
@@ -37,8 +40,8 @@ ConductorBsdf copper(float roughness, VndfMethod vndf) {
 }
 
 template <typename B>
-std::shared_ptr<const Bsdf> share(B b) {
-    return std::make_shared<B>(std::move(b));
+std::shared_ptr<const Material> share(B b) {
+    return std::make_shared<BsdfMaterial>(std::make_shared<B>(std::move(b)));
 }
 
 } // namespace
@@ -50,8 +53,9 @@ std::unique_ptr<Scene> make_materials_scene(const SceneOptions& options) {
                     std::make_shared<Lambert>(Spectrum(0.45f)));
     const VndfMethod v = options.vndf == VndfMethod::bounded ? VndfMethod::heitz : options.vndf;
     const LayerParams layer;
-    const std::shared_ptr<const Bsdf> models[] = {
-        share(Lambert(Spectrum(0.7f, 0.2f, 0.15f))),
+    const auto red = share(Lambert(Spectrum(0.7f, 0.2f, 0.15f)));
+    const std::shared_ptr<const Material> models[] = {
+        red,
         share(Phong(Spectrum(0.8f), 200)),
         share(BlinnPhong(Spectrum(0.8f), 200)),
         share(gold(0.1f, options.vndf)),
@@ -67,6 +71,7 @@ std::unique_ptr<Scene> make_materials_scene(const SceneOptions& options) {
                                                   Spectrum(0.27f, 0.68f, 1.22f) / 1.5f,
                                                   Spectrum(3.61f, 2.62f, 2.29f) / 1.5f),
                                     layer)),
+        std::make_shared<MixMaterial>(red, share(gold(0.1f, options.vndf)), 0.5f),
     };
     const int n = int(std::size(models));
     for (int i = 0; i < n; ++i)
