@@ -54,6 +54,7 @@
 #include "lumis/bsdfs/coated_conductor.h"
 #include "lumis/bsdfs/coated_diffuse.h"
 #include "lumis/math/error.h"
+#include "lumis/math/frame.h"
 #include "lumis/sampling/rng.h"
 #include "lumis/sampling/warp.h"
 #include "stats/estimate.h"
@@ -307,6 +308,79 @@ TEST(LayeredAnalogWalk, AlbedoMatchesABruteForceWalkInTheSlab) {
                 EXPECT_TRUE(agree(layered.s[c][kRings], analog[c]))
                     << pairs[k].name << " at θo " << theta << "°, channel " << c;
         }
+}
+
+// The same brute force in a slab that scatters: the walk flies exponential distances (σt = 1, z
+// from the base at 0 to the coat at the thickness), scatters with the albedo by Henyey–Greenstein
+// (sampled here by its own inverse cdf, cos θ = (1 + g² − ((1 − g²)/(1 − g + 2gξ))²)/(2g), θ
+// from the direction of flight), and meets the base or the coat where its flight crosses them.
+Vec3 henyey_greenstein_turn(Vec3 d, float g, float u1, float u2) {
+    const float s = (1 - g * g) / (1 - g + 2 * g * u1);
+    const float cos_t = std::abs(g) < 1e-4f ? 1 - 2 * u1 : (1 + g * g - s * s) / (2 * g);
+    const float sin_t = std::sqrt(std::max(0.0f, 1 - cos_t * cos_t)), phi = 2 * kPi * u2;
+    const Frame f(d);
+    return f.to_world({sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t});
+}
+
+Spectrum analog_walk_in_medium(const DielectricBsdf& top, const Bsdf& bottom,
+                               const LayerParams& slab, Vec3 wo, Pcg32& rng) {
+    const auto next = [&rng] { return std::min(rng.next_float(), 0x1.fffffep-1f); };
+    auto s = top.sample(wo, next(), {next(), next()});
+    if (!s) return {};
+    Spectrum beta = s->f * (std::abs(s->wi.z) / s->pdf);
+    if (s->wi.z > 0) return beta; // reflected by the coat
+    Vec3 w = s->wi;
+    double z = slab.thickness;
+    for (int event = 0; event < 400; ++event) {
+        z += -std::log(1 - double(next())) * w.z;
+        if (z > 0 && z < slab.thickness) { // scattered inside the slab
+            beta *= slab.albedo;
+            w = henyey_greenstein_turn(w, slab.g, next(), next());
+            continue;
+        }
+        const bool at_base = z <= 0;
+        const auto b =
+            (at_base ? static_cast<const Bsdf&>(bottom) : top).sample(-w, next(), {next(), next()});
+        if (!b) return {};
+        beta *= b->f * (std::abs(b->wi.z) / b->pdf);
+        if (!at_base && b->wi.z > 0) return beta; // out through the coat
+        if (at_base && b->wi.z <= 0) return {};
+        w = b->wi;
+        z = at_base ? 0.0 : double(slab.thickness);
+    }
+    return {};
+}
+
+TEST(LayeredAnalogWalk, AlbedoMatchesABruteForceWalkInAScatteringSlab) {
+    struct Slab {
+        const char* name;
+        float coat_alpha;
+        LayerParams params;
+    } slabs[] = {
+        {"smooth coat, forward scattering", 0, medium(Spectrum(0.8f, 0.6f, 0.4f), 0.5f, 0.3f)},
+        {"rough coat, backward scattering", 0.3f, medium(Spectrum(0.9f), -0.3f, 0.2f)}};
+    const Lambert base(Spectrum(0.6f));
+    for (int k = 0; k < 2; ++k) {
+        LayerParams deep = slabs[k].params;
+        deep.max_depth = 400;
+        const auto layered =
+            share(make_coated_diffuse(coat(slabs[k].coat_alpha), Spectrum(0.6f), deep));
+        for (double theta : {0.0, 60.0}) {
+            const Vec3 wo = direction_deg(theta, 30, 1);
+            const Tally t = sample_tally(*layered, wo, 200000, 60 + k, true);
+            stats::RunningStats analog[3];
+            Pcg32 rng(mix_bits(uint64_t(70 + k)), uint64_t(theta));
+            for (int n = 0; n < 200000; ++n) {
+                const Spectrum a =
+                    analog_walk_in_medium(coat(slabs[k].coat_alpha), base, deep, wo, rng);
+                for (int c = 0; c < 3; ++c) analog[c].add(a[c]);
+            }
+            for (int c = 0; c < 3; ++c)
+                EXPECT_TRUE(agree(t.s[c][kRings], analog[c]))
+                    << slabs[k].name << " at θo " << theta << "°, channel " << c << ": "
+                    << analog[c].mean();
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
