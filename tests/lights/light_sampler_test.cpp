@@ -17,13 +17,14 @@
 #include "lumis/geometry/sphere.h"
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/lights/light_sampler.h"
+#include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
 #include "stats/chi2.h"
 
 namespace lumis {
 namespace {
 
-constexpr int kChi2Tests = 4;
+constexpr int kChi2Tests = 5;
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 
 // A light that is only its power (selection looks at nothing else).
@@ -91,6 +92,25 @@ TEST(LightSampler, UniformPmfsAreOneOverKAndFollowedBySample) {
     EXPECT_EQ(s.pmf(kRef, 5), 0.0f);
     const auto r = chi2_of_selection(s, 200000, 11, std::vector<double>(5, 0.2));
     EXPECT_GT(r.p_value, kAlpha) << "X² " << r.statistic << " dof " << r.dof;
+}
+
+// Uniform selection is over emitters: three lights that are the triangles of one mesh (areas
+// 1, 3 and 4: shares 1/8, 3/8, 1/2) and two whole lights make three emitters, each chosen with
+// probability 1/3, the mesh's triangles by area within it.
+TEST(LightSampler, UniformPicksEmittersAndAMeshsTrianglesByArea) {
+    const Lights l({1, 1, 1, 1, 1});
+    const std::vector<float> shares = {0.125f, 0.375f, 0.5f, 1, 1};
+    const LightSampler s(l.ptrs, LightSelection::uniform, shares);
+    const std::vector<double> expected = {1.0 / 24, 3.0 / 24, 4.0 / 24, 1.0 / 3, 1.0 / 3};
+    for (uint32_t i = 0; i < 5; ++i) EXPECT_NEAR(s.pmf(kRef, i), expected[i], 1e-6) << i;
+    EXPECT_NEAR(pmf_sum(s), 1.0, 1e-6);
+    const auto r = chi2_of_selection(s, 200000, 13, expected);
+    EXPECT_GT(r.p_value, kAlpha) << "X² " << r.statistic << " dof " << r.dof;
+    // Equal shares are plain 1/K; a share list of the wrong length is an error.
+    const LightSampler equal(l.ptrs, LightSelection::uniform, std::vector<float>(5, 1.0f));
+    EXPECT_FLOAT_EQ(equal.pmf(kRef, 2), 0.2f);
+    EXPECT_THROW(LightSampler(l.ptrs, LightSelection::uniform, std::span(shares).subspan(0, 2)),
+                 Error);
 }
 
 TEST(LightSampler, PowerPmfsAreProportionalToPowerAndFollowedBySample) {

@@ -1,7 +1,10 @@
 // Light selection: which light a light sample goes to. A receiver picks light k with probability
 // pmf(ref, k), then samples that light; the light technique's density of a direction is
 // pmf · pdf_li, in sampling and in MIS alike (the integrator asks both of this one object).
-//   uniform  pmf = 1/K
+//   uniform  every emitter equally likely: pmf = 1/K over K lights, or, where several lights
+//            make one emitter (the triangles of an emitting mesh), 1/E over the E emitters
+//            times the light's share of its emitter (a triangle's area over its mesh's),
+//            through an alias table
 //   power    pmf ∝ Light::power(), through an alias table (Walker 1977; sampling/alias_table.h)
 //   bvh      pmf ∝ each light's importance at the receiver, through a light BVH with
 //            orientation cones (Conty Estevez & Kulla 2018; light_bvh.h): O(log K) per choice
@@ -39,8 +42,11 @@ struct LightChoice {
 class LightSampler {
   public:
     LightSampler() = default;
-    // With power selection and every light of power 0, selection is uniform.
-    LightSampler(std::span<const Light* const> lights, LightSelection selection);
+    // With power selection and every light of power 0, selection is uniform. `uniform_share`
+    // (empty, or one entry per light) is each light's part of its emitter for uniform
+    // selection; the shares of one emitter sum to 1, so their sum is the number of emitters.
+    LightSampler(std::span<const Light* const> lights, LightSelection selection,
+                 std::span<const float> uniform_share = {});
 
     std::optional<LightChoice> sample(const Receiver& ref, float u) const;
     float pmf(const Receiver& ref, uint32_t index) const;
@@ -50,7 +56,7 @@ class LightSampler {
   private:
     LightSelection selection_ = LightSelection::uniform;
     size_t count_ = 0;
-    std::optional<AliasTable> by_power_;
+    std::optional<AliasTable> table_;     // power, or uniform over emitters of unequal parts
     std::shared_ptr<const LightBvh> bvh_; // immutable, shared by copies
 };
 

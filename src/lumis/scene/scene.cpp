@@ -29,7 +29,9 @@ void Scene::attach(unsigned geometry_id, Geometry g) {
     geometries_[geometry_id] = std::move(g);
 }
 
-uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e) {
+uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e,
+                            float share) {
+    uniform_share_.push_back(share);
     lights_.push_back(std::make_shared<DiffuseAreaLight>(std::move(shape), e.radiance, e.sampling,
                                                          e.two_sided, e.scale));
     return uint32_t(lights_.size() - 1);
@@ -48,9 +50,14 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
     for (const Vec3& p : m->positions) bounds_.expand(p);
     Geometry g{m, nullptr, std::move(material), kNoLight};
     if (emission) {
-        // One light per triangle, in primitive order: triangle i is light first_light + i.
+        // One light per triangle, in primitive order: triangle i is light first_light + i;
+        // uniform selection picks the mesh like any emitter, then a triangle by its area.
+        double mesh_area = 0;
+        for (uint32_t i = 0; i < m->triangle_count(); ++i) mesh_area += m->triangle_area(i);
         for (uint32_t i = 0; i < m->triangle_count(); ++i) {
-            const uint32_t index = add_emitter(std::make_shared<Triangle>(m, i), *emission);
+            const float share = mesh_area > 0 ? float(m->triangle_area(i) / mesh_area)
+                                              : 1.0f / float(m->triangle_count());
+            const uint32_t index = add_emitter(std::make_shared<Triangle>(m, i), *emission, share);
             if (i == 0) g.first_light = index;
         }
     }
@@ -91,6 +98,7 @@ void Scene::add_light(std::shared_ptr<Light> light) {
     if (committed_) throw Error("scene: lights must be added before commit()");
     if (!light) throw Error("scene: add_light takes a light, got none");
     if (light->is_infinite()) infinite_.push_back(uint32_t(lights_.size()));
+    uniform_share_.push_back(1);
     lights_.push_back(std::move(light));
 }
 
@@ -100,7 +108,7 @@ void Scene::commit(LightSelection selection) {
     for (const auto& l : lights_) l->preprocess(bounds_);
     std::vector<const Light*> all;
     for (const auto& l : lights_) all.push_back(l.get());
-    light_sampler_ = LightSampler(all, selection);
+    light_sampler_ = LightSampler(all, selection, uniform_share_);
     committed_ = true;
 }
 

@@ -132,7 +132,10 @@ class Scene {
         uint32_t first_light = kNoLight; // primitive i emits through light first_light + i
     };
     void attach(unsigned geometry_id, Geometry g);
-    uint32_t add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e);
+    // `share`: the light's part of its emitter's uniform selection probability (a triangle's
+    // area over its mesh's; 1 for a light that is a whole emitter).
+    uint32_t add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e,
+                         float share = 1);
     // The surface hit of a geometry hit, written in place (a hit is a few hundred bytes).
     void surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
                      std::optional<SurfaceHit>& out) const;
@@ -142,6 +145,7 @@ class Scene {
     EmbreeScene embree_;
     std::vector<Geometry> geometries_; // indexed by Embree geometry id
     std::vector<std::shared_ptr<Light>> lights_;
+    std::vector<float> uniform_share_;                    // per light: see add_emitter
     std::vector<std::unique_ptr<AlphaTest>> alpha_tests_; // Embree holds pointers to them
     std::vector<uint32_t> infinite_;
     LightSampler light_sampler_;
