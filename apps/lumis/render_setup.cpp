@@ -86,9 +86,10 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
                    "equal-area for a square image, else latlong")
         ->capture_default_str();
     cmd.add_option("--env-sampling", s.env_sampling,
-                   "--env: how light sampling draws directions: uniform|cosine (about the normal)"
-                   "|image (by the map's radiance)|compensated (the map minus its mean, for "
-                   "--strategy mis only; Karlik et al. 2019)")
+                   "--env and --env-constant: how light sampling draws directions: uniform|cosine "
+                   "(about the normal)|image (by the map's radiance)|compensated (the map minus "
+                   "its mean, for --strategy mis only; Karlik et al. 2019); a constant "
+                   "environment is sampled uniformly by image and compensated")
         ->capture_default_str();
     cmd.add_option("--plates", s.plates,
                    "builtin:veach-mis plates: phong (Phong over a dark diffuse base), ggx (the "

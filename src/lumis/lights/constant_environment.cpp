@@ -8,22 +8,26 @@
 
 namespace lumis {
 
-ConstantEnvironment::ConstantEnvironment(Rgb radiance) : radiance_(radiance) {
+ConstantEnvironment::ConstantEnvironment(Rgb radiance, EnvSampling sampling)
+    : radiance_(radiance), sampling_(sampling) {
     check_radiance(radiance, "environment radiance");
 }
 
-std::optional<LightSample> ConstantEnvironment::sample_li(const Receiver&, Vec2 u,
+std::optional<LightSample> ConstantEnvironment::sample_li(const Receiver& ref, Vec2 u,
                                                           const SampledWavelengths& lambda) const {
     LightSample ls;
-    ls.wi = sample_uniform_sphere(u);
+    ls.wi = sample_receiver_direction(sampling_, ref, u);
     ls.li = le_escaped(ls.wi, lambda);
-    ls.pdf = uniform_sphere_pdf();
+    ls.pdf = receiver_direction_pdf(sampling_, ref, ls.wi);
+    if (!(ls.pdf > 0)) return std::nullopt; // on the horizon
     ls.infinite = true;
     if (ls.li.is_black()) return std::nullopt;
     return ls;
 }
 
-float ConstantEnvironment::pdf_li(const Receiver&, Vec3) const { return uniform_sphere_pdf(); }
+float ConstantEnvironment::pdf_li(const Receiver& ref, Vec3 wi) const {
+    return receiver_direction_pdf(sampling_, ref, wi);
+}
 
 Spectrum ConstantEnvironment::le_escaped(Vec3, const SampledWavelengths& lambda) const {
     return to_spectrum(radiance_, lambda, ColorRole::illuminant);
@@ -38,7 +42,8 @@ float ConstantEnvironment::power() const {
 }
 
 std::string ConstantEnvironment::describe() const {
-    return fmt::format("constant environment (L {} {} {})", radiance_.r, radiance_.g, radiance_.b);
+    return fmt::format("constant environment (L {} {} {}, {} sampling)", radiance_.r, radiance_.g,
+                       radiance_.b, env_sampling_name(sampling_));
 }
 
 } // namespace lumis

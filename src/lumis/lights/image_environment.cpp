@@ -19,11 +19,6 @@ namespace {
 const NameTable<EnvLayout> kLayouts("environment layout", {{"latlong", EnvLayout::latlong},
                                                            {"equal-area", EnvLayout::equal_area},
                                                            {"equalarea", EnvLayout::equal_area}});
-const NameTable<EnvSampling> kSampling("environment sampling",
-                                       {{"uniform", EnvSampling::uniform},
-                                        {"cosine", EnvSampling::cosine},
-                                        {"image", EnvSampling::image},
-                                        {"compensated", EnvSampling::compensated}});
 
 // The solid angle of texel row y of a lat-long map of height h, per texel of width 2π/w:
 // ∫ sin θ dθ over the row, times Δφ.
@@ -115,8 +110,6 @@ const Image& checked(const Image& image, EnvLayout layout, float scale) {
 } // namespace
 
 EnvLayout env_layout_from_name(std::string_view name) { return kLayouts.parse(name); }
-EnvSampling env_sampling_from_name(std::string_view name) { return kSampling.parse(name); }
-std::string_view env_sampling_name(EnvSampling s) { return kSampling.name(s); }
 
 ImageEnvironment::ImageEnvironment(Image image, EnvLayout layout, const Transform& light_to_world,
                                    float scale, EnvSampling sampling)
@@ -176,48 +169,21 @@ std::optional<LightSample> ImageEnvironment::sample_li(const Receiver& ref, Vec2
                                                        const SampledWavelengths& lambda) const {
     LightSample ls;
     ls.infinite = true;
-    switch (sampling_) {
-    case EnvSampling::uniform:
-        ls.wi = sample_uniform_sphere(u);
-        break;
-    case EnvSampling::cosine:
-        if (length_squared(ref.n) == 0) { // a point in a medium has no hemisphere
-            ls.wi = sample_uniform_sphere(u);
-            break;
-        }
-        ls.wi = Frame(ref.n).to_world(sample_cosine_hemisphere(u));
-        break;
-    case EnvSampling::image:
-    case EnvSampling::compensated: {
-        // The pdf is taken of the direction, as pdf_li takes it, rather than of the point drawn
-        // (s.pdf): the two differ only where rounding moves a point across a texel edge, and
-        // MIS needs the sample's pdf to be exactly what pdf_li says of its direction.
-        ls.wi = direction_of(distribution_.sample(u).p);
-        break;
-    }
-    }
+    // The pdf is taken of the direction, as pdf_li takes it, rather than of the point drawn:
+    // the two differ only where rounding moves a point across a texel edge, and MIS needs the
+    // sample's pdf to be exactly what pdf_li says of its direction.
+    ls.wi = by_image() ? direction_of(distribution_.sample(u).p)
+                       : sample_receiver_direction(sampling_, ref, u);
     // One lookup of the direction serves its radiance and, for the image modes, its pdf.
     const Lookup l = lookup(ls.wi);
-    ls.pdf = sampling_ == EnvSampling::image || sampling_ == EnvSampling::compensated
-                 ? image_pdf(l)
-                 : pdf_li(ref, ls.wi);
+    ls.pdf = by_image() ? image_pdf(l) : receiver_direction_pdf(sampling_, ref, ls.wi);
     ls.li = to_spectrum(texel(l.uv) * scale_, lambda, ColorRole::illuminant);
     if (!(ls.pdf > 0) || ls.li.is_black()) return std::nullopt;
     return ls;
 }
 
 float ImageEnvironment::pdf_li(const Receiver& ref, Vec3 wi) const {
-    switch (sampling_) {
-    case EnvSampling::uniform:
-        return uniform_sphere_pdf();
-    case EnvSampling::cosine:
-        if (length_squared(ref.n) == 0) return uniform_sphere_pdf();
-        return cosine_hemisphere_pdf(dot(ref.n, wi));
-    case EnvSampling::image:
-    case EnvSampling::compensated:
-        return image_pdf(lookup(wi));
-    }
-    return 0;
+    return by_image() ? image_pdf(lookup(wi)) : receiver_direction_pdf(sampling_, ref, wi);
 }
 
 void ImageEnvironment::preprocess(const Bounds3& b) { scene_radius_ = b.radius(); }

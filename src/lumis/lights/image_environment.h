@@ -9,9 +9,8 @@
 // The radiance of a direction is the texel it falls in (nearest lookup, as pbrt-v4's
 // ImageInfiniteLight does), times `scale`.
 //
-// Sampling (--env-sampling), every one unbiased; they differ in variance:
-//   uniform      directions uniform on the sphere, pdf 1/(4π);
-//   cosine       cosine-weighted about the receiver's normal, pdf cos θ / π (none below it);
+// Sampling (--env-sampling; environment_sampling.h), every one unbiased; they differ in variance:
+//   uniform, cosine  as environment_sampling.h says;
 //   image        a texel with probability ∝ its radiance (channel average) × its solid angle,
 //                by a piecewise-constant 2D distribution (PBRT 4th ed., sec. 12.5.2), then a
 //                uniform point in it: O(log n) per sample;
@@ -23,6 +22,7 @@
 #include <string_view>
 
 #include "lumis/image/image.h"
+#include "lumis/lights/environment_sampling.h"
 #include "lumis/lights/light.h"
 #include "lumis/math/frame.h"
 #include "lumis/math/transform.h"
@@ -31,12 +31,9 @@
 namespace lumis {
 
 enum class EnvLayout { latlong, equal_area };
-enum class EnvSampling { uniform, cosine, image, compensated };
 
-// Names as on the command line: latlong, equal-area; uniform, cosine, image, compensated.
+// Names as on the command line: latlong, equal-area.
 EnvLayout env_layout_from_name(std::string_view name);
-EnvSampling env_sampling_from_name(std::string_view name);
-std::string_view env_sampling_name(EnvSampling s);
 
 class ImageEnvironment final : public Light {
   public:
@@ -62,6 +59,9 @@ class ImageEnvironment final : public Light {
     EnvSampling sampling() const { return sampling_; }
 
   private:
+    bool by_image() const {
+        return sampling_ == EnvSampling::image || sampling_ == EnvSampling::compensated;
+    }
     // Where a world direction falls on the map, and the solid angle per unit area of (u, v)
     // there: 2π² sin θ (latlong) or 4π (equal-area).
     struct Lookup {

@@ -127,7 +127,9 @@ std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& o,
 }
 
 void finish_builtin_scene(Scene& scene, const SceneOptions& o) {
-    if (o.environment) scene.add_light(std::make_shared<ConstantEnvironment>(*o.environment));
+    if (o.environment)
+        scene.add_light(
+            std::make_shared<ConstantEnvironment>(*o.environment, o.environment_map.sampling));
     if (!o.environment_map.path.empty()) scene.add_light(make_environment(o.environment_map));
     scene.commit(o.light_selection ? *o.light_selection
                                    : default_light_selection(scene.lights().size()));
