@@ -101,7 +101,8 @@ lumis_add_layer(math)
 # overrides it at run time.
 target_compile_definitions(lumis_math PRIVATE
   LUMIS_DEFAULT_SPECTRA_DIR="${CMAKE_SOURCE_DIR}/../shared/spectra")
-lumis_add_layer(sampling  LAYERS math)
+# sampling/stats/ (the chi-square kit, header-only) formats its reports with fmt.
+lumis_add_layer(sampling  LAYERS math PUBLIC fmt::fmt)
 lumis_add_layer(samplers  LAYERS math sampling)
 # metrics.h puts nlohmann::json in its interface, hence PUBLIC.
 lumis_add_layer(image     LAYERS math

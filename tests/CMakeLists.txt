@@ -2,8 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Test helpers, header-only. support/ (temporary directories) needs only GoogleTest; stats/ (the
-# chi-square and estimate kit) includes math, sampling and fmt, so only the tests of sampling and
-# the layers above it can use it.
+# rest of the statistical kit, on top of the chi-square harness in lumis/sampling/stats/) includes
+# math, sampling and fmt, so only the tests of sampling and the layers above it can use it.
 add_library(lumis_test_support INTERFACE)
 target_include_directories(lumis_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lumis_test_support INTERFACE GTest::gtest)

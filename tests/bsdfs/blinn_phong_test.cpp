@@ -16,8 +16,8 @@
 #include "lumis/bsdfs/blinn_phong.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "lumis/sampling/warp.h"
-#include "stats/chi2.h"
 #include "stats/estimate.h"
 
 namespace lumis {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "lumis/bsdfs/bsdf.h"
-#include "stats/sphere_chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 
 namespace lumis::test {
 

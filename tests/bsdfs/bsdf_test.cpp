@@ -15,7 +15,7 @@
 //       normal incidence estimated with a density independent of Phong::pdf.
 //
 // Significance: kChi2Tests chi-square tests (the Chi2 cases below), each at
-// α = sidak_alpha(0.01, kChi2Tests), fixed seeds (tests/stats/chi2.h).
+// α = sidak_alpha(0.01, kChi2Tests), fixed seeds (lumis/sampling/stats/chi2.h).
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -33,10 +33,10 @@
 #include "lumis/math/error.h"
 #include "lumis/math/frame.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
-#include "stats/chi2.h"
 #include "stats/estimate.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

@@ -20,7 +20,7 @@
 //       cos < 0 meaning the other side.
 //
 // Significance: kChi2Tests chi-square tests (the Chi2 cases, (a)), each at
-// α = sidak_alpha(0.01, kChi2Tests), fixed seeds (tests/stats/chi2.h).
+// α = sidak_alpha(0.01, kChi2Tests), fixed seeds (lumis/sampling/stats/chi2.h).
 #include <cmath>
 #include <complex>
 #include <vector>
@@ -32,11 +32,11 @@
 #include "lumis/bsdfs/fresnel.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
 #include "microfacet_cases.h"
-#include "stats/chi2.h"
 #include "stats/estimate.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

@@ -20,8 +20,9 @@
 //   (g) refract() itself: Snell, unit length, coplanar, nullopt on total internal reflection.
 //
 // Significance: kChi2Tests chi-square tests ((a), one per case), each at
-// α = sidak_alpha(0.01, kChi2Tests) = sidak_alpha(0.01, 22); fixed seeds (tests/stats/chi2.h).
-// The z-tests use 4 standard errors (not part of the Šidák budget, as in conductor_test.cpp).
+// α = sidak_alpha(0.01, kChi2Tests) = sidak_alpha(0.01, 22); fixed seeds
+// (lumis/sampling/stats/chi2.h). The z-tests use 4 standard errors (not part of the Šidák budget,
+// as in conductor_test.cpp).
 #include <cmath>
 #include <vector>
 
@@ -31,11 +32,11 @@
 #include "lumis/bsdfs/dielectric.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
 #include "microfacet_cases.h"
-#include "stats/chi2.h"
 #include "stats/estimate.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

@@ -9,7 +9,7 @@
 #include "bsdf_chi2.h"
 #include "lumis/bsdfs/diffuse_transmission.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

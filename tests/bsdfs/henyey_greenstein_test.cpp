@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "lumis/bsdfs/henyey_greenstein.h"
-#include "stats/chi2.h"
-#include "stats/sphere_chi2.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

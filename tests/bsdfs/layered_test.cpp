@@ -55,9 +55,9 @@
 #include "lumis/bsdfs/coated_diffuse.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
 #include "stats/estimate.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

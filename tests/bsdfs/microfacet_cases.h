@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "lumis/bsdfs/microfacet.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis::microfacet_cases {
 

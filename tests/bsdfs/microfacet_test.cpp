@@ -13,7 +13,7 @@
 //       roughness_to_alpha is pbrt-v4's √roughness.
 //
 // Significance: kChi2Tests chi-square tests (the Chi2 cases, (c)), each at
-// α = sidak_alpha(0.01, kChi2Tests), fixed seeds (tests/stats/chi2.h).
+// α = sidak_alpha(0.01, kChi2Tests), fixed seeds (lumis/sampling/stats/chi2.h).
 #include <cmath>
 #include <string>
 
@@ -22,10 +22,10 @@
 #include "lumis/bsdfs/microfacet.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
 #include "microfacet_cases.h"
-#include "stats/chi2.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

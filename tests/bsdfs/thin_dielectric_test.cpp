@@ -12,8 +12,8 @@
 #include "lumis/bsdfs/thin_dielectric.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "microfacet_cases.h"
-#include "stats/chi2.h"
 #include "stats/estimate.h"
 
 namespace lumis {

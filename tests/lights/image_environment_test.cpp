@@ -18,11 +18,11 @@
 #include "lumis/sampling/equal_area.h"
 #include "lumis/sampling/mis.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/grid_chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
-#include "stats/chi2.h"
 #include "stats/estimate.h"
-#include "stats/grid_chi2.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

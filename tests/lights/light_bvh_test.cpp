@@ -29,8 +29,8 @@
 #include "lumis/lights/spot_light.h"
 #include "lumis/math/frame.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "lumis/sampling/warp.h"
-#include "stats/chi2.h"
 #include "stats/discrete_chi2.h"
 #include "stats/estimate.h"
 

@@ -18,7 +18,7 @@
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/lights/light_sampler.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

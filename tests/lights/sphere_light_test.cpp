@@ -13,7 +13,7 @@
 //   - le() emits only outward.
 //
 // Significance: kChi2Tests chi-square tests (the Chi2 cases), each at α = sidak_alpha(0.01,
-// kChi2Tests), fixed seeds (tests/stats/chi2.h).
+// kChi2Tests), fixed seeds (lumis/sampling/stats/chi2.h).
 //
 // The far receivers (d/r = 20, 200) guard the narrow-cone precision of solid-angle sampling:
 // there 1 − cos θmax = (r/d)²/2 is only 1.25e-3 and 1.25e-5, a few hundred float steps below 1,
@@ -35,10 +35,10 @@
 #include "lumis/math/frame.h"
 #include "lumis/math/ray.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
-#include "stats/chi2.h"
 #include "stats/estimate.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

@@ -16,10 +16,10 @@
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/math/frame.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "stats/estimate.h"
 #include "stats/lambert_polygon.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

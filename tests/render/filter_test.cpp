@@ -8,8 +8,9 @@
 // cell cut by a test cell's edge would put a piecewise-constant density against a smooth one.
 //
 // Significance: kChi2Tests chi-square tests in this file must accept, each at
-// α = sidak_alpha(0.01, kChi2Tests); fixed seeds (see tests/stats/chi2.h). The unbiasedness
-// checks use the kit's z = 4 bound (stats/estimate.h). Tests that must reject ask for p < 1e-6.
+// α = sidak_alpha(0.01, kChi2Tests); fixed seeds (see lumis/sampling/stats/chi2.h). The
+// unbiasedness checks use the kit's z = 4 bound (stats/estimate.h). Tests that must reject ask for
+// p < 1e-6.
 #include <cfloat>
 #include <cmath>
 #include <functional>
@@ -24,11 +25,11 @@
 #include "lumis/math/error.h"
 #include "lumis/render/filter.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/grid_chi2.h"
+#include "lumis/sampling/stats/quadrature.h"
 #include "stats/discrete_chi2.h"
 #include "stats/estimate.h"
-#include "stats/grid_chi2.h"
-#include "stats/quadrature.h"
 
 namespace lumis {
 namespace {

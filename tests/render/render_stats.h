@@ -15,7 +15,7 @@
 #include "lumis/image/image.h"
 #include "lumis/render/integrator.h"
 #include "lumis/samplers/independent.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "stats/estimate.h"
 
 namespace lumis::test {

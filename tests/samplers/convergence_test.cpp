@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "lumis/samplers/convergence.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

@@ -15,8 +15,8 @@
 #include <gtest/gtest.h>
 
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "samplers/nets.h"
-#include "stats/chi2.h"
 
 namespace lumis {
 namespace {

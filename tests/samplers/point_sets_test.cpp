@@ -19,7 +19,7 @@
 #include "lumis/samplers/point_sets.h"
 #include "lumis/samplers/poisson_disk.h"
 #include "lumis/samplers/torus_grid.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

@@ -18,7 +18,7 @@
 
 #include "lumis/samplers/point_sets.h"
 #include "lumis/samplers/point_spectrum.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

@@ -30,7 +30,7 @@
 #include "lumis/samplers/sobol_02.h"
 #include "lumis/samplers/sobol_matrices.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

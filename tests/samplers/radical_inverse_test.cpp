@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

@@ -18,7 +18,7 @@
 
 #include "lumis/math/error.h"
 #include "lumis/samplers/samplers.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

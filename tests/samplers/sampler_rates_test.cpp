@@ -22,7 +22,7 @@
 #include "lumis/samplers/convergence.h"
 #include "lumis/samplers/integrands.h"
 #include "lumis/samplers/samplers.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {

@@ -29,8 +29,8 @@
 #include "lumis/samplers/stratified.h"
 #include "lumis/samplers/void_and_cluster.h"
 #include "lumis/samplers/zsobol.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "nets.h"
-#include "stats/chi2.h"
 
 namespace lumis {
 namespace {

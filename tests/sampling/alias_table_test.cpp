@@ -3,8 +3,8 @@
 // over a fine regular grid, weights of zero never drawn, degenerate and invalid weights.
 //
 // Significance: kChi2Tests chi-square tests in this file must accept, each at
-// α = sidak_alpha(0.01, kChi2Tests); fixed seeds (see tests/stats/chi2.h). The tests that must
-// reject a deliberately wrong pmf ask for p < 1e-6.
+// α = sidak_alpha(0.01, kChi2Tests); fixed seeds (see lumis/sampling/stats/chi2.h). The tests that
+// must reject a deliberately wrong pmf ask for p < 1e-6.
 #include <cfloat>
 #include <cmath>
 #include <vector>
@@ -15,7 +15,7 @@
 #include "lumis/math/error.h"
 #include "lumis/sampling/alias_table.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "stats/discrete_chi2.h"
 
 namespace lumis {

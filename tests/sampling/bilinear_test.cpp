@@ -5,7 +5,7 @@
 // and integrates to 1, and its inverse round-trips.
 //
 // Significance: kChi2Tests chi-square tests in this file, each at α = sidak_alpha(0.01,
-// kChi2Tests), fixed seeds (tests/stats/chi2.h). The power test expects p < 1e-6.
+// kChi2Tests), fixed seeds (lumis/sampling/stats/chi2.h). The power test expects p < 1e-6.
 #include <cmath>
 #include <optional>
 
@@ -13,8 +13,8 @@
 
 #include "lumis/sampling/bilinear.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
-#include "stats/quadrature.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/quadrature.h"
 #include "stats/square_chi2.h"
 
 namespace lumis {

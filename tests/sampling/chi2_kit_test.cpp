@@ -1,6 +1,7 @@
-// Tests of the statistical test kit itself (tests/stats/): the chi-square distribution, Pearson
-// pooling, the Šidák correction, the adaptive quadrature, and — most important — that the
-// harnesses REJECT a deliberately wrong pdf, so that a passing sampling test means something.
+// Tests of the statistical test kit itself (sampling/stats/, tests/stats/): the chi-square
+// distribution, Pearson pooling, the Šidák correction, the adaptive quadrature, and — most
+// important — that the harnesses REJECT a deliberately wrong pdf, so that a passing sampling test
+// means something.
 //
 // Chi-square tests in this file that must ACCEPT a correct sampler: kAcceptTests below, each at
 // α = sidak_alpha(0.01, kAcceptTests). Tests that must reject ask for p < 1e-6.
@@ -12,12 +13,12 @@
 #include <gtest/gtest.h>
 
 #include "lumis/math/frame.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/quadrature.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
-#include "stats/chi2.h"
 #include "stats/disk_chi2.h"
 #include "stats/estimate.h"
-#include "stats/quadrature.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

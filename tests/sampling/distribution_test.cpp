@@ -4,8 +4,8 @@
 // zero rows, a single non-zero cell, u at 0 and at the largest float below 1).
 //
 // Significance: kChi2Tests chi-square tests in this file must accept, each at
-// α = sidak_alpha(0.01, kChi2Tests); fixed seeds (see tests/stats/chi2.h). The tests that must
-// reject a deliberately wrong pdf ask for p < 1e-6.
+// α = sidak_alpha(0.01, kChi2Tests); fixed seeds (see lumis/sampling/stats/chi2.h). The tests that
+// must reject a deliberately wrong pdf ask for p < 1e-6.
 #include <cfloat>
 #include <cmath>
 #include <optional>
@@ -17,9 +17,9 @@
 #include "lumis/math/error.h"
 #include "lumis/sampling/distribution.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/grid_chi2.h"
 #include "stats/discrete_chi2.h"
-#include "stats/grid_chi2.h"
 
 namespace lumis {
 namespace {

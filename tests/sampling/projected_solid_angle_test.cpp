@@ -5,7 +5,7 @@
 // sampling for a receiver tilted toward the light.
 //
 // Significance: kChi2Tests chi-square tests in this file, each at α = sidak_alpha(0.01,
-// kChi2Tests), fixed seeds (tests/stats/chi2.h); means within 4 standard errors.
+// kChi2Tests), fixed seeds (lumis/sampling/stats/chi2.h); means within 4 standard errors.
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -15,10 +15,10 @@
 
 #include "lumis/sampling/projected_solid_angle.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "sampling/spherical_polygons.h"
-#include "stats/chi2.h"
 #include "stats/estimate.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

@@ -13,9 +13,9 @@
 
 #include "lumis/math/frame.h"
 #include "lumis/math/vec.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
 #include "stats/lambert_polygon.h"
-#include "stats/sphere_chi2.h"
 #include "stats/square_chi2.h"
 
 namespace lumis::test {

@@ -5,7 +5,8 @@
 // the corners of the map, and the degenerate cases.
 //
 // Significance: kChi2Tests chi-square tests in this file, each at α = sidak_alpha(0.01,
-// kChi2Tests), fixed seeds (tests/stats/chi2.h). The power test at the end expects p < 1e-6.
+// kChi2Tests), fixed seeds (lumis/sampling/stats/chi2.h). The power test at the end expects p <
+// 1e-6.
 #include <cmath>
 #include <optional>
 
@@ -13,9 +14,9 @@
 
 #include "lumis/sampling/rng.h"
 #include "lumis/sampling/spherical_rectangle.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "sampling/spherical_polygons.h"
-#include "stats/chi2.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

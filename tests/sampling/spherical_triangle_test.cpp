@@ -4,7 +4,8 @@
 // inverse, the corners of Arvo's map, and the degenerate cases.
 //
 // Significance: kChi2Tests chi-square tests in this file, each at α = sidak_alpha(0.01,
-// kChi2Tests), fixed seeds (tests/stats/chi2.h). The power tests at the end expect p < 1e-6.
+// kChi2Tests), fixed seeds (lumis/sampling/stats/chi2.h). The power tests at the end expect p <
+// 1e-6.
 #include <array>
 #include <cmath>
 #include <optional>
@@ -14,9 +15,9 @@
 
 #include "lumis/sampling/rng.h"
 #include "lumis/sampling/spherical_triangle.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "sampling/spherical_polygons.h"
-#include "stats/chi2.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

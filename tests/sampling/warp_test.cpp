@@ -2,7 +2,7 @@
 // directions (points, for the disk), the pdf's integral, and the geometry of the outputs.
 //
 // Significance: kChi2Tests chi-square tests in this file, each at α = sidak_alpha(0.01,
-// kChi2Tests), fixed seeds (see tests/stats/chi2.h).
+// kChi2Tests), fixed seeds (see lumis/sampling/stats/chi2.h).
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 
 #include "lumis/math/frame.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/sphere_chi2.h"
 #include "lumis/sampling/warp.h"
-#include "stats/chi2.h"
 #include "stats/disk_chi2.h"
-#include "stats/sphere_chi2.h"
 
 namespace lumis {
 namespace {

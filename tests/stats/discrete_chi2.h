@@ -14,7 +14,7 @@
 
 #include "lumis/sampling/discrete_sample.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis::stats {
 

@@ -18,9 +18,9 @@
 
 #include "lumis/math/vec.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
-#include "stats/grid_chi2.h"
-#include "stats/quadrature.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/grid_chi2.h"
+#include "lumis/sampling/stats/quadrature.h"
 
 namespace lumis::stats {
 

@@ -8,7 +8,7 @@
 #include <numeric>
 #include <vector>
 
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis::stats {
 

@@ -1,12 +1,15 @@
 // The statistical test kit: Pearson's chi-square goodness-of-fit test and the helpers every
-// sampling test of lumis uses. Header-only (nothing to add to the build but the include path
-// tests/):
-//   stats/chi2.h           the chi-square distribution, Pearson's statistic with pooling, Šidák
-//   stats/sphere_chi2.h    chi2_sphere_test: a direction sampler against its pdf per solid angle;
-//                          integrate_sphere / pdf_integral_sphere
+// sampling test of lumis uses, and `lumis check-bsdf` too (so the command and the tests share one
+// implementation). Header-only. In the library, under sampling/ (it draws with sampling/rng.h,
+// and the tests of sampling and of every layer above use it):
+//   lumis/sampling/stats/chi2.h         the chi-square distribution, Pearson's statistic with
+//                                       pooling, Šidák
+//   lumis/sampling/stats/sphere_chi2.h  chi2_sphere_test: a direction sampler against its pdf per
+//                                       solid angle; integrate_sphere / pdf_integral_sphere
+//   lumis/sampling/stats/quadrature.h, grid_chi2.h   the machinery underneath
+// and, for the tests only, in tests/stats/:
 //   stats/disk_chi2.h      chi2_disk_test: a point sampler on a disk against its pdf per area
 //   stats/estimate.h       RunningStats (Welford), mean_and_stderr, within_z: unbiasedness tests
-//   stats/quadrature.h, stats/grid_chi2.h   the machinery underneath
 //
 // ## What a sampling test proves
 // A routine `sample(u) → ω` and its density `pdf(ω)` agree when the histogram of many samples
@@ -32,7 +35,7 @@
 //   lost samples) and requires p < 1e-6, and checks that p-values of correct samplers are uniform.
 //
 // ## Testing a new sampling routine (microfacet BSDFs, triangle/rectangle/disk lights, envmaps)
-//   #include "stats/sphere_chi2.h"
+//   #include "lumis/sampling/stats/sphere_chi2.h"
 //   stats::SphereChi2Config cfg;            // 40 θ × 80 φ cells over the whole sphere, N = 1e6
 //   cfg.seed = 17;                          // a fixed seed per test
 //   const auto r = stats::chi2_sphere_test(

@@ -1,11 +1,11 @@
 // Chi-square harness for direction samplers: does sample() draw directions with density pdf()?
-// See stats/chi2.h for the method, the significance level and a usage example.
+// See chi2.h for the method, the significance level and a usage example.
 //
 // The sphere of directions is cut into θ × φ cells around the polar axis `frame.n` (θ from the
 // axis, φ measured from frame.s toward frame.t), θ ∈ [0, theta_max], binned uniformly in θ or in
 // cos θ; directions with θ > theta_max fall into one "outside" cell, and samples the routine
 // rejects into one "lost" cell. Expected counts are N·∫cell pdf dω, integrated adaptively
-// (stats/quadrature.h) to a small fraction of each cell's standard deviation √E.
+// (quadrature.h) to a small fraction of each cell's standard deviation √E.
 #pragma once
 
 #include <algorithm>
@@ -20,9 +20,9 @@
 #include "lumis/math/frame.h"
 #include "lumis/math/vec.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
-#include "stats/grid_chi2.h"
-#include "stats/quadrature.h"
+#include "lumis/sampling/stats/chi2.h"
+#include "lumis/sampling/stats/grid_chi2.h"
+#include "lumis/sampling/stats/quadrature.h"
 
 namespace lumis::stats {
 
@@ -83,6 +83,9 @@ struct SphereChi2Result {
     int64_t outside = 0;  // samples with θ > theta_max
     double expected_lost = 0, expected_outside = 0;
     std::string message; // a summary and the worst cells, for `<< r.message`
+    // The histogram itself, θ-major (cell i·phi_cells + j), for pictures of it (lumis
+    // check-bsdf): the observed counts and the expected ones (after the normalization scale).
+    std::vector<double> observed, expected;
 };
 
 namespace detail {
@@ -370,6 +373,8 @@ inline SphereChi2Result chi2_sphere_test(const DirectionSampler& sample, const D
     }
     m += "\n";
     r.message = std::move(m);
+    r.observed = std::move(observed);
+    r.expected = std::move(expected);
     if (verbose())
         fmt::print(stderr,
                    "[stats] sphere seed {}: p = {:.3g} (grid {:.3g}, θ {:.3g}, φ {:.3g}), ∫pdf = "
