@@ -15,11 +15,11 @@ namespace lumis::cli {
 namespace {
 
 constexpr double kAlpha = 0.01;
-constexpr double kIntegralSlack = 1e-3;    // the quadrature's error is far below this
-constexpr double kConsistencyTol = 1e-3;   // relative, f and pdf against eval and pdf
-constexpr double kAlbedoZ = 4;             // standard errors an albedo may exceed 1 by
-constexpr int kConsistencySamples = 20000; //
-constexpr int kAlbedoCurvePoints = 18;     // per hemisphere
+constexpr double kIntegralSlack = 1e-3;  // the quadrature's error is far below this
+constexpr double kConsistencyTol = 1e-3; // relative, f and pdf against eval and pdf
+constexpr double kAlbedoZ = 4;           // standard errors an albedo may exceed 1 by
+constexpr int kConsistencySamples = 20000;
+constexpr int kAlbedoCurvePoints = 18; // per hemisphere
 
 CheckRow make_row(const std::string& wo, const std::string& test, double statistic = 0,
                   std::optional<double> p_value = std::nullopt) {
@@ -51,55 +51,53 @@ struct Mean {
     float max_mean() const { return mean.max_component(); }
 };
 
+// Per-channel sums of n draws (zeros included), for a mean and its standard error.
+struct Sums {
+    double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
+    void add(Spectrum v) {
+        for (int c = 0; c < 3; ++c) {
+            sum[c] += v[c];
+            sum2[c] += double(v[c]) * v[c];
+        }
+    }
+    Mean mean(int64_t n) const {
+        float m[3], se[3];
+        for (int c = 0; c < 3; ++c) {
+            const double mc = sum[c] / n, var = std::max(0.0, sum2[c] / n - mc * mc);
+            m[c] = float(mc);
+            se[c] = float(std::sqrt(var / std::max<int64_t>(n - 1, 1)));
+        }
+        return {Spectrum(m[0], m[1], m[2]), Spectrum(se[0], se[1], se[2])};
+    }
+};
+
 // The directional albedo by sample(): the mean weight (0 for a lost draw) and its standard error;
 // without the delta lobes' part (weight 0 for a specular draw) when `glossy_only`.
 Mean albedo_by_sampling(const Bsdf& b, Vec3 wo, int64_t n, uint64_t seed,
                         bool glossy_only = false) {
     Pcg32 rng(mix_bits(seed), seed);
-    double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
+    Sums sums;
     for (int64_t k = 0; k < n; ++k) {
         const float ul = rng.next_float(), u0 = rng.next_float(), u1 = rng.next_float();
         const auto s = b.sample(wo, ul, Vec2(u0, u1));
         if (!s || !(s->pdf > 0) || (glossy_only && s->specular())) continue;
-        const Spectrum w = weight(*s);
-        for (int c = 0; c < 3; ++c) {
-            sum[c] += w[c];
-            sum2[c] += double(w[c]) * w[c];
-        }
+        sums.add(weight(*s));
     }
-    Mean m;
-    float mean[3], se[3];
-    for (int c = 0; c < 3; ++c) {
-        mean[c] = float(sum[c] / n);
-        const double var = std::max(0.0, sum2[c] / n - double(mean[c]) * mean[c]);
-        se[c] = float(std::sqrt(var / std::max<int64_t>(n - 1, 1)));
-    }
-    m.mean = Spectrum(mean[0], mean[1], mean[2]);
-    m.stderr_ = Spectrum(se[0], se[1], se[2]);
-    return m;
+    return sums.mean(n);
 }
 
 // The same albedo by eval() on cosine-distributed directions on wo's side (reflection; the layered
 // BSDFs are opaque): E[f·cos/(cos/π)] = π E[f].
 Mean albedo_by_eval(const Bsdf& b, Vec3 wo, int64_t n, uint64_t seed) {
     Pcg32 rng(mix_bits(seed), seed);
-    double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
+    Sums sums;
     for (int64_t k = 0; k < n; ++k) {
         const float u0 = rng.next_float(), u1 = rng.next_float();
         Vec3 wi = sample_cosine_hemisphere(Vec2(u0, u1));
         if (wo.z < 0) wi.z = -wi.z;
-        const Spectrum f = b.eval(wo, wi) * float(stats::kPiD);
-        for (int c = 0; c < 3; ++c) {
-            sum[c] += f[c];
-            sum2[c] += double(f[c]) * f[c];
-        }
+        sums.add(b.eval(wo, wi) * float(stats::kPiD));
     }
-    float mean[3], se[3];
-    for (int c = 0; c < 3; ++c) {
-        mean[c] = float(sum[c] / n);
-        se[c] = float(std::sqrt(std::max(0.0, sum2[c] / n - double(mean[c]) * mean[c]) / (n - 1)));
-    }
-    return {Spectrum(mean[0], mean[1], mean[2]), Spectrum(se[0], se[1], se[2])};
+    return sums.mean(n);
 }
 
 bool albedo_within_one(const Mean& m) {

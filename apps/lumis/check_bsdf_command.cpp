@@ -123,18 +123,20 @@ int run_check(const CheckArgs& a) {
 
 std::string description() {
     return "run the chi-square and consistency tests on a BSDF\n"
-           "At each wo: chi-square of sample() against pdf() over the sphere (10^6 draws, 40x80 "
-           "cells), the integral of pdf (<= 1), sample() against eval()/pdf()/eval_pdf(), and the "
-           "directional albedo (<= 1, 1/eta'^2 of refraction divided out); then the albedo at 18 "
-           "theta per side. alpha = 0.01, Sidak-corrected over all p-values; the seed is fixed "
-           "(--seed). Layered BSDFs (coateddiffuse, coatedconductor: eval and pdf are estimates) "
-           "get no chi-square: sample() is tested in expectation instead, its albedo against "
-           "eval()'s. Delta-only BSDFs (smooth conductor, dielectric, thindielectric) have no "
-           "density: no chi-square, the rest runs.\n"
-           "Writes into DIR (-o, default check-bsdf/) NAME-woTHETA_PHI.png per chi-square "
-           "(observed "
-           "and expected histograms and (O-E)/sqrt(E)) and NAME-albedo.png. Exit 0 when all pass, "
-           "1 when a check fails, 2 on bad input.\nModels and their keys:\n" +
+           "At each wo: the chi-square of sample() against pdf() over the sphere (10^6\n"
+           "draws, 40x80 cells), the integral of pdf (<= 1), sample() against eval(), pdf()\n"
+           "and eval_pdf(), and the directional albedo (<= 1, the 1/eta'^2 of refraction\n"
+           "divided out); then the albedo at 18 theta per side. alpha = 0.01,\n"
+           "Sidak-corrected over all p-values of the run; the seed is fixed (--seed).\n"
+           "Layered BSDFs (coateddiffuse, coatedconductor: eval and pdf are estimates, pdf\n"
+           "is not normalized) get no chi-square: sample() is tested in expectation instead,\n"
+           "its albedo (delta lobes left out) against eval()'s. Delta-only BSDFs (smooth\n"
+           "conductor, dielectric, thindielectric) have no density to bin: no chi-square,\n"
+           "the rest runs.\n"
+           "Writes into DIR (-o, default check-bsdf/) NAME-woTHETA_PHI.png per chi-square\n"
+           "(the observed and expected histograms and (O-E)/sqrt(E)) and NAME-albedo.png.\n"
+           "Exit 0 when all pass, 1 when a check fails, 2 on bad input.\n"
+           "Models and their keys (pbrt-v4's names and defaults; bsdfs/bsdf_registry.h):\n" +
            bsdf_registry_help();
 }
 

@@ -353,11 +353,19 @@ std::vector<std::string> bsdf_names() {
 }
 
 std::string bsdf_registry_help() {
+    constexpr size_t kKeysColumn = 23, kWidth = 100;
     std::string s;
     for (const Model& m : models()) {
-        std::string keys;
-        for (const std::string& k : m.keys) keys += (keys.empty() ? "" : " ") + k;
-        s += fmt::format("  {:<20} {}\n", m.name == "diffuse" ? "diffuse, lambert" : m.name, keys);
+        std::string line =
+            fmt::format("  {:<20}", m.name == "diffuse" ? "diffuse, lambert" : m.name);
+        for (const std::string& key : m.keys) {
+            if (line.size() + key.size() + 1 > kWidth) {
+                s += line + "\n";
+                line = std::string(kKeysColumn - 1, ' ');
+            }
+            line += " " + key;
+        }
+        s += line + "\n";
     }
     return s;
 }
