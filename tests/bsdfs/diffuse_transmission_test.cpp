@@ -9,8 +9,8 @@
 #include "bsdf_chi2.h"
 #include "lumis/bsdfs/diffuse_transmission.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "lumis/sampling/warp.h"
-#include "stats/chi2.h"
 
 namespace lumis {
 namespace {

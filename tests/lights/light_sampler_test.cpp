@@ -19,7 +19,7 @@
 #include "lumis/lights/light_sampler.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
-#include "stats/chi2.h"
+#include "lumis/sampling/stats/chi2.h"
 
 namespace lumis {
 namespace {
