@@ -332,6 +332,18 @@ std::string set_names() {
     return s;
 }
 
+// For --help: "halton: owen|permute|none; sobol: …", the default first.
+std::string randomize_names() {
+    std::string s;
+    for (const PointSetInfo& i : point_set_infos()) {
+        if (i.randomizations.empty()) continue;
+        s += fmt::format("{}{}: ", s.empty() ? "" : "; ", i.name);
+        for (size_t r = 0; r < i.randomizations.size(); ++r)
+            s += fmt::format("{}{}", r ? "|" : "", randomize_name(i.randomizations[r]));
+    }
+    return s + " (the first is the default; the other sets take none)";
+}
+
 } // namespace
 
 Run add_points_command(CLI::App& app) {
@@ -345,8 +357,7 @@ Run add_points_command(CLI::App& app) {
     cmd->add_option("--dims", pa->dims, "the two dimensions i,j to project onto")
         ->capture_default_str();
     cmd->add_option("--seed", pa->seed, "seed of the randomization")->capture_default_str();
-    cmd->add_option("--randomize", pa->randomize,
-                    "halton: owen|permute|none; sobol: owen|xor|none (default owen)");
+    cmd->add_option("--randomize", pa->randomize, randomize_names());
     cmd->add_flag("--grid", pa->grid, "overlay the elementary intervals (png, svg)");
     cmd->add_option("-o", pa->output, "write the first set: .png, .svg or .csv");
     cmd->add_option("--spectrum", pa->spectrum,

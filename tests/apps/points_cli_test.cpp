@@ -114,6 +114,50 @@ TEST_F(PointsCli, IntegrateWritesTableCsvAndPlot) {
     EXPECT_EQ(nlohmann::json::parse(j.out).size(), 4u); // one entry per integrand
 }
 
+// The lab measures every randomization the renderer takes for its samplers (samplers.h). The
+// unscrambled zsobol hands pixel (0, 0) the first 2^m Sobol' indices in some order, so its set
+// (sorted) is the first N unscrambled Sobol' points whatever the seed; padded-sobol's index
+// shuffle picks an aligned block of the sequence by the seed. Every randomization keeps the
+// (0, m, 2)-net, and the three give three different sets.
+TEST_F(PointsCli, EveryRandomizationOfTheRendererIsMeasurable) {
+    auto sorted_csv = [&](const std::vector<std::string>& args) {
+        std::vector<std::string> full = args;
+        full.insert(full.end(), {"-n", "256", "--seed", "7", "-o", file("p.csv")});
+        const auto r = lumis(full);
+        EXPECT_EQ(r.exit_code, 0) << describe(r);
+        std::istringstream in(read("p.csv"));
+        std::vector<std::string> lines;
+        for (std::string line; std::getline(in, line);) lines.push_back(line);
+        std::sort(lines.begin(), lines.end());
+        return lines;
+    };
+    const auto sobol = sorted_csv({"points", "sobol", "--randomize", "none"});
+    ASSERT_EQ(sobol.size(), 257u);
+    EXPECT_EQ(sorted_csv({"points", "zsobol", "--randomize", "none"}), sobol);
+    for (const char* sampler : {"padded-sobol", "zsobol"}) {
+        SCOPED_TRACE(sampler);
+        std::vector<std::vector<std::string>> sets;
+        for (const char* randomize : {"owen", "xor", "none"}) {
+            SCOPED_TRACE(randomize);
+            const auto r = lumis({"points", sampler, "-n", "256", "--randomize", randomize,
+                                  "--seed", "3", "--json"});
+            ASSERT_EQ(r.exit_code, 0) << describe(r);
+            const auto j = nlohmann::json::parse(r.out);
+            EXPECT_EQ(j["randomize"], randomize);
+            EXPECT_EQ(j["is_02_net"], true);
+            sets.push_back(sorted_csv({"points", sampler, "--randomize", randomize}));
+        }
+        EXPECT_NE(sets[0], sets[1]);
+        EXPECT_NE(sets[0], sets[2]);
+        EXPECT_NE(sets[1], sets[2]);
+    }
+    const auto r = lumis({"points", "integrate", "zsobol:xor", "padded-sobol:none", "zsobol:owen",
+                          "--sets", "4", "--max-n", "64", "--integrand", "gaussian"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("zsobol:xor"), std::string::npos);
+    EXPECT_NE(r.out.find("padded-sobol:none"), std::string::npos);
+}
+
 TEST_F(PointsCli, BadInputFailsCleanly) {
     const std::vector<std::vector<std::string>> bad = {
         {"points", "sobl", "-n", "16"},
@@ -126,6 +170,9 @@ TEST_F(PointsCli, BadInputFailsCleanly) {
         {"points", "sobol", "--spectrum", file("s.png"), "--frequencies", "31"},
         {"points", "integrate", "sobol", "--integrand", "cubic"},
         {"points", "integrate", "halton:xor"},
+        {"points", "integrate", "zsobol:permute"},
+        {"points", "pmj02", "--randomize", "owen"},
+        {"points", "padded-sobol", "--randomize", "permute"},
         {"points", "integrate", "sobol", "--sets", "1"},
         {"points"},
     };

@@ -100,11 +100,20 @@ struct Entry {
     std::function<std::vector<Vec2>(const PointSetRequest&)> generate;
 };
 
-// A renderer sampler of the registry in samplers.h, with its default randomization.
+// A renderer sampler of the registry in samplers.h, with every randomization it accepts there
+// (its default first), so that each choice --randomize offers the renderer can be measured here.
 Entry renderer_sampler(std::string_view name, std::string_view description) {
-    return {{name, description, {}}, kSobolDimensions, sampler_point_set([name](uint64_t seed) {
-                return make_sampler(name, "", seed);
-            })};
+    std::vector<Randomize> randomizations;
+    for (const std::string& r : sampler_randomizations(name))
+        randomizations.push_back(parse_randomize(r));
+    return {{name, description, std::move(randomizations)},
+            kSobolDimensions,
+            [name](const PointSetRequest& r) {
+                const std::string randomize =
+                    r.randomize ? std::string(randomize_name(*r.randomize)) : "";
+                return sampler_point_set(
+                    [&](uint64_t seed) { return make_sampler(name, randomize, seed); })(r);
+            }};
 }
 
 const std::vector<Entry>& entries() {
@@ -130,7 +139,7 @@ const std::vector<Entry>& entries() {
         // The renderer's samplers, one pixel's samples as the set (samplers.h).
         renderer_sampler("lhs", "the renderer's Latin hypercube sampler"),
         renderer_sampler("cmj", "the renderer's correlated multi-jittered sampler (Kensler)"),
-        renderer_sampler("padded-sobol", "the renderer's padded Sobol' sampler (owen)"),
+        renderer_sampler("padded-sobol", "the renderer's padded Sobol' sampler"),
         renderer_sampler("pmj02", "the renderer's pmj02 sampler (a pool of (0,2) sequences)"),
         renderer_sampler("zsobol", "the renderer's ZSobol sampler, pixel (0, 0)"),
         renderer_sampler("bluenoise", "the renderer's blue-noise sampler, pixel (0, 0)"),

@@ -21,6 +21,7 @@
 // Adding a renderer Sampler (samplers/sampler.h) to the registry: sampler_point_set() wraps one
 // as a generator — point i is sample i of pixel (0, 0) started at dimension dims[0], its get2d()
 // (the sampler decides which dimension pair a 2D request lands on; dims[1] must be dims[0] + 1).
+// Such an entry accepts every randomization the renderer's registry accepts for that sampler.
 // The entry then reads, in point_sets.cpp's table,
 //     {"pmj02", sampler_point_set([](uint64_t seed) { return std::make_unique<Pmj02Sampler>(seed);
 //     })}
@@ -52,7 +53,8 @@ struct PointSetRequest {
     uint32_t n = 0;
     uint64_t seed = 0;
     std::array<int, 2> dims = {0, 1};
-    std::optional<Randomize> randomize; // halton and sobol only; nullopt: the set's default
+    // Only for the sets that list randomizations (PointSetInfo); nullopt: the set's default.
+    std::optional<Randomize> randomize;
 };
 
 using PointSetGenerator = std::function<std::vector<Vec2>(const PointSetRequest&)>;
