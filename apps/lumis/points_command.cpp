@@ -38,6 +38,7 @@ struct PointsArgs {
     int64_t n = 256;
     uint64_t seed = 0;
     int sets = 1, frequencies = 256;
+    std::string grid_shape; // --grid-shape: "CxR" or "all"; empty: the squarest shape
     bool grid = false, json = false;
 };
 
@@ -69,20 +70,6 @@ void check_output(const std::string& path, const std::vector<std::string>& exten
     if (!dir.empty() && !std::filesystem::is_directory(dir))
         throw Error(
             fmt::format("cannot write '{}': directory '{}' does not exist", path, dir.string()));
-}
-
-void write_text(const std::string& path, const std::string& text) {
-    write_file_atomically(path, [&](const std::string& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        if (!out) throw Error("cannot write '" + path + "'");
-    });
-}
-
-// "name.ext" → "name<suffix>".
-std::string sibling(const std::string& path, const std::string& suffix) {
-    std::filesystem::path p(path);
-    return (p.parent_path() / (p.stem().string() + suffix)).string();
 }
 
 std::array<int, 2> parse_dims(const std::string& s) {
@@ -170,29 +157,6 @@ void print_measures(const PointsArgs& a, const PointSetRequest& r, const std::ve
                           : "n/a (N is not a power of 2)");
 }
 
-void write_spectrum(const std::string& path, const Periodogram& p,
-                    const std::vector<RadialBin>& radial) {
-    const int zoom = std::max(1, 512 / p.size());
-    write_png8(path, draw_periodogram(p, zoom));
-    std::string csv = "radius,power,anisotropy_db,frequencies\n";
-    std::vector<double> r, power, aniso;
-    for (const RadialBin& b : radial) {
-        csv +=
-            fmt::format("{},{:.6g},{:.4f},{}\n", b.radius, b.power, b.anisotropy_db, b.frequencies);
-        r.push_back(b.radius), power.push_back(b.power), aniso.push_back(b.anisotropy_db);
-    }
-    write_text(sibling(path, "_radial.csv"), csv);
-    PlotAxes top, bottom;
-    top.title = "radially averaged power", bottom.title = "anisotropy";
-    top.x_label = bottom.x_label = "frequency |k|";
-    top.y_label = "power", bottom.y_label = "dB";
-    top.y_min = 0;
-    const Image8 plot = stack_vertically(
-        {draw_line_plot({{"power", r, power, plot_colour(0), false}}, top),
-         draw_line_plot({{"anisotropy", r, aniso, plot_colour(1), false}}, bottom)});
-    write_png8(sibling(path, "_radial.png"), plot);
-}
-
 int run_points(const PointsArgs& a) {
     if (a.sampler.empty()) throw Error("points: name a point set (or 'integrate')");
     const PointSetGenerator generate = make_point_set(a.sampler);
@@ -203,6 +167,11 @@ int run_points(const PointsArgs& a) {
     if (!a.spectrum.empty()) check_output(a.spectrum, {".png"}, "--spectrum");
     std::optional<Periodogram> periodogram;
     if (!a.spectrum.empty()) periodogram.emplace(a.frequencies);
+    std::vector<IntervalGrid> grids;
+    if (!a.grid_shape.empty())
+        grids = parse_grid_shapes(a.grid_shape, request.n);
+    else if (a.grid)
+        grids = {interval_grid(request.n)};
 
     std::vector<Measures> measures;
     for (int s = 0; s < a.sets; ++s) {
@@ -212,8 +181,9 @@ int run_points(const PointsArgs& a) {
         if (periodogram) periodogram->add(points);
         if (s > 0 || a.output.empty()) continue;
         const std::string ext = extension(a.output);
-        if (ext == ".png") write_png8(a.output, draw_points(points, 512, a.grid));
-        if (ext == ".svg") write_text(a.output, points_svg(points, a.grid));
+        if (ext == ".png")
+            write_png8(a.output, draw_points(points, grids.size() > 1 ? 256 : 512, grids));
+        if (ext == ".svg") write_text(a.output, points_svg(points, grids));
         if (ext == ".csv") {
             std::string csv = "x,y\n";
             for (Vec2 p : points) csv += fmt::format("{:.9g},{:.9g}\n", p.x, p.y);
@@ -358,7 +328,13 @@ Run add_points_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--seed", pa->seed, "seed of the randomization")->capture_default_str();
     cmd->add_option("--randomize", pa->randomize, randomize_names());
-    cmd->add_flag("--grid", pa->grid, "overlay the elementary intervals (png, svg)");
+    cmd->add_flag("--grid", pa->grid,
+                  "overlay the elementary intervals of the squarest shape (png, svg): for N = 2^m, "
+                  "2^ceil(m/2) columns by 2^floor(m/2) rows");
+    cmd->add_option("--grid-shape", pa->grid_shape,
+                    "overlay C columns by R rows instead (e.g. 16x4; a (0, m, 2)-net has one "
+                    "point in every 2^a x 2^(m-a)), or 'all': one panel per shape 2^a x 2^(m-a), "
+                    "a = 0 ... m");
     cmd->add_option("-o", pa->output, "write the first set: .png, .svg or .csv");
     cmd->add_option("--spectrum", pa->spectrum,
                     "write the periodogram (.png), and NAME_radial.csv and NAME_radial.png");

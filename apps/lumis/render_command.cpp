@@ -3,10 +3,14 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
+#include "lumis/image/image_io.h"
 #include "lumis/math/error.h"
+#include "lumis/render/error_spectrum.h"
 #include "lumis/render/interrupt.h"
+#include "point_plots.h"
 #include "render_setup.h"
 
 namespace lumis::cli {
@@ -19,8 +23,46 @@ struct RenderArgs {
     bool output_given = false;
     float exposure = 0;
     bool technique_layers = false;
-    std::string pixel; // "X,Y": print that pixel's samples instead of rendering
+    std::string pixel;                     // "X,Y": print that pixel's samples instead of rendering
+    std::string error_spectrum, reference; // --error-spectrum FILE.png --reference REF
 };
+
+// --error-spectrum: the options checked and the reference read before the render.
+std::optional<Image> error_reference(const RenderArgs& a, const Scene& scene,
+                                     const RenderOptions& options) {
+    if (a.error_spectrum.empty() && a.reference.empty()) return std::nullopt;
+    if (a.error_spectrum.empty())
+        throw Error("--reference is the image --error-spectrum measures the error against");
+    if (a.reference.empty())
+        throw Error("--error-spectrum needs --reference REF, an image of the same scene");
+    if (!options.crop.empty()) throw Error("--error-spectrum takes the whole image, not --crop");
+    if (std::filesystem::path(a.error_spectrum).extension() != ".png")
+        throw Error("--error-spectrum: expected a .png file, got '" + a.error_spectrum + "'");
+    check_output_path(a.error_spectrum);
+    Image reference = read_image(a.reference);
+    const int w = scene.camera().width(), h = scene.camera().height();
+    if (reference.width() != w || reference.height() != h)
+        throw Error(fmt::format("--reference {} is {}x{}, the render {}x{}", a.reference,
+                                reference.width(), reference.height(), w, h));
+    error_spectrum_size(w, h); // at least 2x2
+    return reference;
+}
+
+// The spectrum of the render's error against the reference (render/error_spectrum.h), and a
+// line saying how white it is.
+void write_error_spectrum(const RenderArgs& a, const Image& render, const Image& reference) {
+    Periodogram p(error_spectrum_size(render.width(), render.height()));
+    add_error_spectrum(p, render, reference);
+    const std::vector<RadialBin> radial = radial_power(p);
+    write_spectrum(a.error_spectrum, p, radial);
+    if (a.setup.quiet) return;
+    const double s = p.size();
+    const double low = band_power(radial, 1, s / 8), high = band_power(radial, 3 * s / 8, s / 2);
+    fmt::print(stderr,
+               "{}: error spectrum of the centred {}x{} pixels; mean power {:.3g} below |k| = {}, "
+               "{:.3g} from {} (white noise: 1 and 1)\n",
+               a.error_spectrum, p.size(), p.size(), low, p.size() / 8, high, 3 * p.size() / 8);
+}
 
 // `--pixel X,Y`: every camera sample of one pixel, drawn exactly as the renderer draws it, with
 // its filter weight and each technique's term, then their weighted mean: for debugging an
@@ -71,6 +113,7 @@ int run_render(RenderArgs& a) {
     const std::vector<Aov> aovs = aov_list(a.setup);
     if (!a.output_given && a.setup.file_output) a.output = *a.setup.file_output;
     if (!a.pixel.empty()) return run_pixel(a, *scene, *integrator, options);
+    const std::optional<Image> reference = error_reference(a, *scene, options);
     const auto sampler = make_sampler(a.setup);
     // Prepared here too (the renderer prepares its own copy) so that a sampler that cannot
     // cover this image fails before the render, and describe() tells what it will do.
@@ -88,6 +131,7 @@ int run_render(RenderArgs& a) {
     const RenderStats stats = render(*scene, *integrator, *sampler, film, options);
 
     write_film(a.output, film, a.exposure, options.crop);
+    if (reference) write_error_spectrum(a, film.mean(), *reference);
 
     if (!a.setup.quiet) {
         const PixelBounds& c = options.crop;
@@ -131,6 +175,13 @@ Run add_render_command(CLI::App& app) {
     cmd->add_option("--pixel", args->pixel,
                     "render only pixel X,Y and print each of its samples with its techniques' "
                     "terms (writes no image)");
+    cmd->add_option("--error-spectrum", args->error_spectrum,
+                    "write the power spectrum of the pixel error against --reference (.png, DC "
+                    "at the centre; white noise is flat, blue noise dark at the centre), and "
+                    "NAME_radial.csv and NAME_radial.png, its radial average");
+    cmd->add_option("--reference", args->reference,
+                    "for --error-spectrum: a converged image of the same scene and size (render "
+                    "one with many more samples and another --seed)");
     add_render_options(*cmd, args->setup);
     return [cmd, args]() -> int {
         if (!*cmd) return -1;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -657,6 +658,50 @@ TEST_F(CliTest, CropAovsAndOnePixel) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[c], expected[c], 1e-5f * (1 + expected[c])) << c;
 }
 
+// --error-spectrum: the spectrum of the error against --reference as a PNG (one pixel per
+// frequency of the centred 32 × 32 square, zoomed 16×), its radial average as CSV and a plot;
+// without a reference, or against one of another size (the 512 × 512 spectrum), it fails
+// before rendering.
+TEST_F(CliTest, ErrorSpectrumWritesImageCsvAndPlot) {
+    auto run = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args = {"render", "builtin:overcast", "--resolution",
+                                         "32x40",  "--integrator",     "direct",
+                                         "--quiet"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return lumis(args);
+    };
+    ASSERT_EQ(run({"--spp", "64", "--seed", "9", "-o", file("ref.exr")}).exit_code, 0);
+    const ProcessResult r =
+        run({"--spp", "4", "--sampler", "zsobol", "-o", file("z.exr"), "--reference",
+             file("ref.exr"), "--error-spectrum", file("e.png")});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(listing(), (std::vector<std::string>{"e.png", "e_radial.csv", "e_radial.png",
+                                                   "ref.exr", "z.exr"}));
+    EXPECT_EQ(read_image(file("e.png")).width(), 512);
+    std::ifstream csv(file("e_radial.csv"));
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "radius,power,anisotropy_db,frequencies");
+    int lines = 0;
+    for (std::string line; std::getline(csv, line);) ++lines;
+    EXPECT_EQ(lines, 15); // radii 1 … 15
+    for (const std::vector<std::string>& bad :
+         {std::vector<std::string>{"--error-spectrum", file("x.png")},
+          {"--reference", file("ref.exr")},
+          {"--reference", file("ref.exr"), "--error-spectrum", file("x.jpg")},
+          {"--reference", file("missing.exr"), "--error-spectrum", file("x.png")},
+          {"--reference", file("ref.exr"), "--error-spectrum", file("x.png"), "--crop", "0,8,0,8"},
+          {"--reference", file("e.png"), "--error-spectrum", file("x.png")}}) {
+        std::vector<std::string> args = bad;
+        args.insert(args.end(), {"-o", file("bad.exr")});
+        const ProcessResult b = run(args);
+        EXPECT_EQ(b.exit_code, kExitBadInput) << describe(b);
+        EXPECT_TRUE(starts_with(b.err, "lumis: error:")) << describe(b);
+    }
+    EXPECT_FALSE(fs::exists(file("bad.exr")));
+    EXPECT_FALSE(fs::exists(file("x.png")));
+}
+
 TEST_F(CliTest, DemoWritesEveryStrategyAndAMontage) {
     const std::string out = file("demo");
     const ProcessResult r =
@@ -665,12 +710,34 @@ TEST_F(CliTest, DemoWritesEveryStrategyAndAMontage) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    const std::vector<std::string> expected = {
-        "area-light.png",  "bsdf.exr",        "bsdf.png",      "cornell-box.exr",
-        "cornell-box.png", "env-spheres.png", "light.exr",     "light.png",
-        "many-lights.png", "materials.exr",   "materials.png", "mis-balance.exr",
-        "mis-balance.png", "mis-power.exr",   "mis-power.png", "montage.png"};
+    const std::vector<std::string> expected = {"area-light.png",
+                                               "bsdf.exr",
+                                               "bsdf.png",
+                                               "cornell-box.exr",
+                                               "cornell-box.png",
+                                               "env-spheres.png",
+                                               "light.exr",
+                                               "light.png",
+                                               "many-lights.png",
+                                               "materials.exr",
+                                               "materials.png",
+                                               "mis-balance.exr",
+                                               "mis-balance.png",
+                                               "mis-power.exr",
+                                               "mis-power.png",
+                                               "montage.png",
+                                               "samplers-overcast.png",
+                                               "samplers-veach-mis.png"};
     EXPECT_EQ(names, expected);
+    // The samplers: 4 renders in a row, their errors below, and for the smooth scene their
+    // error spectra (the centred 32 × 32 square, as tall as the renders) in a third row.
+    const Image veach = read_image(out + "/samplers-veach-mis.png");
+    const Image overcast = read_image(out + "/samplers-overcast.png");
+    EXPECT_GT(veach.width(), 4 * 48);
+    EXPECT_EQ(overcast.width(), veach.width());
+    // Rows of equal height h below 8 pixels of padding: veach 8 + 2h, overcast 8 + 3h.
+    EXPECT_GT(veach.height(), 2 * 32);
+    EXPECT_EQ(2 * (overcast.height() - 8), 3 * (veach.height() - 8));
     // The light-sampling comparisons: one labeled row of 3, 4 and 3 renders.
     for (const auto& [name, cells] :
          {std::pair{"area-light", 3}, std::pair{"env-spheres", 4}, std::pair{"many-lights", 3}}) {

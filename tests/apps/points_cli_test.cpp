@@ -158,6 +158,45 @@ TEST_F(PointsCli, EveryRandomizationOfTheRendererIsMeasurable) {
     EXPECT_NE(r.out.find("padded-sobol:none"), std::string::npos);
 }
 
+// --grid-shape draws the grid it names (16x4 for N = 64: a line at column 1/16, where the
+// default 8 x 8 has none), and 'all' one panel per shape 2^a x 2^(6-a): 7 panels, 4 per row.
+TEST_F(PointsCli, GridShapes) {
+    auto blue_pixels_in_column = [](const Image8& im, int x) {
+        int n = 0;
+        for (int y = 0; y < im.height; ++y) {
+            const uint8_t* p = &im.rgb[(size_t(y) * im.width + x) * 3];
+            n += p[0] == 190 && p[1] == 210 && p[2] == 240;
+        }
+        return n;
+    };
+    const int x = 511 / 16;
+    ASSERT_EQ(lumis({"points", "sobol", "-n", "64", "--grid", "-o", file("g.png")}).exit_code, 0);
+    EXPECT_LT(blue_pixels_in_column(read_png8(file("g.png")), x), 20); // where rows cross it
+    const auto r =
+        lumis({"points", "sobol", "-n", "64", "--grid-shape", "16x4", "-o", file("g.png")});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_GT(blue_pixels_in_column(read_png8(file("g.png")), x), 400);
+
+    ASSERT_EQ(lumis({"points", "sobol", "-n", "64", "--grid-shape", "all", "-o", file("all.png")})
+                  .exit_code,
+              0);
+    const Image8 all = read_png8(file("all.png"));
+    EXPECT_EQ(all.width, 4 * 256 + 3 * 12);
+    EXPECT_EQ(all.height, 2 * 256 + 12);
+    ASSERT_EQ(lumis({"points", "sobol", "-n", "64", "--grid-shape", "all", "-o", file("all.svg")})
+                  .exit_code,
+              0);
+    const std::string svg = read("all.svg");
+    size_t panels = 0, circles = 0;
+    for (size_t at = svg.find("<g transform"); at != std::string::npos;
+         at = svg.find("<g transform", at + 1))
+        ++panels;
+    for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1))
+        ++circles;
+    EXPECT_EQ(panels, 7u);
+    EXPECT_EQ(circles, 7u * 64u);
+}
+
 TEST_F(PointsCli, BadInputFailsCleanly) {
     const std::vector<std::vector<std::string>> bad = {
         {"points", "sobl", "-n", "16"},
@@ -171,6 +210,9 @@ TEST_F(PointsCli, BadInputFailsCleanly) {
         {"points", "integrate", "sobol", "--integrand", "cubic"},
         {"points", "integrate", "halton:xor"},
         {"points", "integrate", "zsobol:permute"},
+        {"points", "sobol", "-n", "100", "--grid-shape", "all", "-o", file("p.png")},
+        {"points", "sobol", "--grid-shape", "4y4", "-o", file("p.png")},
+        {"points", "sobol", "--grid-shape", "0x4", "-o", file("p.png")},
         {"points", "pmj02", "--randomize", "owen"},
         {"points", "padded-sobol", "--randomize", "permute"},
         {"points", "integrate", "sobol", "--sets", "1"},

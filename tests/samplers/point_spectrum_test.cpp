@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lumis/math/error.h"
 #include "lumis/samplers/point_sets.h"
 #include "lumis/samplers/point_spectrum.h"
 #include "stats/chi2.h"
@@ -37,14 +38,6 @@ Periodogram average(const std::string& name, uint32_t n, int size, int sets) {
     return p;
 }
 
-// The mean radial power over radii [lo, hi).
-double band(const std::vector<RadialBin>& bins, double lo, double hi) {
-    double sum = 0, count = 0;
-    for (const RadialBin& b : bins)
-        if (b.radius >= lo && b.radius < hi) sum += b.power * b.frequencies, count += b.frequencies;
-    return sum / count;
-}
-
 TEST(PointSpectrum, FastSumEqualsTheDefinitionAtEveryFrequency) {
     const auto p = make_point_set("independent")({150, 3, {0, 1}, {}}); // > one block of 64
     Periodogram fast(24);
@@ -54,6 +47,29 @@ TEST(PointSpectrum, FastSumEqualsTheDefinitionAtEveryFrequency) {
             ASSERT_NEAR(fast.at(kx, ky), direct_power(p, kx, ky),
                         2e-4 * (1 + direct_power(p, kx, ky)))
                 << kx << ", " << ky;
+}
+
+// The weighted comb: |Σ w_j exp(−2πi k·x_j)|² / Σ w_j², against the definition.
+TEST(PointSpectrum, WeightedSumEqualsTheDefinition) {
+    const auto p = make_point_set("independent")({150, 5, {0, 1}, {}});
+    std::vector<float> w(p.size());
+    for (size_t j = 0; j < w.size(); ++j) w[j] = std::sin(float(j)) * 2 - 0.3f;
+    Periodogram fast(16);
+    fast.add(p, w);
+    double w2 = 0;
+    for (float v : w) w2 += double(v) * v;
+    for (int ky = -8; ky < 8; ++ky)
+        for (int kx = -8; kx < 8; ++kx) {
+            std::complex<double> sum = 0;
+            for (size_t j = 0; j < p.size(); ++j)
+                sum +=
+                    double(w[j]) * std::polar(1.0, -2 * std::numbers::pi *
+                                                       (kx * double(p[j].x) + ky * double(p[j].y)));
+            const double expected = std::norm(sum) / w2;
+            ASSERT_NEAR(fast.at(kx, ky), expected, 2e-4 * (1 + expected)) << kx << ", " << ky;
+        }
+    Periodogram bad(8);
+    EXPECT_THROW(bad.add(p, std::vector<float>(3, 1.0f)), Error);
 }
 
 TEST(PointSpectrum, HandValues) {
@@ -76,7 +92,7 @@ TEST(PointSpectrum, IndependentPointsAreWhiteNoise) {
         if (b.radius < 4) continue;
         EXPECT_NEAR(b.power, 1, 5 / std::sqrt(stats::kPiD * b.radius * sets)) << "r = " << b.radius;
     }
-    EXPECT_NEAR(band(bins, 4, 64), 1, 0.02);
+    EXPECT_NEAR(band_power(bins, 4, 64), 1, 0.02);
     // Isotropic: the variance over an annulus of the mean of M exponentials is 1/M, −12 dB here.
     double anisotropy = 0;
     int count = 0;
@@ -92,13 +108,13 @@ TEST(PointSpectrum, BlueNoiseIsLowBelowNyquistAndWhiteAbove) {
     for (const char* name : {"poisson", "lloyd"}) {
         const auto bins = radial_power(average(name, 1024, 192, sets));
         if (stats::verbose())
-            std::fprintf(stderr, "%s: low band %.3f, high band %.3f\n", name, band(bins, 1, 12),
-                         band(bins, 64, 95));
-        EXPECT_LT(band(bins, 1, 12), 0.25) << name;
-        EXPECT_NEAR(band(bins, 64, 95), 1, 0.1) << name;
+            std::fprintf(stderr, "%s: low band %.3f, high band %.3f\n", name,
+                         band_power(bins, 1, 12), band_power(bins, 64, 95));
+        EXPECT_LT(band_power(bins, 1, 12), 0.25) << name;
+        EXPECT_NEAR(band_power(bins, 64, 95), 1, 0.1) << name;
     }
     // And a set that is not blue noise fails the first bound.
-    EXPECT_GT(band(radial_power(average("independent", 1024, 64, 4)), 1, 12), 0.8);
+    EXPECT_GT(band_power(radial_power(average("independent", 1024, 64, 4)), 1, 12), 0.8);
 }
 
 } // namespace

@@ -35,7 +35,10 @@ void rotation_table(double v, int h, int count, float* re, float* im) {
 
 } // namespace
 
-void Periodogram::add(std::span<const Vec2> points) {
+void Periodogram::add(std::span<const Vec2> points, std::span<const float> weights) {
+    if (!weights.empty() && weights.size() != points.size())
+        throw Error("a weighted periodogram needs one weight per point");
+    auto weight = [&](size_t j) { return weights.empty() ? 1.0f : weights[j]; };
     const int h = size_ / 2, columns = size_ + 1, rows = h + 1; // kx ∈ [−h, h], ky ∈ [−h, 0]
     // Points are processed in blocks whose tables stay in cache; each block's sum is added to
     // the complex coefficients in double.
@@ -53,7 +56,8 @@ void Periodogram::add(std::span<const Vec2> points) {
             std::fill(are.begin(), are.end(), 0.0f);
             std::fill(aim.begin(), aim.end(), 0.0f);
             for (size_t j = 0; j < count; ++j) {
-                const float cr = yre[j * rows + r], ci = yim[j * rows + r];
+                const float w = weight(first + j);
+                const float cr = w * yre[j * rows + r], ci = w * yim[j * rows + r];
                 const float* tr = &xre[j * columns];
                 const float* ti = &xim[j * columns];
                 for (int k = 0; k < columns; ++k) { // vectorised: (tr + i ti)(cr + i ci)
@@ -67,8 +71,11 @@ void Periodogram::add(std::span<const Vec2> points) {
             }
         }
     }
-    // P(k) = |F(k)|²/N on rows ky ≤ 0, and P(−k) = P(k) for the rows above.
-    const double n = double(points.size());
+    // P(k) = |F(k)|²/Σw² on rows ky ≤ 0, and P(−k) = P(k) for the rows above. All weights 0:
+    // no power anywhere (rather than 0/0).
+    double n = 0;
+    for (size_t j = 0; j < points.size(); ++j) n += double(weight(j)) * weight(j);
+    if (n == 0) n = 1;
     for (int r = 0; r < rows; ++r)
         for (int k = 0; k < columns; ++k) {
             const size_t f = size_t(r) * columns + k;
@@ -104,6 +111,13 @@ std::vector<RadialBin> radial_power(const Periodogram& p) {
         bin.anisotropy_db = 10 * std::log10(std::max(var, 1e-300) / (bin.power * bin.power));
     }
     return bins;
+}
+
+double band_power(const std::vector<RadialBin>& bins, double lo, double hi) {
+    double sum = 0, count = 0;
+    for (const RadialBin& b : bins)
+        if (b.radius >= lo && b.radius < hi) sum += b.power * b.frequencies, count += b.frequencies;
+    return count > 0 ? sum / count : NAN;
 }
 
 } // namespace lumis

@@ -33,7 +33,13 @@ class Periodogram {
     // Adds the periodogram of one point set. O(N · size²) complex multiply–adds: the exponential
     // is separable, exp(−2πi k·x) = exp(−2πi kx x) exp(−2πi ky y), each axis' table is made by
     // repeated complex rotation, and only half the frequencies are computed (P(−k) = P(k)).
-    void add(std::span<const Vec2> points);
+    //
+    // With weights w_j (one per point) the set is the weighted comb Σ w_j δ(x − x_j) and
+    //     P(k) = |Σ_j w_j exp(−2πi k·x_j)|² / Σ_j w_j²,
+    // unit weights giving the formula above; independent zero-mean weights give E[P(k)] = 1 at
+    // every k: white noise. The screen-space error spectrum (render/error_spectrum.h) is the
+    // pixel centres weighted by their error. Throws lumis::Error if the sizes differ.
+    void add(std::span<const Vec2> points, std::span<const float> weights = {});
     // The mean over the sets added, at frequency (kx, ky).
     double at(int kx, int ky) const;
 
@@ -49,5 +55,9 @@ struct RadialBin {
 
 // Bins r = 1 … size/2 − 1 (whole circles inside the grid).
 std::vector<RadialBin> radial_power(const Periodogram& p);
+
+// The mean power of the bins with radius in [lo, hi), each frequency counted once (NaN if none):
+// one band of the spectrum, e.g. the low frequencies where blue noise has little power.
+double band_power(const std::vector<RadialBin>& bins, double lo, double hi);
 
 } // namespace lumis

@@ -55,6 +55,8 @@ std::shared_ptr<Light> make_environment(const EnvironmentMapOptions& options,
 std::unique_ptr<Scene> make_area_light_scene(const SceneOptions& options);
 std::unique_ptr<Scene> make_env_spheres_scene(const SceneOptions& options);
 std::unique_ptr<Scene> make_many_lights_scene(const SceneOptions& options);
+// The samplers' smooth scene: a diffuse sphere on a floor under a uniform sky (lecture_scenes.cpp).
+std::unique_ptr<Scene> make_overcast_scene(const SceneOptions& options);
 // One sphere per reflection model of bsdfs/ (materials_scene.cpp).
 std::unique_ptr<Scene> make_materials_scene(const SceneOptions& options);
 

@@ -1,11 +1,13 @@
-// The light-sampling lecture's scenes: a large area light close above a floor, glossy spheres
-// under a sky, and a floor under a few thousand small lights. Each is y-up.
+// The lecture's scenes: for light sampling, a large area light close above a floor, glossy
+// spheres under a sky, and a floor under a few thousand small lights; for the samplers, a diffuse
+// sphere under an overcast sky. Each is y-up.
 #include <cmath>
 #include <memory>
 
 #include "lumis/bsdfs/lambert.h"
 #include "lumis/bsdfs/mixture.h"
 #include "lumis/bsdfs/phong.h"
+#include "lumis/lights/constant_environment.h"
 #include "lumis/lights/procedural_sky.h"
 #include "lumis/sampling/rng.h"
 #include "lumis/scene/builtin_scenes.h"
@@ -90,6 +92,22 @@ std::unique_ptr<Scene> make_many_lights_scene(const SceneOptions& options) {
         const Rgb tint = i % 3 == 0 ? Rgb(1, 0.6f, 0.3f) : i % 3 == 1 ? Rgb(0.4f, 0.7f, 1) : Rgb(1);
         scene->add_mesh(one, kBlack, Transform(), AreaEmission{tint * r, options.light_sampling});
     }
+    finish_builtin_scene(*scene, options);
+    return scene;
+}
+
+std::unique_ptr<Scene> make_overcast_scene(const SceneOptions& options) {
+    // The camera looks down at the sphere so that the floor fills the frame: no horizon, no
+    // light in view, only soft shadows. Every pixel's integrand (visibility times cosine over
+    // the sky) is smooth, where QMC converges fast and ZSobol's screen-space blue noise shows.
+    const Transform view = Transform::look_at({0, 3, 3.5f}, {0, 0.4f, 0}, {0, 1, 0});
+    auto scene = std::make_unique<Scene>(PerspectiveCamera(view, 40.0f, 256, 256));
+    scene->add_mesh(floor_quad(50), grey(0.5f));
+    scene->add_sphere(Sphere({0, 0.7f, 0}, 0.7f), grey(0.7f));
+    // The overcast sky: one radiance from every direction (unless --env-constant or --env
+    // gives another).
+    if (!options.environment && options.environment_map.path.empty())
+        scene->add_light(std::make_shared<ConstantEnvironment>(Rgb(1)));
     finish_builtin_scene(*scene, options);
     return scene;
 }
