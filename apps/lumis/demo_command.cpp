@@ -226,7 +226,7 @@ int compare_samplers(const DemoArgs& a, const std::string& scene_name, const std
     ref.sampler = "sobol", ref.randomize = "owen";
     ref.spp = 8 * base.spp;
     ref.seed = base.seed + 0x5eed;
-    ref.quiet = true; // its spp is a power of two times the demo's: no rounding to warn of
+    ref.quiet = true; // the row's summary, printed below, names it
     const std::optional<Image> reference = render_mean(ref);
     if (!reference) return kExitInterrupted;
 

@@ -131,7 +131,8 @@ int run_render(RenderArgs& a) {
     const RenderStats stats = render(*scene, *integrator, *sampler, film, options);
 
     write_film(a.output, film, a.exposure, options.crop);
-    if (reference) write_error_spectrum(a, film.mean(), *reference);
+    // An interrupted film's error is mostly the missing samples': no spectrum of it.
+    if (reference && !stats.interrupted) write_error_spectrum(a, film.mean(), *reference);
 
     if (!a.setup.quiet) {
         const PixelBounds& c = options.crop;
