@@ -114,6 +114,89 @@ TEST_F(PointsCli, IntegrateWritesTableCsvAndPlot) {
     EXPECT_EQ(nlohmann::json::parse(j.out).size(), 4u); // one entry per integrand
 }
 
+// The lab measures every randomization the renderer takes for its samplers (samplers.h). The
+// unscrambled zsobol hands pixel (0, 0) the first 2^m Sobol' indices in some order, so its set
+// (sorted) is the first N unscrambled Sobol' points whatever the seed; padded-sobol's index
+// shuffle picks an aligned block of the sequence by the seed. Every randomization keeps the
+// (0, m, 2)-net, and the three give three different sets.
+TEST_F(PointsCli, EveryRandomizationOfTheRendererIsMeasurable) {
+    auto sorted_csv = [&](const std::vector<std::string>& args) {
+        std::vector<std::string> full = args;
+        full.insert(full.end(), {"-n", "256", "--seed", "7", "-o", file("p.csv")});
+        const auto r = lumis(full);
+        EXPECT_EQ(r.exit_code, 0) << describe(r);
+        std::istringstream in(read("p.csv"));
+        std::vector<std::string> lines;
+        for (std::string line; std::getline(in, line);) lines.push_back(line);
+        std::sort(lines.begin(), lines.end());
+        return lines;
+    };
+    const auto sobol = sorted_csv({"points", "sobol", "--randomize", "none"});
+    ASSERT_EQ(sobol.size(), 257u);
+    EXPECT_EQ(sorted_csv({"points", "zsobol", "--randomize", "none"}), sobol);
+    for (const char* sampler : {"padded-sobol", "zsobol"}) {
+        SCOPED_TRACE(sampler);
+        std::vector<std::vector<std::string>> sets;
+        for (const char* randomize : {"owen", "xor", "none"}) {
+            SCOPED_TRACE(randomize);
+            const auto r = lumis({"points", sampler, "-n", "256", "--randomize", randomize,
+                                  "--seed", "3", "--json"});
+            ASSERT_EQ(r.exit_code, 0) << describe(r);
+            const auto j = nlohmann::json::parse(r.out);
+            EXPECT_EQ(j["randomize"], randomize);
+            EXPECT_EQ(j["is_02_net"], true);
+            sets.push_back(sorted_csv({"points", sampler, "--randomize", randomize}));
+        }
+        EXPECT_NE(sets[0], sets[1]);
+        EXPECT_NE(sets[0], sets[2]);
+        EXPECT_NE(sets[1], sets[2]);
+    }
+    const auto r = lumis({"points", "integrate", "zsobol:xor", "padded-sobol:none", "zsobol:owen",
+                          "--sets", "4", "--max-n", "64", "--integrand", "gaussian"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("zsobol:xor"), std::string::npos);
+    EXPECT_NE(r.out.find("padded-sobol:none"), std::string::npos);
+}
+
+// --grid-shape draws the grid it names (16x4 for N = 64: a line at column 1/16, where the
+// default 8 x 8 has none), and 'all' one panel per shape 2^a x 2^(6-a): 7 panels, 4 per row.
+TEST_F(PointsCli, GridShapes) {
+    auto blue_pixels_in_column = [](const Image8& im, int x) {
+        int n = 0;
+        for (int y = 0; y < im.height; ++y) {
+            const uint8_t* p = &im.rgb[(size_t(y) * im.width + x) * 3];
+            n += p[0] == 190 && p[1] == 210 && p[2] == 240;
+        }
+        return n;
+    };
+    const int x = 511 / 16;
+    ASSERT_EQ(lumis({"points", "sobol", "-n", "64", "--grid", "-o", file("g.png")}).exit_code, 0);
+    EXPECT_LT(blue_pixels_in_column(read_png8(file("g.png")), x), 20); // where rows cross it
+    const auto r =
+        lumis({"points", "sobol", "-n", "64", "--grid-shape", "16x4", "-o", file("g.png")});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_GT(blue_pixels_in_column(read_png8(file("g.png")), x), 400);
+
+    ASSERT_EQ(lumis({"points", "sobol", "-n", "64", "--grid-shape", "all", "-o", file("all.png")})
+                  .exit_code,
+              0);
+    const Image8 all = read_png8(file("all.png"));
+    EXPECT_EQ(all.width, 4 * 256 + 3 * 12);
+    EXPECT_EQ(all.height, 2 * 256 + 12);
+    ASSERT_EQ(lumis({"points", "sobol", "-n", "64", "--grid-shape", "all", "-o", file("all.svg")})
+                  .exit_code,
+              0);
+    const std::string svg = read("all.svg");
+    size_t panels = 0, circles = 0;
+    for (size_t at = svg.find("<g transform"); at != std::string::npos;
+         at = svg.find("<g transform", at + 1))
+        ++panels;
+    for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1))
+        ++circles;
+    EXPECT_EQ(panels, 7u);
+    EXPECT_EQ(circles, 7u * 64u);
+}
+
 TEST_F(PointsCli, BadInputFailsCleanly) {
     const std::vector<std::vector<std::string>> bad = {
         {"points", "sobl", "-n", "16"},
@@ -126,6 +209,12 @@ TEST_F(PointsCli, BadInputFailsCleanly) {
         {"points", "sobol", "--spectrum", file("s.png"), "--frequencies", "31"},
         {"points", "integrate", "sobol", "--integrand", "cubic"},
         {"points", "integrate", "halton:xor"},
+        {"points", "integrate", "zsobol:permute"},
+        {"points", "sobol", "-n", "100", "--grid-shape", "all", "-o", file("p.png")},
+        {"points", "sobol", "--grid-shape", "4y4", "-o", file("p.png")},
+        {"points", "sobol", "--grid-shape", "0x4", "-o", file("p.png")},
+        {"points", "pmj02", "--randomize", "owen"},
+        {"points", "padded-sobol", "--randomize", "permute"},
         {"points", "integrate", "sobol", "--sets", "1"},
         {"points"},
     };
