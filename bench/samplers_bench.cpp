@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "lumis/samplers/pmj02_sequence.h"
 #include "lumis/samplers/samplers.h"
 
 namespace {
@@ -33,5 +34,21 @@ const bool kRegistered = [] {
                                      [name](benchmark::State& s) { BM_Sampler2d(s, name); });
     return true;
 }();
+
+// The start-up cost of pmj02: its pool of kPmj02Sets sequences of kPmj02SetSize points, built
+// when the sampler is made (samplers/pmj02_sequence.h).
+void BM_Pmj02Pool(benchmark::State& state) {
+    uint64_t seed = 0;
+    for (auto _ : state) benchmark::DoNotOptimize(lumis::make_sampler("pmj02", "", seed++));
+}
+BENCHMARK(BM_Pmj02Pool)->Unit(benchmark::kMillisecond);
+
+// One pmj02 sequence of 4096 points.
+void BM_Pmj02Sequence(benchmark::State& state) {
+    uint64_t seed = 0;
+    for (auto _ : state) benchmark::DoNotOptimize(lumis::pmj02_sequence(4096, seed++));
+    state.SetItemsProcessed(state.iterations() * 4096);
+}
+BENCHMARK(BM_Pmj02Sequence)->Unit(benchmark::kMillisecond);
 
 } // namespace
