@@ -20,7 +20,9 @@
 
 namespace lumis {
 
-class BlueNoiseSampler final : public IndexedSampler {
+class BlueNoiseSampler final : public IndexedSampler<BlueNoiseSampler> {
+    friend IndexedSampler<BlueNoiseSampler>;
+
   public:
     explicit BlueNoiseSampler(uint64_t seed);
 
@@ -30,8 +32,8 @@ class BlueNoiseSampler final : public IndexedSampler {
     std::string describe() const override;
 
   protected:
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     // The mask's shift of coordinate `coordinate` of the request at `dimension`, fixed point.

@@ -28,7 +28,9 @@ uint32_t kensler_permute(uint32_t i, uint32_t l, uint32_t p);
 // Kensler 2013, listing 4: a hash of (i, p), as 32-bit fixed point (bits.h).
 uint32_t kensler_hash(uint32_t i, uint32_t p);
 
-class CmjSampler final : public IndexedSampler {
+class CmjSampler final : public IndexedSampler<CmjSampler> {
+    friend IndexedSampler<CmjSampler>;
+
   public:
     explicit CmjSampler(uint64_t seed) : seed_(seed) {}
 
@@ -37,8 +39,8 @@ class CmjSampler final : public IndexedSampler {
     std::string describe() const override;
 
   protected:
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     uint32_t pattern(uint32_t dimension) const; // Kensler's p of a request

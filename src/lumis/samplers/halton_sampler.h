@@ -29,7 +29,9 @@ namespace lumis {
 
 inline constexpr uint32_t kHaltonSamplerDimensions = 256;
 
-class HaltonSampler final : public IndexedSampler {
+class HaltonSampler final : public IndexedSampler<HaltonSampler> {
+    friend IndexedSampler<HaltonSampler>;
+
   public:
     // randomization: none, permute or owen.
     HaltonSampler(uint64_t seed, Randomization randomization);
@@ -45,9 +47,9 @@ class HaltonSampler final : public IndexedSampler {
     uint64_t sequence_index() const { return index_h_; }
 
   protected:
-    void start_sample() override;
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    void start_sample();
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     // Dimension d of sequence point a, randomized.

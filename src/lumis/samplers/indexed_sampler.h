@@ -6,6 +6,13 @@
 // words of Sampler::State and resume() unpacks them: every such sampler resumes a path's sample
 // without recomputing what came before. A 2D request is one call, sample2d(d), which the sampler
 // serves from whatever pair it chooses for dimension d (samplers/sampler.h).
+//
+// The base is a template over the sampler (the curiously recurring template pattern): get1d,
+// get2d and start_pixel_sample call the sampler's sample1d, sample2d and start_sample directly,
+// so a request costs one virtual call (the Sampler interface's) with the sampler's own code
+// inlined behind it, instead of a second virtual call per request. A sampler declares
+//   class X final : public IndexedSampler<X> { friend IndexedSampler<X>; … };
+// and defines sample1d(d) and sample2d(d) (const), and start_sample() if it has per-sample work.
 #pragma once
 
 #include <algorithm>
@@ -16,6 +23,7 @@
 
 namespace lumis {
 
+template <typename Derived>
 class IndexedSampler : public Sampler {
   public:
     void prepare(int spp, int width, int height) override {
@@ -27,7 +35,7 @@ class IndexedSampler : public Sampler {
         pixel_ = pixel;
         index_ = index;
         dimension_ = dimension;
-        start_sample();
+        derived().start_sample();
     }
     std::optional<State> save() const override {
         return State{{(uint64_t(uint32_t(pixel_.y)) << 32) | uint32_t(pixel_.x),
@@ -37,9 +45,9 @@ class IndexedSampler : public Sampler {
         start_pixel_sample({int(uint32_t(s.words[0])), int(uint32_t(s.words[0] >> 32))},
                            uint32_t(s.words[1]), uint32_t(s.words[1] >> 32));
     }
-    float get1d() override { return sample1d(dimension_++); }
+    float get1d() override { return derived().sample1d(dimension_++); }
     Vec2 get2d() override {
-        const Vec2 u = sample2d(dimension_);
+        const Vec2 u = derived().sample2d(dimension_);
         dimension_ += 2;
         return u;
     }
@@ -48,10 +56,10 @@ class IndexedSampler : public Sampler {
 
   protected:
     // Work shared by all dimensions of one sample (a global sequence's index), done once per
-    // start_pixel_sample and resume.
-    virtual void start_sample() {}
-    virtual float sample1d(uint32_t dimension) const = 0;
-    virtual Vec2 sample2d(uint32_t dimension) const = 0;
+    // start_pixel_sample and resume; a sampler that has some hides this one.
+    void start_sample() {}
+
+    Derived& derived() { return static_cast<Derived&>(*this); }
 
     PixelCoord pixel_;
     uint32_t index_ = 0, dimension_ = 0;

@@ -12,7 +12,9 @@
 
 namespace lumis {
 
-class LatinHypercubeSampler final : public IndexedSampler {
+class LatinHypercubeSampler final : public IndexedSampler<LatinHypercubeSampler> {
+    friend IndexedSampler<LatinHypercubeSampler>;
+
   public:
     explicit LatinHypercubeSampler(uint64_t seed) : seed_(seed) {}
 
@@ -22,8 +24,8 @@ class LatinHypercubeSampler final : public IndexedSampler {
     std::string describe() const override;
 
   protected:
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     // Coordinate `coordinate` of a request at `dimension`, with the fixed-point jitter given.

@@ -43,14 +43,21 @@ uint32_t owen_scramble(uint32_t v, uint32_t seed);
 // inputs that part at one of the top 14 bits get strongly correlated scrambles below it
 // (tests/samplers/owen_scramble_test.cpp, SubtreesAreScrambledIndependently, p < 1e-6 at
 // every such bit); with Vegdahl's they pass at every bit.
-inline uint32_t fast_owen_scramble(uint32_t v, uint32_t seed) {
-    uint32_t x = reverse_bits32(v);
+inline uint32_t laine_karras_permutation(uint32_t x, uint32_t seed) {
     x ^= x * 0x3d20adeau;
     x += seed;
     x *= (seed >> 16) | 1u;
     x ^= x * 0x05526c56u;
     x ^= x * 0x53a22864u;
-    return reverse_bits32(x);
+    return x;
+}
+inline uint32_t fast_owen_scramble(uint32_t v, uint32_t seed) {
+    return reverse_bits32(laine_karras_permutation(reverse_bits32(v), seed));
+}
+// The same scramble of the value whose bit reversal is `reversed` (a Sobol' value straight from
+// its reversed tables, sobol_matrices.h): one reversal saved.
+inline uint32_t fast_owen_scramble_reversed(uint32_t reversed, uint32_t seed) {
+    return reverse_bits32(laine_karras_permutation(reversed, seed));
 }
 
 // Burley's index shuffle: the index Owen-scrambled as a 32-bit fixed-point value.

@@ -17,7 +17,9 @@
 
 namespace lumis {
 
-class PaddedSobolSampler final : public IndexedSampler {
+class PaddedSobolSampler final : public IndexedSampler<PaddedSobolSampler> {
+    friend IndexedSampler<PaddedSobolSampler>;
+
   public:
     // randomization: none, xor_shift or owen.
     PaddedSobolSampler(uint64_t seed, Randomization randomization);
@@ -28,8 +30,8 @@ class PaddedSobolSampler final : public IndexedSampler {
     std::string describe() const override;
 
   protected:
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     uint32_t randomize(uint32_t v, uint32_t seed) const;

@@ -29,7 +29,9 @@ namespace lumis {
 inline constexpr uint32_t kPmj02Sets = 16;
 inline constexpr uint32_t kPmj02SetSize = 4096; // a power of two
 
-class Pmj02Sampler final : public IndexedSampler {
+class Pmj02Sampler final : public IndexedSampler<Pmj02Sampler> {
+    friend IndexedSampler<Pmj02Sampler>;
+
   public:
     explicit Pmj02Sampler(uint64_t seed);
 
@@ -44,8 +46,8 @@ class Pmj02Sampler final : public IndexedSampler {
     }
 
   protected:
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     Pmj02Point point(uint32_t dimension) const; // fixed point, bits.h

@@ -43,8 +43,11 @@ std::unique_ptr<SobolMatrices> build_sobol_matrices() {
     for (int d = 0; d < kSobolDimensions; ++d) matrices->columns[d] = joe_kuo_columns(d);
     for (int d = 0; d < kSobolByteTableDimensions; ++d)
         for (uint32_t j = 0; j < 4; ++j)
-            for (uint32_t b = 0; b < 256; ++b)
-                matrices->bytes[d][j][b] = gf2_product(matrices->columns[d], b << (8 * j));
+            for (uint32_t b = 0; b < 256; ++b) {
+                const uint32_t v = gf2_product(matrices->columns[d], b << (8 * j));
+                matrices->bytes[d][j][b] = v;
+                matrices->reversed_bytes[d][j][b] = reverse_bits32(v);
+            }
     return matrices;
 }
 

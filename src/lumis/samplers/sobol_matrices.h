@@ -41,9 +41,13 @@ inline constexpr int kSobolByteTableDimensions = 64;
 // bytes[d][j][b] = the product of the matrix with byte j of the index equal to b (the others 0):
 // by linearity over GF(2) the product is the xor of the four bytes' entries, four loads instead
 // of an xor per set bit.
+// reversed_bytes[d][j][b] = reverse_bits32(bytes[d][j][b]): the product of the bit-reversed
+// matrix R · C_d (bit reversal is linear over GF(2)), for the Owen scramble, which works on the
+// reversed value (owen_scramble.h): one table lookup instead of a product and a reversal.
 struct SobolMatrices {
     std::array<std::array<uint32_t, kSobolBits>, kSobolDimensions> columns;
     std::array<std::array<std::array<uint32_t, 256>, 4>, kSobolByteTableDimensions> bytes;
+    std::array<std::array<std::array<uint32_t, 256>, 4>, kSobolByteTableDimensions> reversed_bytes;
 };
 
 // The matrices, built from the Joe–Kuo table on the first call (thread-safe, then read-only).
@@ -72,6 +76,17 @@ inline uint32_t sobol_bits(uint32_t index, int dimension) {
     if (dimension == 0) return reverse_bits32(index);
     if (dimension >= kSobolByteTableDimensions) return sobol_bits_by_columns(index, dimension);
     const auto& t = sobol_matrices().bytes[dimension];
+    return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
+           t[3][index >> 24];
+}
+
+// reverse_bits32(sobol_bits(index, dimension)), from the reversed tables (dimension 0: the
+// index itself).
+inline uint32_t sobol_bits_reversed(const SobolMatrices& m, uint32_t index, int dimension) {
+    if (dimension == 0) return index;
+    if (dimension >= kSobolByteTableDimensions)
+        return reverse_bits32(gf2_product(m.columns[dimension], index));
+    const auto& t = m.reversed_bytes[dimension];
     return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
            t[3][index >> 24];
 }

@@ -26,10 +26,13 @@
 
 #include "lumis/samplers/indexed_sampler.h"
 #include "lumis/samplers/randomization.h"
+#include "lumis/samplers/sobol_matrices.h"
 
 namespace lumis {
 
-class SobolSampler final : public IndexedSampler {
+class SobolSampler final : public IndexedSampler<SobolSampler> {
+    friend IndexedSampler<SobolSampler>;
+
   public:
     // randomization: none, xor_shift or owen.
     SobolSampler(uint64_t seed, Randomization randomization);
@@ -48,19 +51,24 @@ class SobolSampler final : public IndexedSampler {
     uint64_t sequence_index() const { return index_h_; }
 
   protected:
-    void start_sample() override;
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    void start_sample();
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     float value(uint32_t dimension) const;
-    uint32_t randomize(uint32_t v, uint64_t seed) const;
+    // Dimension d of sequence index `index` randomized with `seed`; `reversed` is the value's
+    // bit reversal, which the Owen scramble takes directly (owen_scramble.h).
+    uint32_t randomize(uint32_t v, uint32_t reversed, uint32_t seed) const;
 
     uint64_t seed_;
     Randomization randomization_;
+    const SobolMatrices* matrices_;
     int m_ = 0; // log2 of the scale
-    // Columns of the inverse of the map j ↦ (top m bits of C_0 j) << m | (top m bits of C_1 j).
-    std::array<uint32_t, 32> inverse_{};
+    // The inverse of the map j ↦ (top m bits of C_0 j) << m | (top m bits of C_1 j), by bytes
+    // of its input as sobol_matrices.h tabulates C_d: four lookups per sample instead of a
+    // branch per bit.
+    std::array<std::array<uint32_t, 256>, 4> inverse_bytes_{};
     uint32_t index_h_ = 0;
     // The scramble seed of each dimension, hashed once (shared by the clones).
     std::shared_ptr<const std::vector<uint32_t>> seeds_;

@@ -17,7 +17,9 @@
 
 namespace lumis {
 
-class StratifiedSampler final : public IndexedSampler {
+class StratifiedSampler final : public IndexedSampler<StratifiedSampler> {
+    friend IndexedSampler<StratifiedSampler>;
+
   public:
     explicit StratifiedSampler(uint64_t seed) : seed_(seed) {}
 
@@ -29,8 +31,8 @@ class StratifiedSampler final : public IndexedSampler {
     std::string describe() const override;
 
   protected:
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     uint64_t seed_;

@@ -36,6 +36,11 @@ uint64_t morton2(uint32_t x, uint32_t y) {
     return spread(x) | (spread(y) << 1);
 }
 
+// The permutation of the digit below the digits `higher`, for a dimension's key.
+uint8_t permutation(uint64_t key, uint64_t higher) {
+    return uint8_t(uint32_t(mix_bits(higher ^ key) >> 24) % 24);
+}
+
 int ceil_log2(int n) {
     int k = 0;
     while ((1 << k) < n) ++k;
@@ -45,13 +50,20 @@ int ceil_log2(int n) {
 } // namespace
 
 ZSobolSampler::ZSobolSampler(uint64_t seed, Randomization randomization)
-    : seed_(seed), randomization_(randomization) {
+    : seed_(seed), randomization_(randomization), matrices_(&sobol_matrices()) {
     if (randomization == Randomization::permute)
         throw Error("zsobol: --randomize must be none, xor or owen");
     auto keys = std::make_shared<std::vector<DimensionKeys>>(kKeyedDimensions);
-    for (uint32_t d = 0; d < kKeyedDimensions; ++d)
+    static_assert(kTopNodes == level_offset(kTopLevels));
+    auto top = std::make_shared<std::vector<TopPermutations>>(kKeyedDimensions);
+    for (uint32_t d = 0; d < kKeyedDimensions; ++d) {
         (*keys)[d] = {hash_values(seed, d), hash_values(seed, d, 1)};
+        for (int t = 0; t < kTopLevels; ++t)
+            for (uint64_t higher = 0; higher < (uint64_t(1) << (2 * t)); ++higher)
+                (*top)[d][level_offset(t) + higher] = permutation((*keys)[d].permutation, higher);
+    }
     keys_ = std::move(keys);
+    top_permutations_ = std::move(top);
 }
 
 ZSobolSampler::DimensionKeys ZSobolSampler::keys(uint32_t dimension) const {
@@ -84,20 +96,38 @@ void ZSobolSampler::start_sample() {
 
 uint32_t ZSobolSampler::sequence_index(uint32_t dimension) const {
     // With an odd log2 spp the digits sit one bit higher, and the lowest bit is a lone digit.
-    const bool odd = (log2_spp_ & 1) != 0;
-    const int last = odd ? 1 : 0;
+    const int odd = log2_spp_ & 1;
+    const int digits = base4_digits_ - odd;
     // pbrt-v4 keys the permutations by the dimension alone; the seed is added so that even
     // unscrambled values differ from seed to seed.
     const uint64_t dimension_key = keys(dimension).permutation;
+    // From the top digit down, `higher` the digits above the current one. The top kTopLevels
+    // digits' permutations are tabulated per dimension (the same hashes, computed once).
+    const int top_shift = 2 * digits + odd;
+    uint64_t higher = top_shift >= 64 ? 0 : morton_index_ >> top_shift;
+    const uint8_t* top = dimension < kKeyedDimensions && higher == 0
+                             ? (*top_permutations_)[dimension].data()
+                             : nullptr;
     uint64_t index = 0;
-    for (int k = base4_digits_ - 1; k >= last; --k) {
-        const int shift = 2 * k - (odd ? 1 : 0);
-        const auto digit = uint32_t((morton_index_ >> shift) & 3u);
-        const uint64_t higher = morton_index_ >> (shift + 2);
-        const uint32_t p = uint32_t(mix_bits(higher ^ dimension_key) >> 24) % 24;
-        index |= uint64_t(kPermutations[p][digit]) << shift;
+    int t = 0;
+    // One level down: the digit at level t through permutation p.
+    const auto descend = [&](uint32_t p) {
+        const auto digit = uint32_t((morton_index_ >> (2 * (digits - 1 - t) + odd)) & 3u);
+        index = (index << 2) | kPermutations[p][digit];
+        higher = (higher << 2) | digit;
+        ++t;
+    };
+    if (top)
+        for (size_t offset = 0; t < std::min(digits, kTopLevels);) {
+            const size_t nodes = size_t(1) << (2 * t); // level t's, before descend() moves on
+            descend(top[offset + higher]);
+            offset += nodes;
+        }
+    while (t < digits) descend(permutation(dimension_key, higher));
+    if (odd) {
+        index <<= 1;
+        index |= (morton_index_ & 1u) ^ (mix_bits((morton_index_ >> 1) ^ dimension_key) & 1u);
     }
-    if (odd) index |= (morton_index_ & 1u) ^ (mix_bits((morton_index_ >> 1) ^ dimension_key) & 1u);
     return uint32_t(index);
 }
 
@@ -113,6 +143,13 @@ float ZSobolSampler::sample1d(uint32_t dimension) const {
 Vec2 ZSobolSampler::sample2d(uint32_t dimension) const {
     const uint64_t h = keys(dimension).scramble;
     const uint32_t i = sequence_index(dimension);
+    if (randomization_ == Randomization::owen) {
+        // The Owen scramble takes the values bit-reversed (owen_scramble.h): for dimension 0
+        // the index itself, for 1 a table of sobol_matrices.h.
+        const uint32_t y = sobol_bits_reversed(*matrices_, i, 1);
+        return {to_unit_float(fast_owen_scramble_reversed(i, uint32_t(h))),
+                to_unit_float(fast_owen_scramble_reversed(y, uint32_t(h >> 32)))};
+    }
     return {to_unit_float(randomize(sobol_bits(i, 0), uint32_t(h))),
             to_unit_float(randomize(sobol_bits(i, 1), uint32_t(h >> 32)))};
 }

@@ -22,15 +22,19 @@
 // --randomize none, xor or owen applies to the Sobol' values, seeded per dimension.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
 #include "lumis/samplers/indexed_sampler.h"
 #include "lumis/samplers/randomization.h"
+#include "lumis/samplers/sobol_matrices.h"
 
 namespace lumis {
 
-class ZSobolSampler final : public IndexedSampler {
+class ZSobolSampler final : public IndexedSampler<ZSobolSampler> {
+    friend IndexedSampler<ZSobolSampler>;
+
   public:
     // randomization: none, xor_shift or owen.
     ZSobolSampler(uint64_t seed, Randomization randomization);
@@ -46,15 +50,16 @@ class ZSobolSampler final : public IndexedSampler {
     uint32_t sequence_index(uint32_t dimension) const;
 
   protected:
-    void start_sample() override;
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    void start_sample();
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     uint32_t randomize(uint32_t v, uint32_t seed) const;
 
     uint64_t seed_;
     Randomization randomization_;
+    const SobolMatrices* matrices_;
     int log2_spp_ = 0, base4_digits_ = 0;
     uint64_t morton_index_ = 0;
     // Per dimension (the first kKeyedDimensions), hashed once: the scramble seeds of the value
@@ -65,6 +70,14 @@ class ZSobolSampler final : public IndexedSampler {
     static constexpr uint32_t kKeyedDimensions = 256;
     std::shared_ptr<const std::vector<DimensionKeys>> keys_;
     DimensionKeys keys(uint32_t dimension) const;
+    // The digit permutations of the top kTopLevels levels of the hierarchy, per keyed
+    // dimension: level t has 4^t nodes (the values of the t digits above), stored from
+    // level_offset(t). These are the hashes a request would otherwise compute at every sample.
+    static constexpr int kTopLevels = 5;
+    static constexpr size_t level_offset(int t) { return ((size_t(1) << (2 * t)) - 1) / 3; }
+    static constexpr size_t kTopNodes = 1 + 4 + 16 + 64 + 256; // level_offset(kTopLevels)
+    using TopPermutations = std::array<uint8_t, kTopNodes>;
+    std::shared_ptr<const std::vector<TopPermutations>> top_permutations_;
 };
 
 } // namespace lumis
