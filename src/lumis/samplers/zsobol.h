@@ -62,22 +62,22 @@ class ZSobolSampler final : public IndexedSampler<ZSobolSampler> {
     const SobolMatrices* matrices_;
     int log2_spp_ = 0, base4_digits_ = 0;
     uint64_t morton_index_ = 0;
-    // Per dimension (the first kKeyedDimensions), hashed once: the scramble seeds of the value
-    // pair and the key of the digit permutations (shared by the clones).
+    // Per dimension (the first kKeyedDimensions), computed once with the same hashes a request
+    // would otherwise compute at every sample, shared by the clones: the scramble seeds of the
+    // value pair and the key of the digit permutations; the top kTopLevels digits of the
+    // hierarchy permuted in one lookup (`digits`: their 2 kTopLevels bits in, permuted out); and
+    // the permutation of each of the 4^kTopLevels nodes of the next level (`next`).
     struct DimensionKeys {
         uint64_t scramble, permutation;
     };
     static constexpr uint32_t kKeyedDimensions = 256;
-    std::shared_ptr<const std::vector<DimensionKeys>> keys_;
+    static constexpr int kTopLevels = 4;
+    struct DimensionTables {
+        DimensionKeys keys;
+        std::array<uint8_t, 256> digits, next;
+    };
+    std::shared_ptr<const std::vector<DimensionTables>> tables_;
     DimensionKeys keys(uint32_t dimension) const;
-    // The digit permutations of the top kTopLevels levels of the hierarchy, per keyed
-    // dimension: level t has 4^t nodes (the values of the t digits above), stored from
-    // level_offset(t). These are the hashes a request would otherwise compute at every sample.
-    static constexpr int kTopLevels = 5;
-    static constexpr size_t level_offset(int t) { return ((size_t(1) << (2 * t)) - 1) / 3; }
-    static constexpr size_t kTopNodes = 1 + 4 + 16 + 64 + 256; // level_offset(kTopLevels)
-    using TopPermutations = std::array<uint8_t, kTopNodes>;
-    std::shared_ptr<const std::vector<TopPermutations>> top_permutations_;
 };
 
 } // namespace lumis
