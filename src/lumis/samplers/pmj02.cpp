@@ -31,8 +31,8 @@ Pmj02Sampler::Pmj02Sampler(uint64_t seed) : seed_(seed) {
 }
 
 Pmj02Point Pmj02Sampler::point(uint32_t dimension) const {
-    const uint64_t h = hash_values(seed_, pixel_.x, pixel_.y, dimension);
     const uint64_t pixel_set = hash_values(seed_, pixel_.x, pixel_.y);
+    const uint64_t h = hash_values(pixel_set, dimension);
     const auto set = uint32_t((pixel_set + dimension + index_ / kPmj02SetSize) % kPmj02Sets);
     const uint32_t i = permute_in_level(index_ % kPmj02SetSize, uint32_t(h));
     const Pmj02Point p = (*pool_)[size_t(set) * kPmj02SetSize + i];

@@ -3,7 +3,7 @@
 // one permutation and digital shift of it) per (pixel, request), each sample an O(1) lookup
 // (pbrt-v4's PMJ02BNSampler has the same shape, over precomputed tables of pmj02bn).
 //
-// A request at dimension d of sample i of pixel p, with h = hash(seed, p, d):
+// A request at dimension d of sample i of pixel p, with h = hash(hash(seed, p), d):
 // - set (hash(seed, p) + d + ⌊i / kPmj02SetSize⌋) mod kPmj02Sets: the requests of one sample
 //   that start less than kPmj02Sets dimensions apart read different sets, and indices past
 //   kPmj02SetSize move on to another set;

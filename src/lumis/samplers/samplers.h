@@ -9,7 +9,8 @@
 //   halton        global Halton sequence over the image     --randomize permute|owen|none
 //   sobol         global Sobol' sequence over the image     --randomize owen|xor|none
 //   padded-sobol  a shuffled (0, 2) pair per request        --randomize owen|xor|none
-//   pmj02         a pool of progressive (0, 2) sequences
+//   pmj02         a pool of progressive multi-jittered (0, 2) sequences (Christensen et al.
+//                 2018), generated at start-up
 //   zsobol        Morton-ordered pixels over one Sobol' sequence (Ahmed & Wonka 2020)
 //                                                           --randomize owen|xor|none
 //   bluenoise     (0, 2) sets rotated by a void-and-cluster mask (Georgiev & Fajardo 2016)

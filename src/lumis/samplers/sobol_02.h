@@ -2,13 +2,11 @@
 // Owen-scrambled (Burley 2020, "Practical Hash-based Owen Scrambling", sec. 4,
 // "shuffled_scrambled_sobol2d").
 //
-// This is the brief's pmj02 building block by the second route it allows: not the progressive
-// multi-jittered (0, 2) construction of Christensen, Kensler & Kilpatrick (2018), but the
-// (0, 2)-sequence Sobol' dimensions 0 and 1 already are. Both are progressive — every aligned
-// block of 2^m points is a (0, m, 2)-net, one point in each elementary interval of every shape
-// 2^−j × 2^−(m−j) — and both jitter each point uniformly within its finest stratum; Christensen
-// et al. measure Owen-scrambled Sobol' (0, 2) points converging like pmj02 points. (pmj02's
-// blue-noise "best candidate" variant has no counterpart here.)
+// The (0, 2) pair under padded-sobol's and bluenoise's 2D requests. Like the progressive
+// multi-jittered (0, 2) sequences of pmj02_sequence.h it is progressive — every prefix of 2^m
+// points is a (0, m, 2)-net, one point in each elementary interval of every shape
+// 2^−j × 2^−(m−j) — but it is more: a (0, 2)-sequence, every aligned block of 2^m points a net
+// (pmj02's blocks [2N, 3N) are not, pmj02_sequence_test.cpp).
 //
 // Each seed gives an independent randomization. The index shuffle maps the first 2^m indices
 // onto one aligned block of 2^m, so a prefix stays a net, while pairs drawn with different seeds

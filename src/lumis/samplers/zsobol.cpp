@@ -147,8 +147,8 @@ float ZSobolSampler::sample1d(uint32_t dimension) const {
     return to_unit_float(randomize(sobol_bits(sequence_index(dimension), 0), uint32_t(h)));
 }
 
-// Flattened: sequence_index inlined, its loop and the scrambles scheduled together (measured
-// 8 % faster per request, bench/samplers_bench.cpp).
+// Flattened, so that sequence_index (which GCC does not inline by itself) and the scrambles are
+// one block of code, without the call.
 [[gnu::flatten]] Vec2 ZSobolSampler::sample2d(uint32_t dimension) const {
     const uint64_t h = keys(dimension).scramble;
     const uint32_t i = sequence_index(dimension);
