@@ -8,7 +8,7 @@
 // N^−1−2/d, d = 2); Owen-scrambled (0, 2)-nets N^−1.5 up to log factors (Owen 1997). Each
 // slope's standard error is about 0.55 / √R ≈ 0.035 (the RMSE at one N is known to ±1/√(2R),
 // over a log-range of ln 64). Measured (LUMIS_STATS_VERBOSE=1): independent −0.50, stratified
-// −1.00, cmj −0.97, sobol −1.39, pmj02 −1.38, padded-sobol −1.43, zsobol −1.40. Bounds (the
+// −1.00, cmj −0.97, sobol −1.39, pmj02 −1.40, padded-sobol −1.43, zsobol −1.40. Bounds (the
 // brief's): independent −0.5 ± 0.05, stratified and cmj steeper than −0.9, the Owen-scrambled
 // nets steeper than −1.3. An unscrambled or xor-only sequence (the same points every seed: the
 // RMSE is the bias) or a broken stratification falls to about −1 or −0.5 and fails. No
