@@ -22,15 +22,19 @@
 // --randomize none, xor or owen applies to the Sobol' values, seeded per dimension.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
 #include "lumis/samplers/indexed_sampler.h"
 #include "lumis/samplers/randomization.h"
+#include "lumis/samplers/sobol_matrices.h"
 
 namespace lumis {
 
-class ZSobolSampler final : public IndexedSampler {
+class ZSobolSampler final : public IndexedSampler<ZSobolSampler> {
+    friend IndexedSampler<ZSobolSampler>;
+
   public:
     // randomization: none, xor_shift or owen.
     ZSobolSampler(uint64_t seed, Randomization randomization);
@@ -46,24 +50,33 @@ class ZSobolSampler final : public IndexedSampler {
     uint32_t sequence_index(uint32_t dimension) const;
 
   protected:
-    void start_sample() override;
-    float sample1d(uint32_t dimension) const override;
-    Vec2 sample2d(uint32_t dimension) const override;
+    void start_sample();
+    float sample1d(uint32_t dimension) const;
+    Vec2 sample2d(uint32_t dimension) const;
 
   private:
     uint32_t randomize(uint32_t v, uint32_t seed) const;
 
     uint64_t seed_;
     Randomization randomization_;
+    const SobolMatrices* matrices_;
     int log2_spp_ = 0, base4_digits_ = 0;
     uint64_t morton_index_ = 0;
-    // Per dimension (the first kKeyedDimensions), hashed once: the scramble seeds of the value
-    // pair and the key of the digit permutations (shared by the clones).
+    // Per dimension (the first kKeyedDimensions), computed once with the same hashes a request
+    // would otherwise compute at every sample, shared by the clones: the scramble seeds of the
+    // value pair and the key of the digit permutations; the top kTopLevels digits of the
+    // hierarchy permuted in one lookup (`digits`: their 2 kTopLevels bits in, permuted out); and
+    // the permutation of each of the 4^kTopLevels nodes of the next level (`next`).
     struct DimensionKeys {
         uint64_t scramble, permutation;
     };
     static constexpr uint32_t kKeyedDimensions = 256;
-    std::shared_ptr<const std::vector<DimensionKeys>> keys_;
+    static constexpr int kTopLevels = 4;
+    struct DimensionTables {
+        DimensionKeys keys;
+        std::array<uint8_t, 256> digits, next;
+    };
+    std::shared_ptr<const std::vector<DimensionTables>> tables_;
     DimensionKeys keys(uint32_t dimension) const;
 };
 
