@@ -19,8 +19,8 @@
 #include "lumis/render/path_integrator.h"
 #include "lumis/render/renderer.h"
 #include "lumis/samplers/samplers.h"
+#include "lumis/sampling/stats/chi2.h"
 #include "lumis/scene/builtin_scenes.h"
-#include "stats/chi2.h"
 
 namespace lumis {
 namespace {
