@@ -17,10 +17,16 @@ namespace lumis {
 
 namespace {
 
-const NameTable<Randomize> kRandomizeNames("randomization", {{"none", Randomize::none},
-                                                             {"permute", Randomize::permute},
-                                                             {"xor", Randomize::xor_shift},
-                                                             {"owen", Randomize::owen}});
+// A function's static, not a namespace-scope constant: the registry below is built on first use,
+// which may come from another file's static initializer (a benchmark's registration), before
+// this file's constants are constructed.
+const NameTable<Randomize>& randomize_names() {
+    static const NameTable<Randomize> names("randomization", {{"none", Randomize::none},
+                                                              {"permute", Randomize::permute},
+                                                              {"xor", Randomize::xor_shift},
+                                                              {"owen", Randomize::owen}});
+    return names;
+}
 
 // A double in [0, 1) as a float below 1 (rounding to nearest could give 1.0f).
 float unit_float(double v) { return std::min(float(v), 0x1.fffffep-1f); }
@@ -185,8 +191,8 @@ PointSetRequest checked(const Entry& e, PointSetRequest r) {
 
 } // namespace
 
-Randomize parse_randomize(std::string_view name) { return kRandomizeNames.parse(name); }
-std::string_view randomize_name(Randomize r) { return kRandomizeNames.name(r); }
+Randomize parse_randomize(std::string_view name) { return randomize_names().parse(name); }
+std::string_view randomize_name(Randomize r) { return randomize_names().name(r); }
 
 const std::vector<PointSetInfo>& point_set_infos() {
     static const std::vector<PointSetInfo> infos = [] {
