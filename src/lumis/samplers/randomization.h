@@ -1,6 +1,8 @@
 // The randomizations of the quasi-Monte Carlo samplers, --randomize on the command line. Each
 // sampler accepts the ones its construction supports (samplers/samplers.h):
-//   none     the deterministic sequence (biased for a finite image: every seed renders alike)
+//   none     the deterministic sequence (biased for a finite image: every seed renders alike),
+//            but for padded-sobol, whose index shuffle is part of its construction and follows
+//            the seed under every randomization, as in pbrt-v4 (padded_sobol.h)
 //   xor      a random digital shift, base 2 (sobol, padded-sobol, zsobol)
 //   permute  random digit permutations per dimension (halton; PBRT 4th ed., sec. 8.6.2)
 //   owen     nested uniform (Owen) scrambling, hash-based (Burley 2020; owen_scramble.h)
