@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lumis/geometry/rectangle.h"
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/math/error.h"
 #include "lumis/scene/builtin_scenes.h"
@@ -209,6 +210,33 @@ TEST(BuiltinScenes, MaterialsSceneShowsEveryModelLeftToRight) {
         }
     }
     EXPECT_EQ(found, n);
+}
+
+// The lecture's area light and the Cornell box's are rectangles: ONE light each, which a hit on
+// either of the two triangles finds.
+TEST(BuiltinScenes, RectangleLightsAreOneLightFoundFromBothTriangles) {
+    for (const auto& scene : {make_area_light_scene({}), make_cornell_box_scene({})}) {
+        std::vector<uint32_t> rectangles;
+        for (uint32_t i = 0; i < scene->lights().size(); ++i) {
+            const auto* area = dynamic_cast<const DiffuseAreaLight*>(&scene->light(i));
+            if (area && dynamic_cast<const Rectangle*>(&area->shape())) rectangles.push_back(i);
+        }
+        ASSERT_EQ(rectangles.size(), 1u);
+        const auto& r = dynamic_cast<const Rectangle&>(
+            dynamic_cast<const DiffuseAreaLight&>(scene->light(rectangles[0])).shape());
+        // Straight at a point on either side of the diagonal: one in each triangle.
+        std::vector<unsigned> primitives;
+        for (Vec2 ab : {Vec2(0.9f, 0.1f), Vec2(0.1f, 0.9f)}) {
+            const Vec3 p = r.corner() + r.ex() * ab.x + r.ey() * ab.y;
+            const Vec3 o = p + r.normal() * 0.1f;
+            const auto hit = scene->intersect(Ray{o, -r.normal()});
+            ASSERT_TRUE(hit);
+            EXPECT_EQ(hit->light_index, rectangles[0]);
+            EXPECT_EQ(hit->light, &scene->light(rectangles[0]));
+            primitives.push_back(hit->si.primitive_id);
+        }
+        EXPECT_NE(primitives[0], primitives[1]);
+    }
 }
 
 TEST(BuiltinScenes, UnknownNameListsTheValidOnes) {

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "lumis/geometry/rectangle.h"
 #include "lumis/geometry/triangle.h"
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/materials/bsdf_material.h"
@@ -46,8 +47,13 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
     transformed->compute_face_normals();
     std::shared_ptr<const TriangleMesh> m = std::move(transformed);
     for (const Vec3& p : m->positions) bounds_.expand(p);
-    Geometry g{m, nullptr, std::move(material), kNoLight};
-    if (emission) {
+    Geometry g{m, nullptr, std::move(material), kNoLight, false};
+    if (const auto rectangle = emission ? as_rectangle(*m) : std::nullopt) {
+        // A rectangle is one light, sampled as a whole (geometry/rectangle.h): both triangles
+        // emit through it.
+        g.first_light = add_emitter(std::make_shared<Rectangle>(*rectangle), *emission);
+        g.one_light = true;
+    } else if (emission) {
         // One light per triangle, in primitive order: triangle i is light first_light + i.
         for (uint32_t i = 0; i < m->triangle_count(); ++i) {
             const uint32_t index = add_emitter(std::make_shared<Triangle>(m, i), *emission);
@@ -68,7 +74,7 @@ void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> mat
                                             sphere.reverse_orientation);
     bounds_.expand(s->center - Vec3(s->radius, s->radius, s->radius));
     bounds_.expand(s->center + Vec3(s->radius, s->radius, s->radius));
-    Geometry g{nullptr, s, std::move(material), kNoLight};
+    Geometry g{nullptr, s, std::move(material), kNoLight, false};
     if (emission) g.first_light = add_emitter(s, *emission);
     const HitFilter* filter = nullptr;
     if (alpha)
@@ -120,7 +126,7 @@ void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
     h.si.primitive_id = g->primitive_id;
     h.material = geo.material.get();
     if (geo.first_light != kNoLight) {
-        h.light_index = geo.first_light + (geo.mesh ? g->primitive_id : 0);
+        h.light_index = geo.first_light + (geo.mesh && !geo.one_light ? g->primitive_id : 0);
         h.light = lights_[h.light_index].get();
     }
 }

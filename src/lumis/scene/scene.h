@@ -11,8 +11,9 @@
 // to_render() converts world-space points and rays.
 //
 // Emitters. Any shape can emit (AreaEmission): a sphere becomes one DiffuseAreaLight, a mesh one
-// per triangle. A hit finds its light by (geometry id, primitive id). Infinite lights (the
-// environment) are added with add_light and are seen by rays that escape.
+// per triangle, except a mesh that is a rectangle (two triangles: geometry/rectangle.h), which
+// is one light sampled as a rectangle. A hit finds its light by (geometry id, primitive id).
+// Infinite lights (the environment) are added with add_light and are seen by rays that escape.
 #pragma once
 
 #include <memory>
@@ -49,7 +50,7 @@ struct SurfaceHit {
     uint32_t light_index = kNoLight;    // its index in lights()
 };
 
-// What makes a shape emit: a DiffuseAreaLight per sphere or triangle.
+// What makes a shape emit: a DiffuseAreaLight per sphere, rectangle or triangle.
 struct AreaEmission {
     Rgb radiance;
     AreaSampling sampling = AreaSampling::solid_angle;
@@ -129,7 +130,8 @@ class Scene {
         std::shared_ptr<const TriangleMesh> mesh; // or
         std::shared_ptr<const Sphere> sphere;
         std::shared_ptr<const Material> material;
-        uint32_t first_light = kNoLight; // primitive i emits through light first_light + i
+        uint32_t first_light = kNoLight; // primitive i emits through light first_light + i,
+        bool one_light = false;          // or every primitive through first_light (a rectangle)
     };
     void attach(unsigned geometry_id, Geometry g);
     uint32_t add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e);
