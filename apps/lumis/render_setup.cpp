@@ -64,9 +64,11 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
         ->capture_default_str();
     cmd.add_option(
            "--light-sampling", s.light_sampling,
-           "how area lights are sampled: area|solid-angle|projected (spheres: by their cone, "
-           "projected = solid-angle; triangles: Arvo's spherical triangle, projected by Hart et "
-           "al.'s cosine warp on top; both fall back to area outside 1e-4..2pi sr)")
+           "how area lights are sampled: area|solid-angle|projected (spheres: by their cone; "
+           "disks: by their spherical ellipse; neither has an exact projected technique, so "
+           "projected = solid-angle for them, with a warning once; triangles and rectangles: "
+           "the spherical triangle (Arvo) and rectangle (Urena et al.), projected by Hart et "
+           "al.'s cosine warp on top; all fall back to area outside 1e-4..2pi sr)")
         ->capture_default_str();
     cmd.add_option("--light-selection", s.light_selection,
                    "which light a light sample goes to: uniform|power (in proportion to power)|bvh "

@@ -9,6 +9,7 @@
 
 #include "lumis/bsdfs/coated_conductor.h"
 #include "lumis/bsdfs/coated_diffuse.h"
+#include "lumis/geometry/disk.h"
 #include "lumis/image/image_io.h"
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/lights/light.h"
@@ -203,6 +204,52 @@ AttributeEnd
     const Rgb L = b->radiance();
     EXPECT_NEAR(0.2126f * L.r + 0.7152f * L.g + 0.0722f * L.b, 7.0f, 0.02f);
     EXPECT_GT(L.r, L.b); // 3000 K is orange
+}
+
+// A whole disk is an exact Disk (one light), placed, scaled and turned as pbrt-v4 places it,
+// its inner radius a hole; a partial disk (phimax) stays tessellated.
+TEST_F(PbrtScene, DisksAreExactDisksAndOneLight) {
+    const auto scene = load(kCamera + R"(
+AttributeBegin
+  Translate 0 0 2
+  Scale 2 2 2
+  Rotate 180 1 0 0
+  AreaLightSource "diffuse" "rgb L" [ 1 1 1 ] "float power" [ 10 ]
+  Shape "disk" "float radius" 0.5 "float innerradius" 0.25 "float height" 0.1
+AttributeEnd
+AttributeBegin
+  Translate 0 3 2
+  ReverseOrientation
+  AreaLightSource "diffuse" "rgb L" [ 1 1 1 ]
+  Shape "disk" "float radius" 0.5
+AttributeEnd
+AttributeBegin
+  Translate 0 -3 2
+  AreaLightSource "diffuse" "rgb L" [ 1 1 1 ]
+  Shape "disk" "float radius" 0.5 "float phimax" 180
+AttributeEnd
+)");
+    ASSERT_GT(scene->lights().size(), 3u); // the half disk is triangles
+    const auto* a = dynamic_cast<const DiffuseAreaLight*>(scene->lights()[0].get());
+    const auto* b = dynamic_cast<const DiffuseAreaLight*>(scene->lights()[1].get());
+    ASSERT_TRUE(a && b);
+    const auto* da = dynamic_cast<const Disk*>(&a->shape());
+    const auto* db = dynamic_cast<const Disk*>(&b->shape());
+    ASSERT_TRUE(da && db);
+    // Rotated half a turn about x: the normal is −z, the height 0.1 (scaled to 0.2) below z = 2.
+    EXPECT_LT(length(scene->to_world(da->center()) - Vec3(0, 0, 1.8f)), 1e-5f);
+    EXPECT_LT(length(da->normal() - Vec3(0, 0, -1)), 1e-6f);
+    EXPECT_FLOAT_EQ(da->radius(), 1.0f);
+    EXPECT_FLOAT_EQ(da->inner_radius(), 0.5f);
+    EXPECT_NEAR(a->radiance().r, 10 / (kPi * da->area()), 1e-4f);
+    EXPECT_LT(length(db->normal() - Vec3(0, 0, -1)), 1e-6f); // ReverseOrientation
+    // Exact: a ray just inside the rim hits, one through the hole does not.
+    EXPECT_NEAR(hit_distance(*scene, {0.999f, 0, -5}, {0, 0, 1}), 6.8f, 1e-4f);
+    EXPECT_EQ(hit_distance(*scene, {1.001f, 0, -5}, {0, 0, 1}), -1.0f);
+    EXPECT_EQ(hit_distance(*scene, {0.4f, 0, -5}, {0, 0, 1}), -1.0f);
+    const auto hit = scene->intersect(scene->to_render(Ray{{0.7f, 0.1f, -5}, {0, 0, 1}}));
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->light, a);
 }
 
 // The BSDF a material builds at the point the ray (o, d) hits first.

@@ -89,6 +89,38 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
     }
 }
 
+void disk_bounds(const RTCBoundsFunctionArguments* args) {
+    const Bounds3 b = static_cast<const Disk*>(args->geometryUserPtr)->bounds()->box;
+    *args->bounds_o = RTCBounds{b.lo.x, b.lo.y, b.lo.z, 0, b.hi.x, b.hi.y, b.hi.z, 0};
+}
+
+void disk_intersect(const RTCIntersectFunctionNArguments* args) {
+    const auto* d = static_cast<const Disk*>(args->geometryUserPtr);
+    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const auto t = d->intersect_t(ray_from_n(rays, args->N, i));
+        if (!t) continue;
+        RTCRayN_tfar(rays, args->N, i) = *t;
+        RTCHitN_Ng_x(hits, args->N, i) = d->normal().x;
+        RTCHitN_Ng_y(hits, args->N, i) = d->normal().y;
+        RTCHitN_Ng_z(hits, args->N, i) = d->normal().z;
+        RTCHitN_u(hits, args->N, i) = 0;
+        RTCHitN_v(hits, args->N, i) = 0;
+        RTCHitN_primID(hits, args->N, i) = args->primID;
+        RTCHitN_geomID(hits, args->N, i) = args->geomID;
+        RTCHitN_instID(hits, args->N, i, 0) = args->context->instID[0];
+    }
+}
+
+void disk_occluded(const RTCOccludedFunctionNArguments* args) {
+    const auto* d = static_cast<const Disk*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i)
+        if (args->valid[i] == -1 && d->intersect_t(ray_from_n(args->ray, args->N, i)))
+            RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+}
+
 // Embree's intersection and occlusion filter of a triangle mesh: a refused candidate is marked
 // invalid and traversal goes on. Embree has set the ray's tfar to the candidate's distance.
 void triangle_filter(const RTCFilterFunctionNArguments* args) {
@@ -157,6 +189,21 @@ unsigned EmbreeScene::add_sphere(const Sphere& sphere, const HitFilter* filter) 
     const unsigned id = rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);
     check(device_, "adding a sphere");
+    return id;
+}
+
+unsigned EmbreeScene::add_disk(const Disk& disk) {
+    disks_.push_back(std::make_unique<Disk>(disk));
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, 1);
+    rtcSetGeometryUserData(g, disks_.back().get());
+    rtcSetGeometryBoundsFunction(g, disk_bounds, nullptr);
+    rtcSetGeometryIntersectFunction(g, disk_intersect);
+    rtcSetGeometryOccludedFunction(g, disk_occluded);
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    check(device_, "adding a disk");
     return id;
 }
 

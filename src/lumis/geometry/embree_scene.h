@@ -1,8 +1,8 @@
 // The Embree scene: owns the Embree device and scene and answers the two ray queries every
 // integrator needs, closest hit and any hit (occlusion). Triangle meshes are Embree triangle
-// geometry; spheres are Embree user geometry that calls Sphere::intersect_t, so hit points and
-// normals are exact rather than those of a tessellation. Embree's own header stays inside
-// geometry/*.cpp: nothing above this layer sees an Embree type.
+// geometry; spheres and disks are Embree user geometry that calls Sphere::intersect_t and
+// Disk::intersect_t, so hit points and normals are exact rather than those of a tessellation.
+// Embree's own header stays inside geometry/*.cpp: nothing above this layer sees an Embree type.
 #pragma once
 
 #include <memory>
@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "lumis/geometry/disk.h"
 #include "lumis/geometry/sphere.h"
 #include "lumis/geometry/triangle_mesh.h"
 #include "lumis/math/ray.h"
@@ -55,6 +56,9 @@ class EmbreeScene {
     // hits it refuses are skipped (the ray goes on to the next surface).
     unsigned add_mesh(const TriangleMesh& mesh, const HitFilter* filter = nullptr);
     unsigned add_sphere(const Sphere& sphere, const HitFilter* filter = nullptr);
+    // A disk, as user geometry that calls Disk::intersect_t (no filter: alpha on disks is
+    // tessellated, scene/pbrt/pbrt_shapes.cpp).
+    unsigned add_disk(const Disk& disk);
     void commit();
 
     std::optional<GeometryHit> intersect(const Ray& ray) const;
@@ -81,8 +85,9 @@ class EmbreeScene {
   private:
     RTCDeviceTy* device_ = nullptr;
     RTCSceneTy* scene_ = nullptr;
-    // Stable storage for what the sphere callbacks read, one per sphere geometry.
+    // Stable storage for what the sphere and disk callbacks read, one per geometry.
     std::vector<std::unique_ptr<SphereData>> spheres_;
+    std::vector<std::unique_ptr<Disk>> disks_;
 };
 
 } // namespace lumis

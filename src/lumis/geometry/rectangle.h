@@ -41,6 +41,8 @@ class Rectangle final : public Shape {
     std::optional<ShapeSample> sample_projected(const Receiver& ref, Vec2 u) const override;
     float pdf_projected(const Receiver& ref, Vec3 wi) const override;
     std::string describe() const override;
+    std::string_view kind() const override { return "rectangle"; }
+    bool samples_projected() const override { return true; }
     // Its four corners' box; the cone is its normal alone.
     std::optional<ShapeBounds> bounds() const override;
 

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "lumis/geometry/interaction.h"
 #include "lumis/math/bounds.h"
@@ -45,6 +46,11 @@ class Shape {
     virtual ShapeSample sample_area(Vec2 u) const = 0;
     virtual std::optional<ShapeHit> intersect(const Ray& ray) const = 0;
     virtual std::string describe() const = 0;
+    // What it is ("sphere", "disk", …), for messages about its kind.
+    virtual std::string_view kind() const { return "shape"; }
+    // Whether sample_projected is a technique of its own (triangle, rectangle) rather than the
+    // solid-angle pair it defaults to (sphere, disk: no exact technique exists).
+    virtual bool samples_projected() const { return false; }
     // nullopt when unknown: a light on such a shape is then chosen beside the light BVH.
     virtual std::optional<ShapeBounds> bounds() const { return std::nullopt; }
 

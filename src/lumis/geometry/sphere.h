@@ -45,6 +45,7 @@ class Sphere final : public Shape {
     std::optional<ShapeSample> sample_solid_angle(const Receiver& ref, Vec2 u) const override;
     float pdf_solid_angle(const Receiver& ref, Vec3 wi) const override;
     std::string describe() const override;
+    std::string_view kind() const override { return "sphere"; }
     // The cube around it; its normals point every way.
     std::optional<ShapeBounds> bounds() const override;
 

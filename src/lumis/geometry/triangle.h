@@ -30,6 +30,8 @@ class Triangle final : public Shape {
     std::optional<ShapeSample> sample_projected(const Receiver& ref, Vec2 u) const override;
     float pdf_projected(const Receiver& ref, Vec3 wi) const override;
     std::string describe() const override;
+    std::string_view kind() const override { return "triangle"; }
+    bool samples_projected() const override { return true; }
     // Its three vertices' box; the cone is its geometric normal alone.
     std::optional<ShapeBounds> bounds() const override;
     uint32_t index() const { return index_; }

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "lumis/lights/sampling_fallback.h"
 #include "lumis/math/error.h"
 
 namespace lumis {
@@ -16,6 +17,9 @@ DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radia
     check_radiance(radiance, "area light radiance");
     if (!(scale >= 0) || !std::isfinite(scale))
         throw Error(fmt::format("area light scale must be finite and >= 0, got {}", scale));
+    // The shape's sample_projected is then its solid-angle pair (geometry/shape.h).
+    if (sampling == AreaSampling::projected && !shape_->samples_projected())
+        warn_sampling_fallback(shape_->kind(), sampling, AreaSampling::solid_angle);
 }
 
 Spectrum DiffuseAreaLight::le(Vec3, Vec3 n, Vec2, Vec3 w, const SampledWavelengths& lambda) const {

@@ -3,8 +3,11 @@
 // mesh emits through one such light per triangle.
 //
 // Sampling by area draws a uniform point of the shape (its density converted to solid angle at
-// the receiver); by solid angle, the shape's own solid-angle sampler (a sphere's cone; shapes
-// without one fall back to area sampling). Both give the same expected value.
+// the receiver); by solid angle, the shape's own solid-angle sampler (a sphere's cone, a disk's
+// spherical ellipse; shapes without one fall back to area sampling); projected, the shape's
+// cosine-weighted sampler (triangles, rectangles), or its solid-angle one where it has none
+// (spheres, disks), which the light says once (lights/sampling_fallback.h). All give the same
+// expected value.
 #pragma once
 
 #include <memory>

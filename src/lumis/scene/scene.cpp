@@ -47,7 +47,7 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
     transformed->compute_face_normals();
     std::shared_ptr<const TriangleMesh> m = std::move(transformed);
     for (const Vec3& p : m->positions) bounds_.expand(p);
-    Geometry g{m, nullptr, std::move(material), kNoLight, false};
+    Geometry g{m, nullptr, nullptr, std::move(material), kNoLight, false};
     if (const auto rectangle = emission ? as_rectangle(*m) : std::nullopt) {
         // A rectangle is one light, sampled as a whole (geometry/rectangle.h): both triangles
         // emit through it.
@@ -74,12 +74,25 @@ void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> mat
                                             sphere.reverse_orientation);
     bounds_.expand(s->center - Vec3(s->radius, s->radius, s->radius));
     bounds_.expand(s->center + Vec3(s->radius, s->radius, s->radius));
-    Geometry g{nullptr, s, std::move(material), kNoLight, false};
+    Geometry g{nullptr, s, nullptr, std::move(material), kNoLight, false};
     if (emission) g.first_light = add_emitter(s, *emission);
     const HitFilter* filter = nullptr;
     if (alpha)
         filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(nullptr, s, alpha)).get();
     attach(embree_.add_sphere(*s, filter), std::move(g));
+}
+
+void Scene::add_disk(const Disk& disk, std::shared_ptr<const Material> material,
+                     const std::optional<AreaEmission>& emission) {
+    if (committed_) throw Error("scene: shapes must be added before commit()");
+    auto d = std::make_shared<const Disk>(to_render(disk.center()), disk.normal(), disk.x_axis(),
+                                          disk.radius(), disk.inner_radius());
+    const auto b = d->bounds()->box;
+    bounds_.expand(b.lo);
+    bounds_.expand(b.hi);
+    Geometry g{nullptr, nullptr, d, std::move(material), kNoLight, false};
+    if (emission) g.first_light = add_emitter(d, *emission);
+    attach(embree_.add_disk(*d), std::move(g));
 }
 
 void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf,
@@ -120,8 +133,10 @@ void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
     SurfaceHit& h = out.emplace();
     if (geo.mesh)
         geo.mesh->interaction(g->primitive_id, g->u, g->v, ray, g->t, h.si);
-    else
+    else if (geo.sphere)
         h.si = geo.sphere->interaction(ray, g->t);
+    else
+        h.si = geo.disk->interaction(ray, g->t);
     h.si.geometry_id = g->geometry_id;
     h.si.primitive_id = g->primitive_id;
     h.material = geo.material.get();
@@ -136,8 +151,10 @@ void Scene::parametrise(SurfaceInteraction& si) const {
     const Geometry& geo = geometries_[si.geometry_id];
     if (geo.mesh)
         geo.mesh->parametrise(si);
-    else
+    else if (geo.sphere)
         geo.sphere->parametrise(si);
+    else
+        geo.disk->parametrise(si);
 }
 
 void Scene::set_footprint(SurfaceInteraction& si, bool camera_hit) const {

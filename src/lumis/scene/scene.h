@@ -10,7 +10,8 @@
 // origin renders as precisely as one at it. Rays given to intersect() are in render space;
 // to_render() converts world-space points and rays.
 //
-// Emitters. Any shape can emit (AreaEmission): a sphere becomes one DiffuseAreaLight, a mesh one
+// Emitters. Any shape can emit (AreaEmission): a sphere or a disk becomes one DiffuseAreaLight, a
+// mesh one
 // per triangle, except a mesh that is a rectangle (two triangles: geometry/rectangle.h), which
 // is one light sampled as a rectangle. A hit finds its light by (geometry id, primitive id).
 // Infinite lights (the environment) are added with add_light and are seen by rays that escape.
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "lumis/geometry/disk.h"
 #include "lumis/geometry/embree_scene.h"
 #include "lumis/geometry/interaction.h"
 #include "lumis/geometry/sphere.h"
@@ -50,7 +52,7 @@ struct SurfaceHit {
     uint32_t light_index = kNoLight;    // its index in lights()
 };
 
-// What makes a shape emit: a DiffuseAreaLight per sphere, rectangle or triangle.
+// What makes a shape emit: a DiffuseAreaLight per sphere, disk, rectangle or triangle.
 struct AreaEmission {
     Rgb radiance;
     AreaSampling sampling = AreaSampling::solid_angle;
@@ -71,6 +73,9 @@ class Scene {
     void add_sphere(const Sphere& sphere, std::shared_ptr<const Material> material,
                     const std::optional<AreaEmission>& emission = std::nullopt,
                     std::shared_ptr<const FloatTexture> alpha = nullptr);
+    // A disk in world space (geometry/disk.h), exact; it emits as one light.
+    void add_disk(const Disk& disk, std::shared_ptr<const Material> material,
+                  const std::optional<AreaEmission>& emission = std::nullopt);
     // A material that is one fixed BSDF (materials/bsdf_material.h); null reflects nothing.
     void add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf,
                   const Transform& world_from_object = {},
@@ -128,7 +133,8 @@ class Scene {
     // One Embree geometry: its shape, material and lights.
     struct Geometry {
         std::shared_ptr<const TriangleMesh> mesh; // or
-        std::shared_ptr<const Sphere> sphere;
+        std::shared_ptr<const Sphere> sphere;     // or
+        std::shared_ptr<const Disk> disk;
         std::shared_ptr<const Material> material;
         uint32_t first_light = kNoLight; // primitive i emits through light first_light + i,
         bool one_light = false;          // or every primitive through first_light (a rectangle)

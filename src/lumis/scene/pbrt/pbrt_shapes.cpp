@@ -1,10 +1,12 @@
 // pbrt-v4's shapes as lumis geometry: triangle meshes (trianglemesh, plymesh, loopsubdiv,
-// bilinearmesh as two triangles per patch) and spheres exactly; disks and cylinders tessellated
-// finely (their area within 1e-5 of the exact one) until they have analytic shapes of their own.
+// bilinearmesh as two triangles per patch), spheres and disks (with their inner radius) exactly;
+// partial disks (phimax < 360), disks with an alpha cut-out and cylinders tessellated finely
+// (their area within 1e-5 of the exact one) until they have analytic shapes of their own.
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "lumis/geometry/disk.h"
 #include "lumis/geometry/loop_subdivision.h"
 #include "lumis/geometry/ply_reader.h"
 #include "lumis/math/error.h"
@@ -166,6 +168,31 @@ std::optional<TriangleMesh> SceneBuilder::shape_mesh(const std::string& type,
     return mesh;
 }
 
+void SceneBuilder::add_disk(const ParamList& params, const FileLocation& loc, const ShapeContext& c,
+                            std::optional<AreaEmission> emission, float power) {
+    const float h = float(params.get_float("height", 0));
+    const float r = float(params.get_float("radius", 1));
+    const float ri = float(params.get_float("innerradius", 0));
+    params.find("phimax");
+    if (!(r > 0) || !(ri >= 0) || !(ri < r))
+        throw error_at(loc, "disk: expects 0 <= innerradius < radius");
+    const Transform& t = c.world_from_object;
+    const Vec3 x = t.vector({1, 0, 0}), y = t.vector({0, 1, 0});
+    const float sx = length(x), sy = length(y);
+    if (std::abs(sx - sy) > 1e-4f * sx)
+        warnings_.warn(loc, "a disk under a non-uniform scale is not supported; its mean scale is "
+                            "used");
+    // pbrt-v4's normal is +z by the inverse transpose, flipped by ReverseOrientation and by a
+    // mirroring transform; x × y is that normal times the determinant's sign, so it needs the
+    // ReverseOrientation flip alone.
+    const Vec3 n = normalize(cross(x, y)) * (c.reverse_orientation ? -1.0f : 1.0f);
+    const float scale = 0.5f * (sx + sy);
+    const Disk disk(t.point({0, 0, h}), n, x, r * scale, ri * scale);
+    if (emission && power > 0)
+        emission->scale *= power / ((emission->two_sided ? 2 : 1) * disk.area() * kPi);
+    scene_->add_disk(disk, c.material, emission);
+}
+
 void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                              const FileLocation& loc, const ShapeContext& c) {
     const std::string where = fmt::format("Shape \"{}\"", type);
@@ -210,6 +237,8 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
             if (emission && power > 0)
                 emission->scale *= power / ((emission->two_sided ? 2 : 1) * sphere.area() * kPi);
             scene_->add_sphere(sphere, c.material, emission, alpha);
+        } else if (type == "disk" && !alpha && params.get_float("phimax", 360) >= 360) {
+            add_disk(params, loc, c, emission, power);
         } else {
             std::optional<TriangleMesh> mesh = shape_mesh(type, params, loc);
             if (!mesh) return;

@@ -195,6 +195,9 @@ class SceneBuilder final : public ParserTarget {
     // pbrt_shapes.cpp
     std::optional<TriangleMesh> shape_mesh(const std::string& type, const ParamList& params,
                                            const FileLocation& loc);
+    // A whole disk as an exact one (geometry/disk.h); `power` as the area light gives it, or −1.
+    void add_disk(const ParamList& params, const FileLocation& loc, const ShapeContext& c,
+                  std::optional<AreaEmission> emission, float power);
     // pbrt_render_settings.cpp
     void apply_render_settings();
 
