@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "lumis/geometry/disk.h"
+#include "lumis/geometry/rectangle.h"
 #include "lumis/geometry/sphere.h"
 #include "lumis/geometry/triangle.h"
 #include "lumis/image/image_io.h"
@@ -67,6 +69,28 @@ void BM_SphereLight(benchmark::State& state) {
     state.SetLabel(std::string(area_sampling_name(mode)));
 }
 BENCHMARK(BM_SphereLight)->Arg(int(AreaSampling::area))->Arg(int(AreaSampling::solid_angle));
+
+// A 2 × 2 rectangle and a disk of radius 1 at height 1 over the receivers, facing them.
+void BM_RectangleLight(benchmark::State& state) {
+    const auto mode = AreaSampling(state.range(0));
+    run(state,
+        DiffuseAreaLight(std::make_shared<Rectangle>(Vec3(-1, 1, -1), Vec3(2, 0, 0), Vec3(0, 0, 2)),
+                         Rgb(1), mode, true));
+    state.SetLabel(std::string(area_sampling_name(mode)));
+}
+BENCHMARK(BM_RectangleLight)
+    ->Arg(int(AreaSampling::area))
+    ->Arg(int(AreaSampling::solid_angle))
+    ->Arg(int(AreaSampling::projected));
+
+void BM_DiskLight(benchmark::State& state) {
+    const auto mode = AreaSampling(state.range(0));
+    run(state,
+        DiffuseAreaLight(std::make_shared<Disk>(Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(1, 0, 0), 1.0f),
+                         Rgb(1), mode));
+    state.SetLabel(std::string(area_sampling_name(mode)));
+}
+BENCHMARK(BM_DiskLight)->Arg(int(AreaSampling::area))->Arg(int(AreaSampling::solid_angle));
 
 void BM_PointLight(benchmark::State& state) { run(state, PointLight({0, 2, 0}, Rgb(1))); }
 BENCHMARK(BM_PointLight);

@@ -101,13 +101,14 @@ std::optional<SphericalEllipse> make_ellipse(Vec3 center, Vec3 n, float radius) 
 }
 
 // The ψ ∈ [0, π/2] where the first quadrant's sector holds `target`: Newton's method on G, kept
-// inside a bracket that each step narrows (G is increasing), to a few ulps of Ω.
+// inside a bracket that each step narrows (G is increasing). It stops within 1e-10 Ω/4 of the
+// target, a thousandth of a float step of u.x: the map is exact to float precision.
 double invert_sector(const SphericalEllipse& e, double target) {
     double lo = 0, hi = 0.5 * kPiD;
     double psi = hi * target / e.quarter; // exact for a circle
     for (int i = 0; i < 40; ++i) {
         const double g = sector(e, psi) - target;
-        if (std::abs(g) <= 1e-14 * e.quarter) break;
+        if (std::abs(g) <= 1e-10 * e.quarter) break;
         (g < 0 ? lo : hi) = psi;
         const double next = psi - g / sector_density(e, psi);
         psi = next > lo && next < hi ? next : 0.5 * (lo + hi);
