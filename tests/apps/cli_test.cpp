@@ -340,6 +340,20 @@ TEST_F(CliTest, DifferentSeedGivesADifferentImage) {
     EXPECT_GT(count_different_pixels(a, b), 64 * 40 / 4);
 }
 
+// Projected sampling on spheres has no exact technique: the five sphere lights of the Veach
+// scene sample by solid angle, and the render says so once.
+TEST_F(CliTest, AModeWithoutAnExactTechniqueWarnsOnce) {
+    const ProcessResult r =
+        lumis({"render", "builtin:veach-mis", "--resolution", "16x10", "--spp", "1", "-o",
+               file("p.exr"), "--quiet", "--light-sampling", "projected"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const std::string line = "warning: sphere lights have no projected sampling; they sample by "
+                             "solid-angle\n";
+    const size_t first = r.err.find(line);
+    EXPECT_NE(first, std::string::npos) << describe(r);
+    EXPECT_EQ(r.err.find(line, first + 1), std::string::npos) << describe(r);
+}
+
 // ------------------------------------------------------------------------------------------
 // Ctrl-C: the samples finished so far are written, status 130.
 

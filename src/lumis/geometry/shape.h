@@ -2,8 +2,9 @@
 // it (pdf 1/A per unit area), a point seen from a receiver with its pdf per unit solid angle at the
 // receiver, and that pdf for a given direction. The default solid-angle pair converts the
 // area density by the Jacobian p_ω = p_A · d² / |cos θ_y| (PBRT 4th ed., eq. 4.9); a shape that
-// can sample its subtended solid angle directly (the sphere's cone, the triangle's spherical
-// triangle) overrides both.
+// can sample its subtended solid angle directly (the sphere's cone, the disk's spherical
+// ellipse, the triangle's spherical triangle, the rectangle's spherical rectangle) overrides
+// both.
 #pragma once
 
 #include <optional>
