@@ -2,12 +2,14 @@
 // it (pdf 1/A per unit area), a point seen from a receiver with its pdf per unit solid angle at the
 // receiver, and that pdf for a given direction. The default solid-angle pair converts the
 // area density by the Jacobian p_ω = p_A · d² / |cos θ_y| (PBRT 4th ed., eq. 4.9); a shape that
-// can sample its subtended solid angle directly (the sphere's cone, the triangle's spherical
-// triangle) overrides both.
+// can sample its subtended solid angle directly (the sphere's cone, the disk's spherical
+// ellipse, the triangle's spherical triangle, the rectangle's spherical rectangle) overrides
+// both.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "lumis/geometry/interaction.h"
 #include "lumis/math/bounds.h"
@@ -45,6 +47,11 @@ class Shape {
     virtual ShapeSample sample_area(Vec2 u) const = 0;
     virtual std::optional<ShapeHit> intersect(const Ray& ray) const = 0;
     virtual std::string describe() const = 0;
+    // What it is ("sphere", "disk", …), for messages about its kind.
+    virtual std::string_view kind() const { return "shape"; }
+    // Whether sample_projected is a technique of its own (triangle, rectangle) rather than the
+    // solid-angle pair it defaults to (sphere, disk: no exact technique exists).
+    virtual bool samples_projected() const { return false; }
     // nullopt when unknown: a light on such a shape is then chosen beside the light BVH.
     virtual std::optional<ShapeBounds> bounds() const { return std::nullopt; }
 
