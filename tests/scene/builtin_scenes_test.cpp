@@ -212,10 +212,12 @@ TEST(BuiltinScenes, MaterialsSceneShowsEveryModelLeftToRight) {
     EXPECT_EQ(found, n);
 }
 
-// The lecture's area light and the Cornell box's are rectangles: ONE light each, which a hit on
-// either of the two triangles finds.
+// The lecture's area light is a rectangle: ONE light, which a hit on either of its two triangles
+// finds. The Cornell box's light keeps its two triangles, as its scene file and pbrt-v4 do.
 TEST(BuiltinScenes, RectangleLightsAreOneLightFoundFromBothTriangles) {
-    for (const auto& scene : {make_area_light_scene({}), make_cornell_box_scene({})}) {
+    const auto cornell = make_cornell_box_scene({});
+    EXPECT_EQ(cornell->lights().size(), 2u);
+    for (const auto& scene : {make_area_light_scene({})}) {
         std::vector<uint32_t> rectangles;
         for (uint32_t i = 0; i < scene->lights().size(); ++i) {
             const auto* area = dynamic_cast<const DiffuseAreaLight*>(&scene->light(i));

@@ -10,6 +10,7 @@
 #include "lumis/bsdfs/coated_conductor.h"
 #include "lumis/bsdfs/coated_diffuse.h"
 #include "lumis/geometry/disk.h"
+#include "lumis/geometry/rectangle.h"
 #include "lumis/image/image_io.h"
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/lights/light.h"
@@ -204,6 +205,23 @@ AttributeEnd
     const Rgb L = b->radiance();
     EXPECT_NEAR(0.2126f * L.r + 0.7152f * L.g + 0.0722f * L.b, 7.0f, 0.02f);
     EXPECT_GT(L.r, L.b); // 3000 K is orange
+}
+
+// As pbrt-v4 samples them: an emitting triangle-mesh quad is two triangle lights, an emitting
+// bilinear patch that is a rectangle one rectangle light.
+TEST_F(PbrtScene, QuadLightsAreSampledAsPbrtV4SamplesThem) {
+    const std::string quad = R"("point3 P" [ -1 -1 3  1 -1 3  1 1 3  -1 1 3 ])";
+    const auto triangles = load(kCamera + R"(
+AreaLightSource "diffuse" "rgb L" [ 1 1 1 ]
+Shape "trianglemesh" "integer indices" [ 0 1 2  0 2 3 ] )" + quad + "\n");
+    EXPECT_EQ(triangles->lights().size(), 2u);
+    const auto patch = load(kCamera + R"(
+AreaLightSource "diffuse" "rgb L" [ 1 1 1 ]
+Shape "bilinearmesh" "integer indices" [ 0 1 3 2 ] )" + quad + "\n");
+    ASSERT_EQ(patch->lights().size(), 1u);
+    const auto* light = dynamic_cast<const DiffuseAreaLight*>(patch->lights()[0].get());
+    ASSERT_TRUE(light);
+    EXPECT_TRUE(dynamic_cast<const Rectangle*>(&light->shape()));
 }
 
 // A whole disk is an exact Disk (one light), placed, scaled and turned as pbrt-v4 places it,

@@ -27,17 +27,29 @@ double dot3(const double a[3], Vec3 b) { return a[0] * b.x + a[1] * b.y + a[2] *
 // planes through the point and the two edges that meet there: for the corner (x1, y0) their
 // normals are n0 ∝ (0, z0, −y0) and n1 ∝ (−z0, 0, x1), so cos g = −n0·n1 ∝ x1 y0 and
 // sin g = |n0 × n1| ∝ |z0| √(x1² + y0² + z0²) over the same denominator. The corners (x0, y1)
-// likewise have cos g ∝ x y; (x0, y0) and (x1, y1) have cos g ∝ −x y. Taken with atan2, with no
-// acos near ±1.
-double corner_angle(double x, double y, double z0, bool cos_sign_positive) {
+// likewise have cos g ∝ x y; (x0, y0) and (x1, y1) have cos g ∝ −x y. The angle is kept as the
+// complex number (cos-part, sin-part), unnormalized: angles add as these multiply, so the two
+// corners of an edge cost one atan2 (and no acos near ±1).
+struct Angle {
+    double re, im;
+};
+Angle operator*(Angle a, Angle b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
+
+Angle corner_angle(double x, double y, double z0, bool cos_sign_positive) {
     const double r = std::sqrt(x * x + y * y + z0 * z0);
-    return std::atan2(std::abs(z0) * r, cos_sign_positive ? x * y : -x * y);
+    return {cos_sign_positive ? x * y : -x * y, std::abs(z0) * r};
+}
+
+// The sum of two interior angles, each in (π/2, π): in (π, 2π), where atan2 answers negative.
+double sum_of_two(Angle product) {
+    const double a = std::atan2(product.im, product.re);
+    return a < 0 ? a + kTwoPi : a;
 }
 
 // The angles at the two corners of the edge x = xe, (xe, y0) and (xe, y1), when that edge is
 // the far one (x1): their sum is what u.x sets.
 double far_edge_angles(const SphericalRectangle& r, double xe) {
-    return corner_angle(xe, r.y0, r.z0, true) + corner_angle(xe, r.y1, r.z0, false);
+    return sum_of_two(corner_angle(xe, r.y0, r.z0, true) * corner_angle(xe, r.y1, r.z0, false));
 }
 
 // The rectangle's frame and Ω; nullopt when the point is in its plane (it is seen edge-on: Ω = 0,
@@ -46,8 +58,9 @@ std::optional<SphericalRectangle> frame_rectangle(Vec3 s, Vec3 ex, Vec3 ey) {
     SphericalRectangle r;
     const double lx = std::sqrt(double(ex.x) * ex.x + double(ex.y) * ex.y + double(ex.z) * ex.z);
     const double ly = std::sqrt(double(ey.x) * ey.x + double(ey.y) * ey.y + double(ey.z) * ey.z);
-    const double ax[3] = {ex.x / lx, ex.y / lx, ex.z / lx},
-                 ay[3] = {ey.x / ly, ey.y / ly, ey.z / ly};
+    const double ix = 1.0 / lx, iy = 1.0 / ly;
+    const double ax[3] = {ex.x * ix, ex.y * ix, ex.z * ix},
+                 ay[3] = {ey.x * iy, ey.y * iy, ey.z * iy};
     double az[3] = {ax[1] * ay[2] - ax[2] * ay[1], ax[2] * ay[0] - ax[0] * ay[2],
                     ax[0] * ay[1] - ax[1] * ay[0]};
     r.x0 = dot3(ax, s);
@@ -63,7 +76,8 @@ std::optional<SphericalRectangle> frame_rectangle(Vec3 s, Vec3 ex, Vec3 ey) {
     std::copy(az, az + 3, r.uz);
     r.x1 = r.x0 + lx;
     r.y1 = r.y0 + ly;
-    r.k = kTwoPi - corner_angle(r.x0, r.y1, r.z0, true) - corner_angle(r.x0, r.y0, r.z0, false);
+    r.k = kTwoPi -
+          sum_of_two(corner_angle(r.x0, r.y1, r.z0, true) * corner_angle(r.x0, r.y0, r.z0, false));
     r.solid_angle = far_edge_angles(r, r.x1) - r.k;
     r.b0 = -r.y0 / std::sqrt(r.z0 * r.z0 + r.y0 * r.y0);
     r.b1 = r.y1 / std::sqrt(r.z0 * r.z0 + r.y1 * r.y1);

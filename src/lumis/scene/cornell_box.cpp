@@ -164,8 +164,10 @@ std::unique_ptr<Scene> make_cornell_box_scene(const SceneOptions& options) {
         mesh.normals = part.normals;
         mesh.indices = part.indices;
         const bool light = std::string_view(part.name) == "Light";
+        // The light's two triangles stay two lights, as in the scene file and pbrt-v4.
         const std::optional<AreaEmission> emission =
-            light ? std::optional(AreaEmission{Rgb(17, 12, 4), options.light_sampling})
+            light ? std::optional(
+                        AreaEmission{Rgb(17, 12, 4), options.light_sampling, false, 1.0f, false})
                   : std::nullopt;
         scene->add_mesh(mesh, std::make_shared<DiffuseMaterial>(part.reflectance), Transform(),
                         emission);

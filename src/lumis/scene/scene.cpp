@@ -50,7 +50,7 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
     std::shared_ptr<const TriangleMesh> m = std::move(transformed);
     for (const Vec3& p : m->positions) bounds_.expand(p);
     Geometry g{m, nullptr, nullptr, std::move(material), kNoLight, false};
-    if (const auto rectangle = emission ? as_rectangle(*m) : std::nullopt) {
+    if (const auto rectangle = emission && emission->rectangle ? as_rectangle(*m) : std::nullopt) {
         // A rectangle is one light, sampled as a whole (geometry/rectangle.h): both triangles
         // emit through it.
         g.first_light = add_emitter(std::make_shared<Rectangle>(*rectangle), *emission);

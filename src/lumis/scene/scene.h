@@ -58,6 +58,10 @@ struct AreaEmission {
     AreaSampling sampling = AreaSampling::solid_angle;
     bool two_sided = false;
     float scale = 1.0f;
+    // A mesh that is a rectangle (geometry/rectangle.h, as_rectangle) emits as ONE rectangle
+    // light, sampled by the spherical-rectangle warps; false keeps its two triangles as lights,
+    // sampled each by the spherical-triangle warp, as pbrt-v4 samples a triangle mesh.
+    bool rectangle = true;
 };
 
 class Scene {

@@ -258,6 +258,9 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                                         "that power, lumis the whole mesh");
                 emission->scale *= power / float((emission->two_sided ? 2 : 1) * area * kPi);
             }
+            // As pbrt-v4 samples them: a triangle mesh by its triangles, a bilinear patch that
+            // is a rectangle as one rectangle (pbrt-v4's BilinearPatch samples it so).
+            if (emission) emission->rectangle = type == "bilinearmesh";
             scene_->add_mesh(*mesh, c.material, c.world_from_object, emission, alpha);
         }
     } catch (const Error& e) {
