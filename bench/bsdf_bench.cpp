@@ -132,32 +132,28 @@ void BM_BsdfSample(benchmark::State& state) {
     state.SetLabel(m.name);
 }
 
-void BM_BsdfEval(benchmark::State& state) {
+// eval() or pdf() (`call`) at the directions the model's own sample() draws.
+template <typename Call>
+void at_drawn_directions(benchmark::State& state, Call call) {
     const Model& m = models()[state.range(0)];
     const auto b = m.make();
     const Vec3 wo = wo_of(m);
     const std::vector<Vec3> wis = drawn_directions(*b, wo);
     size_t k = 0;
     for (auto _ : state) {
-        benchmark::DoNotOptimize(b->eval(wo, wis[k]));
+        benchmark::DoNotOptimize(call(*b, wo, wis[k]));
         k = (k + 1) % wis.size();
     }
     state.SetItemsProcessed(state.iterations());
     state.SetLabel(m.name);
 }
 
+void BM_BsdfEval(benchmark::State& state) {
+    at_drawn_directions(state, [](const Bsdf& b, Vec3 wo, Vec3 wi) { return b.eval(wo, wi); });
+}
+
 void BM_BsdfPdf(benchmark::State& state) {
-    const Model& m = models()[state.range(0)];
-    const auto b = m.make();
-    const Vec3 wo = wo_of(m);
-    const std::vector<Vec3> wis = drawn_directions(*b, wo);
-    size_t k = 0;
-    for (auto _ : state) {
-        benchmark::DoNotOptimize(b->pdf(wo, wis[k]));
-        k = (k + 1) % wis.size();
-    }
-    state.SetItemsProcessed(state.iterations());
-    state.SetLabel(m.name);
+    at_drawn_directions(state, [](const Bsdf& b, Vec3 wo, Vec3 wi) { return b.pdf(wo, wi); });
 }
 
 void every_model(benchmark::internal::Benchmark* b) {
