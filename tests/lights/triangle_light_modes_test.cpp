@@ -8,6 +8,7 @@
 // 4 standard errors (fixed seeds).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -16,13 +17,14 @@
 #include "lumis/sampling/rng.h"
 #include "lumis/sampling/stats/chi2.h"
 #include "lumis/sampling/stats/sphere_chi2.h"
+#include "sampling/spherical_polygons.h"
 #include "stats/estimate.h"
 #include "stats/lambert_polygon.h"
 
 namespace lumis {
 namespace {
 
-constexpr int kChi2Tests = 2;
+constexpr int kChi2Tests = 2 + 7 + 3; // one receiver; the views below; grazing, in the area measure
 const double kAlpha = stats::sidak_alpha(0.01, kChi2Tests);
 const SampledWavelengths kRgb = SampledWavelengths::rgb();
 
@@ -66,6 +68,79 @@ TEST(TriangleLightModes, SolidAngleAndProjectedDrawByTheirPdf) {
             },
             pdf, cfg);
         EXPECT_GT(r.p_value, kAlpha) << r.message;
+    }
+}
+
+// The spherical modes from near, far and from inside the triangle's bounding box (the tilted
+// triangle's box has volume: the receiver is 0.02 in front of it, under its middle); area
+// sampling from far. Area sampling from near views, whose density d²/cos rises steeply toward
+// the far edge, and every mode from a grazing view, where the outline crosses most cells of the
+// grid at a shallow angle, are beyond the sphere grid's cell integration (triangle_light_test.cpp
+// says more): the next test takes them in the triangle's own area measure. Receivers are on the
+// emitting side:
+// from behind, a one-sided light's samples are all refused, while pdf_li stays the density of
+// the technique (where le is 0, which MIS never weighs).
+TEST(TriangleLightModes, TheModesDrawByTheirPdfFromNearFarGrazingAndInsideTheBounds) {
+    struct View {
+        const char* name;
+        Receiver ref;
+        bool area_too;
+    } views[] = {
+        {"near", {{0.1f, 0.2f, 0.0f}, normalize(Vec3(0.2f, 0.1f, 1))}, false},
+        {"far", {{3.0f, 2.0f, -14.0f}, normalize(Vec3(-0.2f, -0.1f, 1.0f))}, true},
+        {"inside its bounds", {{0.0f, 0.5f, 0.35f}, {0, 0, 1}}, false},
+    };
+    uint64_t seed = 700;
+    for (const View& v : views)
+        for (AreaSampling mode :
+             {AreaSampling::area, AreaSampling::solid_angle, AreaSampling::projected}) {
+            if (mode == AreaSampling::area && !v.area_too) continue;
+            SCOPED_TRACE(std::string(area_sampling_name(mode)) + ", " + v.name);
+            const DiffuseAreaLight light = big_light(mode);
+            const auto pdf = [&](Vec3 w) { return light.pdf_li(v.ref, w); };
+            stats::SphereChi2Config cfg;
+            cfg.seed = ++seed;
+            // The grid over the cap around the triangle's centroid that holds it; the outline's
+            // cells integrate to within 1e-4 (sphere_chi2.h's slack).
+            const Vec3 axis = normalize((kA + kB + kC) * (1.0f / 3) - v.ref.p);
+            cfg.frame = Frame(axis);
+            double cap = 0;
+            for (Vec3 p : {kA, kB, kC})
+                cap = std::max(cap, double(std::acos(std::clamp(dot(normalize(p - v.ref.p), axis),
+                                                                -1.0f, 1.0f))));
+            cfg.theta_max = std::min(1.05 * cap, stats::kPiD);
+            cfg.normalization_slack = 1e-4;
+            EXPECT_NEAR(stats::pdf_integral_sphere(pdf, cfg), 1.0, 2e-3);
+            const auto r = stats::chi2_sphere_test(
+                [&](Vec2 u, float) -> std::optional<Vec3> {
+                    const auto ls = light.sample_li(v.ref, u, kRgb);
+                    if (!ls) return std::nullopt;
+                    return ls->wi;
+                },
+                pdf, cfg);
+            EXPECT_GT(r.p_value, kAlpha) << r.message;
+        }
+}
+
+// Every mode from a grazing view (the triangle 16° above the receiver's horizon), the light's
+// whole sample_li (warp, point on the triangle, direction back from it) binned in the
+// triangle's area parametrization, where the outline is the square's diagonal.
+TEST(TriangleLightModes, EveryModeDrawsByItsPdfFromAGrazingView) {
+    const Receiver ref{{3.2f, 0.3f, -0.5f}, normalize(Vec3(-0.3f, 0.0f, 1.0f))};
+    uint64_t seed = 720;
+    for (AreaSampling mode :
+         {AreaSampling::area, AreaSampling::solid_angle, AreaSampling::projected}) {
+        SCOPED_TRACE(std::string(area_sampling_name(mode)));
+        const DiffuseAreaLight light = big_light(mode);
+        const auto r = test::triangle_area_chi2(
+            [&](Vec2 u) -> std::optional<Vec3> {
+                const auto ls = light.sample_li(ref, u, kRgb);
+                return ls ? std::optional<Vec3>(ls->wi) : std::nullopt;
+            },
+            [&](Vec3 w) { return light.pdf_li(ref, w); }, kA - ref.p, kC - ref.p, kB - ref.p,
+            ++seed);
+        EXPECT_GT(r.p_value, kAlpha) << r.message;
+        EXPECT_NEAR(r.density_integral, 1.0, 1e-3);
     }
 }
 
