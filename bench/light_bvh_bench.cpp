@@ -1,6 +1,8 @@
 // Light selection at many lights: ns per choice (sample) and per pmf query through the light BVH
 // against power selection's alias table, and the BVH's build time, for N emitting triangles
-// scattered over a slab above the receivers (the shape of builtin:many-lights).
+// scattered over a slab above the receivers (the shape of builtin:many-lights); 8 lights for the
+// cost of a handful.
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -47,10 +49,12 @@ struct ManyLights {
     }
 };
 
+// Built once per count (8: "a handful", 1000, 10000).
 const ManyLights& lights(int n) {
-    static const ManyLights l10k(10000);
-    static const ManyLights l1k(1000);
-    return n == 10000 ? l10k : l1k;
+    static std::map<int, std::unique_ptr<const ManyLights>> built;
+    auto& l = built[n];
+    if (!l) l = std::make_unique<const ManyLights>(n);
+    return *l;
 }
 
 void select(benchmark::State& state, LightSelection selection) {
@@ -82,9 +86,9 @@ void BM_LightSelectBvh(benchmark::State& s) { select(s, LightSelection::bvh); }
 void BM_LightSelectPower(benchmark::State& s) { select(s, LightSelection::power); }
 void BM_LightPmfBvh(benchmark::State& s) { pmf(s, LightSelection::bvh); }
 void BM_LightPmfPower(benchmark::State& s) { pmf(s, LightSelection::power); }
-BENCHMARK(BM_LightSelectBvh)->Arg(1000)->Arg(10000);
-BENCHMARK(BM_LightSelectPower)->Arg(1000)->Arg(10000);
-BENCHMARK(BM_LightPmfBvh)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_LightSelectBvh)->Arg(8)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_LightSelectPower)->Arg(8)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_LightPmfBvh)->Arg(8)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_LightPmfPower)->Arg(1000)->Arg(10000);
 
 void BM_LightBvhBuild(benchmark::State& state) {
