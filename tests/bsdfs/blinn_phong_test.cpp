@@ -86,10 +86,11 @@ TEST(BlinnPhong, AlbedoMatchesEvalIntegralAndStaysBelowTheSpecular) {
             EXPECT_TRUE(stats::within_z(by_sample.mean(), se, by_uniform.mean(), 4.5, 1e-6))
                 << "n " << n << " θo " << t;
             EXPECT_LE(by_sample.mean(), 1.0 + 4.5 * by_sample.standard_error());
-            if (t == 0) // closed form at normal incidence (below)
+            if (t == 0) { // closed form at normal incidence (below)
                 EXPECT_NEAR(by_sample.mean(), normal_albedo(n),
                             4.5 * by_sample.standard_error() + 1e-6)
                     << "n " << n;
+            }
         }
 }
 

@@ -59,8 +59,8 @@ Shape "trianglemesh" "point3 P" [ -4 -4 0  4 -4 0  4 4 0  -4 4 0 ]
                  64);
     // Image row 0 is the top; world +x is to the right. uv (0, 0) is the lower left, where
     // st = 2 uv is square (0, 0): tex1 (red) lower left and upper right, tex2 (blue) elsewhere.
-    for (const auto [x, y, red] : {std::tuple{3, 12, true}, std::tuple{12, 3, true},
-                                   std::tuple{3, 3, false}, std::tuple{12, 12, false}}) {
+    for (const auto& [x, y, red] : {std::tuple{3, 12, true}, std::tuple{12, 3, true},
+                                    std::tuple{3, 3, false}, std::tuple{12, 12, false}}) {
         expect_pixel(x, y, 0, red ? 0.8f : 0.1f);
         expect_pixel(x, y, 2, red ? 0.1f : 0.8f);
     }

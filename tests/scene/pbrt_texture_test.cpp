@@ -238,7 +238,9 @@ TEST_F(PbrtTextures, AnAlphaCutSphereShowsItsFarSide) {
                                 "\"cut\"\n");
         const auto h = hit_at(*scene, 0, 0);
         ASSERT_EQ(h.has_value(), far_side_opaque);
-        if (h) EXPECT_NEAR(h->si.t, 5.6f, 1e-4);
+        if (h) {
+            EXPECT_NEAR(h->si.t, 5.6f, 1e-4);
+        }
         const Ray r = scene->to_render(Ray{{0, 0, -5}, {0, 0, 10}, 0, 1});
         std::array<uint8_t, 1> b{};
         scene->occluded_batch(std::span(&r, 1), b, RayCoherence::incoherent);
@@ -307,7 +309,7 @@ Texture "c" "spectrum" "checkerboard" "float uscale" 2 "float vscale" 2
 Material "diffusetransmission" "texture reflectance" "c" "rgb transmittance" [ 0.1 0.3 0.5 ]
   "float scale" 2
 )" + kPlane);
-    for (const auto [x, r] : {std::pair{-2.f, 0.4f}, std::pair{2.f, 0.8f}}) {
+    for (const auto& [x, r] : {std::pair{-2.f, 0.4f}, std::pair{2.f, 0.8f}}) {
         const auto hit = hit_at(*scene, x, -2);
         ASSERT_TRUE(hit);
         ScratchBuffer scratch;
