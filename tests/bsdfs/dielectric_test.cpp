@@ -148,7 +148,9 @@ TEST_P(DielectricCase, SampleAgreesWithEvalAndPdfAndEstimatesTheIntegral) {
     // Beyond the critical angle inside the glass only the rough tail of the NDF lets light out;
     // the light Beckmann tail may not in 20 000 samples.
     const bool beyond_critical = wo.z < 0 && std::sin(c().theta_o_deg * kPi / 180) * kEta > 1;
-    if (!beyond_critical) EXPECT_GT(transmitted, 0) << "no sample went through";
+    if (!beyond_critical) {
+        EXPECT_GT(transmitted, 0) << "no sample went through";
+    }
     const auto integral = stats::integrate_sphere(
         [&](Vec3 wi) { return b.eval(wo, wi).g * std::abs(wi.z); }, whole_sphere(), 1e-3);
     EXPECT_TRUE(stats::within_z(weight.mean(), weight.standard_error(), integral.value, 4.0,
