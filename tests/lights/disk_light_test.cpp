@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 
+#include "light_chi2.h"
 #include "lumis/geometry/disk.h"
 #include "lumis/geometry/sphere.h"
 #include "lumis/lights/diffuse_area_light.h"
@@ -54,38 +55,17 @@ const View kViews[] = {
 };
 
 stats::SphereChi2Config grid_for(const Receiver& ref, uint64_t seed) {
-    stats::SphereChi2Config cfg;
-    cfg.seed = seed;
-    const Vec3 axis = normalize(kCenter - ref.p);
-    cfg.frame = Frame(axis);
-    double cap = 0;
+    std::vector<Vec3> rim;
     for (int i = 0; i < 720; ++i) {
         const float phi = 2 * kPi * float(i) / 720;
-        const Vec3 rim = kCenter + Vec3(std::cos(phi), std::sin(phi), 0) - ref.p;
-        cap = std::max(cap, std::acos(std::clamp(double(dot(normalize(rim), axis)), -1.0, 1.0)));
+        rim.push_back(kCenter + Vec3(std::cos(phi), std::sin(phi), 0));
     }
-    cfg.theta_max = std::min(1.05 * cap, stats::kPiD);
-    // As for the rectangle light: the support ends at the outline, where the quadrature stops
-    // at its region budget (∫pdf ≈ 1 − 5e-5); a fitted scale within 1e-4 forgives it, and the
-    // integral is checked on its own.
-    cfg.normalization_slack = 1e-4;
-    return cfg;
+    return test::cap_grid(ref, kCenter, rim, seed);
 }
 
 stats::SphereChi2Result chi2(const DiffuseAreaLight& l, const Receiver& ref,
                              const stats::DirectionPdf& pdf, uint64_t seed) {
-    // A direction on the very rim that rounding moves off it has pdf_li 0: a few in a million.
-    int mismatches = 0;
-    const auto r = stats::chi2_sphere_test(
-        [&](Vec2 u, float) -> std::optional<Vec3> {
-            const auto ls = l.sample_li(ref, u, kRgb);
-            if (!ls) return std::nullopt;
-            if (!(std::abs(ls->pdf - l.pdf_li(ref, ls->wi)) <= 1e-4f * ls->pdf)) ++mismatches;
-            return ls->wi;
-        },
-        pdf, grid_for(ref, seed));
-    EXPECT_LE(mismatches, 3);
-    return r;
+    return test::light_chi2(l, ref, pdf, grid_for(ref, seed));
 }
 
 TEST(DiskLight, EveryModeDrawsByItsPdfFromNearFarAndGrazingReceivers) {

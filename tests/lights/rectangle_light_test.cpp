@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 
+#include "light_chi2.h"
 #include "lumis/geometry/rectangle.h"
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/math/frame.h"
@@ -53,41 +54,13 @@ const View kViews[] = {
     {"grazing", {{2.4f, 0.3f, 0.7f}, normalize(Vec3(-0.3f, 0.0f, 1.0f))}}, // beside, below
 };
 
-// The grid around the direction to the rectangle's centre, over the cap that holds it.
 stats::SphereChi2Config grid_for(const Receiver& ref, uint64_t seed) {
-    stats::SphereChi2Config cfg;
-    cfg.seed = seed;
-    // The pdfs are normalized exactly (1/Ω, 1/A · d²/cos), but their support ends at the
-    // rectangle's outline, which crosses cells at every angle: the adaptive quadrature stops at
-    // its region budget there with ∫pdf ≈ 1 − 4e-5, which the lost cell would read as 40
-    // missing samples. A fitted scale within 1e-4 forgives that (stats/sphere_chi2.h); the pdf's
-    // integral is checked on its own, to 2e-3.
-    cfg.normalization_slack = 1e-4;
-    const Vec3 axis = normalize(kCorner + (kEx + kEy) * 0.5f - ref.p);
-    cfg.frame = Frame(axis);
-    double cap = 0;
-    for (Vec3 v : corners_from(ref.p))
-        cap = std::max(cap, std::acos(std::clamp(double(dot(normalize(v), axis)), -1.0, 1.0)));
-    cfg.theta_max = std::min(1.05 * cap, stats::kPiD);
-    return cfg;
+    return test::cap_grid(ref, kCorner + (kEx + kEy) * 0.5f, corners_from(Vec3(0, 0, 0)), seed);
 }
 
 stats::SphereChi2Result chi2(const DiffuseAreaLight& l, const Receiver& ref,
                              const stats::DirectionPdf& pdf, uint64_t seed) {
-    // sample_li's pdf is pdf_li's at the direction it returns, but for a direction on the very
-    // outline (a point at an edge) that rounding moves a float step off it, where pdf_li is 0:
-    // a few in a million.
-    int mismatches = 0;
-    const auto r = stats::chi2_sphere_test(
-        [&](Vec2 u, float) -> std::optional<Vec3> {
-            const auto ls = l.sample_li(ref, u, kRgb);
-            if (!ls) return std::nullopt;
-            if (!(std::abs(ls->pdf - l.pdf_li(ref, ls->wi)) <= 1e-4f * ls->pdf)) ++mismatches;
-            return ls->wi;
-        },
-        pdf, grid_for(ref, seed));
-    EXPECT_LE(mismatches, 3);
-    return r;
+    return test::light_chi2(l, ref, pdf, grid_for(ref, seed));
 }
 
 TEST(RectangleLight, EveryModeDrawsByItsPdfFromNearFarAndGrazingReceivers) {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <memory>
 
+#include "light_chi2.h"
 #include "lumis/geometry/triangle.h"
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/sampling/rng.h"
@@ -98,26 +99,10 @@ TEST(TriangleLightModes, TheModesDrawByTheirPdfFromNearFarGrazingAndInsideTheBou
             SCOPED_TRACE(std::string(area_sampling_name(mode)) + ", " + v.name);
             const DiffuseAreaLight light = big_light(mode);
             const auto pdf = [&](Vec3 w) { return light.pdf_li(v.ref, w); };
-            stats::SphereChi2Config cfg;
-            cfg.seed = ++seed;
-            // The grid over the cap around the triangle's centroid that holds it; the outline's
-            // cells integrate to within 1e-4 (sphere_chi2.h's slack).
-            const Vec3 axis = normalize((kA + kB + kC) * (1.0f / 3) - v.ref.p);
-            cfg.frame = Frame(axis);
-            double cap = 0;
-            for (Vec3 p : {kA, kB, kC})
-                cap = std::max(cap, double(std::acos(std::clamp(dot(normalize(p - v.ref.p), axis),
-                                                                -1.0f, 1.0f))));
-            cfg.theta_max = std::min(1.05 * cap, stats::kPiD);
-            cfg.normalization_slack = 1e-4;
+            const auto cfg =
+                test::cap_grid(v.ref, (kA + kB + kC) * (1.0f / 3), {kA, kB, kC}, ++seed);
             EXPECT_NEAR(stats::pdf_integral_sphere(pdf, cfg), 1.0, 2e-3);
-            const auto r = stats::chi2_sphere_test(
-                [&](Vec2 u, float) -> std::optional<Vec3> {
-                    const auto ls = light.sample_li(v.ref, u, kRgb);
-                    if (!ls) return std::nullopt;
-                    return ls->wi;
-                },
-                pdf, cfg);
+            const auto r = test::light_chi2(light, v.ref, pdf, cfg);
             EXPECT_GT(r.p_value, kAlpha) << r.message;
         }
 }
