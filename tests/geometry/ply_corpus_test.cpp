@@ -4,33 +4,24 @@
 // fails.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
 #include <string>
-#include <vector>
 
 #include "lumis/geometry/ply_reader.h"
 #include "lumis/math/error.h"
+#include "support/corpus.h"
 
 namespace lumis {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::vector<std::string> corpus_files() {
-    std::vector<std::string> files;
-    for (const auto& entry : fs::directory_iterator(LUMIS_FUZZ_CORPUS_DIR "/ply_reader"))
-        files.push_back(entry.path().string());
-    std::sort(files.begin(), files.end());
-    return files;
-}
+using testing_support::corpus_files;
+using testing_support::corpus_test_name;
+using testing_support::is_malformed_on_purpose;
 
 class PlyCorpus : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PlyCorpus, ReadsOrFailsWithALumisError) {
     const std::string& path = GetParam();
-    const bool bad = fs::path(path).filename().string().starts_with("bad_");
+    const bool bad = is_malformed_on_purpose(path);
     try {
         const TriangleMesh mesh = read_ply(path);
         EXPECT_FALSE(bad) << path << " was read, but its name says it is malformed";
@@ -44,14 +35,8 @@ TEST_P(PlyCorpus, ReadsOrFailsWithALumisError) {
     }
 }
 
-std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
-    std::string name = fs::path(info.param).filename().string();
-    std::replace_if(
-        name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
-    return name;
-}
-
-INSTANTIATE_TEST_SUITE_P(Corpus, PlyCorpus, ::testing::ValuesIn(corpus_files()), test_name);
+INSTANTIATE_TEST_SUITE_P(Corpus, PlyCorpus, ::testing::ValuesIn(corpus_files("ply_reader")),
+                         corpus_test_name);
 
 } // namespace
 } // namespace lumis

@@ -3,34 +3,25 @@
 // must parse. Any other exception or a crash fails (the fuzz target's own rule, plus the name).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
 #include <string>
-#include <vector>
 
 #include "lumis/math/error.h"
 #include "lumis/scene/pbrt/parser.h"
 #include "pbrt_recorder.h"
+#include "support/corpus.h"
 
 namespace lumis::pbrt {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::vector<std::string> corpus_files() {
-    std::vector<std::string> files;
-    for (const auto& entry : fs::directory_iterator(LUMIS_FUZZ_CORPUS_DIR "/pbrt_parser"))
-        files.push_back(entry.path().string());
-    std::sort(files.begin(), files.end());
-    return files;
-}
+using testing_support::corpus_files;
+using testing_support::corpus_test_name;
+using testing_support::is_malformed_on_purpose;
 
 class PbrtCorpus : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PbrtCorpus, ParsesOrFailsWithALumisError) {
     const std::string& path = GetParam();
-    const bool bad = fs::path(path).filename().string().starts_with("bad_");
+    const bool bad = is_malformed_on_purpose(path);
     testing::Recorder recorder;
     try {
         parse_file(path, recorder);
@@ -42,14 +33,8 @@ TEST_P(PbrtCorpus, ParsesOrFailsWithALumisError) {
     }
 }
 
-std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
-    std::string name = fs::path(info.param).filename().string();
-    std::replace_if(
-        name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
-    return name;
-}
-
-INSTANTIATE_TEST_SUITE_P(Corpus, PbrtCorpus, ::testing::ValuesIn(corpus_files()), test_name);
+INSTANTIATE_TEST_SUITE_P(Corpus, PbrtCorpus, ::testing::ValuesIn(corpus_files("pbrt_parser")),
+                         corpus_test_name);
 
 } // namespace
 } // namespace lumis::pbrt
