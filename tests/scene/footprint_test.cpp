@@ -8,11 +8,11 @@
 #include <cmath>
 #include <fstream>
 
-#include "lumis/image/image8.h"
 #include "lumis/image/png_io.h"
 #include "lumis/scene/pbrt/pbrt_scene.h"
 #include "lumis/scene/scene.h"
 #include "support/temp_dir.h"
+#include "support/texel_checks.h"
 
 namespace lumis {
 namespace {
@@ -111,13 +111,7 @@ TEST_F(FootprintScene, AWideFootprintAveragesAFineImageANarrowOneDoesNot) {
     // wide, the footprint at one sample per pixel 0.21 (6.6 texels: trilinear between levels 3
     // and 4, the mean ½), at the default 64 spp and more 0.026 (0.83 texels: 27 % of the finest
     // level, whose texels are 0 or 1, and 73 % of the next, ½).
-    Image8 im(256, 256);
-    for (int y = 0; y < 256; ++y)
-        for (int x = 0; x < 256; ++x) {
-            const uint8_t v = (x + y) % 2 ? 255 : 0;
-            im.set(x, y, v, v, v);
-        }
-    write_png8(file("fine.png"), im);
+    write_png8(file("fine.png"), testing_support::texel_checks(256));
     std::ofstream(file("s.pbrt")) << R"(LookAt 0 0 -5  0 0 0  0 1 0
 Camera "perspective" "float fov" [ 45 ]
 Film "rgb" "integer xresolution" [ 16 ] "integer yresolution" [ 16 ]

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-namespace testing_support {
+namespace lumis::testing_support {
 
 inline std::vector<std::string> corpus_files(const std::string& target) {
     std::vector<std::string> files;
@@ -33,4 +33,4 @@ inline std::string corpus_test_name(const ::testing::TestParamInfo<std::string>&
     return name;
 }
 
-} // namespace testing_support
+} // namespace lumis::testing_support

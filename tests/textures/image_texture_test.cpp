@@ -15,6 +15,7 @@
 #include "lumis/math/error.h"
 #include "lumis/textures/image_texture.h"
 #include "support/temp_dir.h"
+#include "support/texel_checks.h"
 
 namespace lumis {
 namespace {
@@ -118,13 +119,7 @@ TEST_F(ImageTextureTest, BilinearInterpolatesBetweenTexelCentres) {
 TEST_F(ImageTextureTest, AWideFootprintReadsACoarseMipLevel) {
     // 16 × 16 texels alternating 0 and 255 (linear): a footprint of the whole image averages
     // them to ½, the finest level gives the texel itself.
-    Image8 im(16, 16);
-    for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 16; ++x) {
-            const uint8_t v = (x + y) % 2 ? 255 : 0;
-            im.set(x, y, v, v, v);
-        }
-    write_png8(file("checks.png"), im);
+    write_png8(file("checks.png"), testing_support::texel_checks(16));
     TextureFileOptions o;
     o.encoding = color_encoding_from_name("linear");
     for (TextureFilter f :
@@ -143,13 +138,7 @@ TEST_F(ImageTextureTest, TheMipLevelIsPbrtV4s) {
     // pbrt-v4 with a footprint of w texels: bilinear reads level ⌊1 + log2 w⌋ (0 for w = 0.9,
     // 1 for w = 1.2); trilinear blends levels 0 and 1 by 1 + log2 w (w = 0.75: 0.58 of level 1,
     // a value of 0.71).
-    Image8 im(64, 64);
-    for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 64; ++x) {
-            const uint8_t v = (x + y) % 2 ? 255 : 0;
-            im.set(x, y, v, v, v);
-        }
-    write_png8(file("c.png"), im);
+    write_png8(file("c.png"), testing_support::texel_checks(64));
     const auto at = [](float w) {
         TextureLookup l = texel(1, 0, 64, 64); // a texel of value 1
         l.dsdx = l.dtdy = w / 64;
