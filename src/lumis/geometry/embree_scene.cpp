@@ -135,6 +135,27 @@ void triangle_filter(const RTCFilterFunctionNArguments* args) {
     }
 }
 
+// A user geometry of one primitive (a sphere, a disk) whose callbacks read `data`.
+RTCGeometry new_user_geometry(RTCDevice device, void* data, RTCBoundsFunction bounds,
+                              RTCIntersectFunctionN intersect, RTCOccludedFunctionN occluded) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, 1);
+    rtcSetGeometryUserData(g, data);
+    rtcSetGeometryBoundsFunction(g, bounds, nullptr);
+    rtcSetGeometryIntersectFunction(g, intersect);
+    rtcSetGeometryOccludedFunction(g, occluded);
+    return g;
+}
+
+// Commits g into the scene, which then holds the only reference, and returns its geometry id.
+unsigned attach(RTCDevice device, RTCScene scene, RTCGeometry g, const char* what) {
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    check(device, what);
+    return id;
+}
+
 } // namespace
 
 EmbreeScene::EmbreeScene() {
@@ -170,41 +191,23 @@ unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh, const HitFilter* filter
         rtcSetGeometryIntersectFilterFunction(g, triangle_filter);
         rtcSetGeometryOccludedFilterFunction(g, triangle_filter);
     }
-    rtcCommitGeometry(g);
-    const unsigned id = rtcAttachGeometry(scene_, g);
-    rtcReleaseGeometry(g);
-    check(device_, "adding a triangle mesh");
-    return id;
+    return attach(device_, scene_, g, "adding a triangle mesh");
 }
 
 unsigned EmbreeScene::add_sphere(const Sphere& sphere, const HitFilter* filter) {
     spheres_.push_back(std::make_unique<SphereData>(SphereData{sphere, filter}));
-    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(g, 1);
-    rtcSetGeometryUserData(g, spheres_.back().get());
-    rtcSetGeometryBoundsFunction(g, sphere_bounds, nullptr);
-    rtcSetGeometryIntersectFunction(g, sphere_intersect);
-    rtcSetGeometryOccludedFunction(g, sphere_occluded);
-    rtcCommitGeometry(g);
-    const unsigned id = rtcAttachGeometry(scene_, g);
-    rtcReleaseGeometry(g);
-    check(device_, "adding a sphere");
-    return id;
+    return attach(device_, scene_,
+                  new_user_geometry(device_, spheres_.back().get(), sphere_bounds, sphere_intersect,
+                                    sphere_occluded),
+                  "adding a sphere");
 }
 
 unsigned EmbreeScene::add_disk(const Disk& disk) {
     disks_.push_back(std::make_unique<Disk>(disk));
-    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(g, 1);
-    rtcSetGeometryUserData(g, disks_.back().get());
-    rtcSetGeometryBoundsFunction(g, disk_bounds, nullptr);
-    rtcSetGeometryIntersectFunction(g, disk_intersect);
-    rtcSetGeometryOccludedFunction(g, disk_occluded);
-    rtcCommitGeometry(g);
-    const unsigned id = rtcAttachGeometry(scene_, g);
-    rtcReleaseGeometry(g);
-    check(device_, "adding a disk");
-    return id;
+    return attach(
+        device_, scene_,
+        new_user_geometry(device_, disks_.back().get(), disk_bounds, disk_intersect, disk_occluded),
+        "adding a disk");
 }
 
 void EmbreeScene::commit() {
