@@ -8,11 +8,11 @@
 #include <cmath>
 #include <fstream>
 
+#include "image/texel_checks.h"
 #include "lumis/image/png_io.h"
 #include "lumis/scene/pbrt/pbrt_scene.h"
 #include "lumis/scene/scene.h"
 #include "support/temp_dir.h"
-#include "support/texel_checks.h"
 
 namespace lumis {
 namespace {

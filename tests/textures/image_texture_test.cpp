@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "image/texel_checks.h"
 #include "lumis/image/exr_io.h"
 #include "lumis/image/image8.h"
 #include "lumis/image/pfm_io.h"
@@ -15,7 +16,6 @@
 #include "lumis/math/error.h"
 #include "lumis/textures/image_texture.h"
 #include "support/temp_dir.h"
-#include "support/texel_checks.h"
 
 namespace lumis {
 namespace {

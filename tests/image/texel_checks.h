@@ -1,5 +1,6 @@
-// The image the MIP-map tests read: n × n texels alternating 0 and 255 (a checkerboard of single
-// texels, (0, 0) black), whose every level above the finest averages to ½.
+// The image the MIP-map tests read (of the image layer: tests above it include it): n × n texels
+// alternating 0 and 255 (a checkerboard of single texels, (0, 0) black), whose every level above
+// the finest averages to ½.
 #pragma once
 
 #include <cstdint>
