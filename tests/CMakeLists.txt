@@ -95,6 +95,16 @@ foreach(layer ${LUMIS_LAYERS} apps)
     target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(test_${layer} PRIVATE ${LUMIS_TEST_LINKS_${layer}}
                           GTest::gtest GTest::gtest_main)
+    if(LUMIS_SANITIZE)
+      # The sanitizer runtime of g++ 12 misreads some of glibc's dynamic TLS blocks (the ones
+      # at 16 bytes past a page boundary, which it takes for glibc 2.19's header) and then
+      # LeakSanitizer crashes at exit scanning a garbage range, in about one run in five of
+      # test_scene. Libraries loaded at start-up have static TLS, so the sanitized tests load
+      # OpenImageIO (and the libraries it pulls in) then, rather than through the plugin's
+      # dlopen; leak checking keeps scanning every thread's TLS.
+      target_link_libraries(test_${layer} PRIVATE -Wl,--no-as-needed OpenImageIO::OpenImageIO
+                            -Wl,--as-needed)
+    endif()
     target_compile_definitions(test_${layer} PRIVATE
       LUMIS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
       LUMIS_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus")
