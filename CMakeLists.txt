@@ -137,7 +137,9 @@ target_link_libraries(lumis INTERFACE ${lumis_layer_targets})
 
 # The CLI links the layers it includes, and the packages its own files include.
 file(GLOB LUMIS_APP_SOURCES CONFIGURE_DEPENDS apps/lumis/*.cpp)
-add_executable(lumis_cli ${LUMIS_APP_SOURCES})
+include(cmake/lumis_report.cmake)
+add_executable(lumis_cli ${LUMIS_APP_SOURCES} ${LUMIS_REPORT_DIR}/report_assets.cpp)
+target_include_directories(lumis_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/lumis)
 set_target_properties(lumis_cli PROPERTIES OUTPUT_NAME lumis)
 target_link_libraries(lumis_cli PRIVATE lumis_math lumis_samplers lumis_image lumis_scene
                       lumis_render CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb

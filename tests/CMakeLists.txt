@@ -103,7 +103,11 @@ foreach(layer ${LUMIS_LAYERS} apps)
 endforeach()
 
 # Only the apps tests run the CLI, so only they know its path and wait for it to be built.
-target_compile_definitions(test_apps PRIVATE LUMIS_CLI_PATH="$<TARGET_FILE:lumis_cli>")
+target_compile_definitions(test_apps PRIVATE LUMIS_CLI_PATH="$<TARGET_FILE:lumis_cli>"
+  LUMIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  # The report page's browser test (report_cli_test.cpp): node, and the npm install that holds
+  # playwright-core (cmake/lumis_report.cmake).
+  LUMIS_NODE_PATH="${LUMIS_NODE}" LUMIS_REPORT_NODE_MODULES="${LUMIS_REPORT_NODE_MODULES}")
 add_dependencies(test_apps lumis_cli)
 
 # The allocation counter (apps/lumis/allocation_counter.cpp) replaces the global operator new of
