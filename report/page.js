@@ -182,16 +182,22 @@
         const rows = estimators.map((e) => {
             const s = lastSummary(e) || {};
             return el('tr', {'data-id': e.id},
-                      el('td', {class: 'name'}, el('div', {}, e.name),
+                      el('td', {class: 'name'}, el('div', {}, e.name,
+                                                    lastSummary(e) ? null
+                                                        : el('span', {class: 'muted'}, ' (no runs yet)')),
                          e.options && e.options.length
                              ? el('code', {class: 'options'}, e.options.join(' ')) : null),
                       el('td', {class: 'n', 'data-key': 'spp', 'data-value': s.spp}, num(s.spp, 6)),
                       COLUMNS.map((c) => {
                           const v = columnValue(c, e);
                           const isBest = isNumber(v) && v === best[c.key];
+                          const fit = c.from === 'slope' && e.slope
+                              ? `fitted over ${e.slope.spp_min}–${e.slope.spp_max} spp` : null;
+                          const title = [isBest ? `best ${c.title}` : null, fit]
+                              .filter(Boolean).join('; ');
                           return el('td', {class: isBest ? 'n best' : 'n', 'data-key': c.key,
                                            'data-value': isNumber(v) ? String(v) : '',
-                                           title: isBest ? `best ${c.title}` : null},
+                                           title: title || null},
                                     c.show(s, e.slope));
                       }));
         });

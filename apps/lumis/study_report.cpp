@@ -53,7 +53,9 @@ void check_estimator(const json& e, const std::string& at, const std::filesystem
         for (const char* key : {"spp", "rel_mse", "time_s"})
             require(s.contains(key) && s[key].is_number(), file, si + "/" + key, "a number");
     }
-    require(e.contains("images") && e["images"].is_object(), file, at + "/images", "an object");
+    // An estimator of a partial study may have no images yet.
+    require(!e.contains("images") || e["images"].is_object() || e["images"].is_null(), file,
+            at + "/images", "an object or null");
 }
 
 json checked_study(const std::filesystem::path& file) {
@@ -112,9 +114,10 @@ std::string page_html(const json& study) {
     html += "<style>\n";
     html += page_css;
     html += "</style>\n</head>\n<body>\n<main id=\"report\"></main>\n";
-    // dump(-1, ' ', true): ASCII only, so the page's bytes do not depend on the file's encoding.
+    // ASCII only, so the page's bytes do not depend on the file's encoding; bytes that are not
+    // UTF-8 become U+FFFD rather than an exception.
     html += "<script type=\"application/json\" id=\"study\">";
-    html += script_safe(study.dump(-1, ' ', true));
+    html += script_safe(study.dump(-1, ' ', true, json::error_handler_t::replace));
     html += "</script>\n<script>\n";
     html += vega_js;
     html += "\n</script>\n<script>\n";

@@ -107,6 +107,21 @@ async function checkPlots(page, study) {
           'convergence: the reference rule is not rel_mse_estimate');
 }
 
+// The A/B view shows the two picked images, A clipped at the slider.
+async function checkSlider(page, study) {
+    const [a, b] = [study.estimators[0], study.estimators[2]];
+    await page.selectOption('select[aria-label="image A"]', a.id);
+    await page.selectOption('select[aria-label="image B"]', b.id);
+    await page.fill('input[aria-label="A/B split"]', '30');
+    const shown = await page.evaluate(() => ({
+        a: document.querySelector('.stage img.a').getAttribute('src'),
+        b: document.querySelector('.stage img.b').getAttribute('src'),
+        clip: document.querySelector('.stage img.a').style.clipPath}));
+    check(shown.a === a.images.png && shown.b === b.images.png,
+          `A/B shows ${shown.a} and ${shown.b}`);
+    check(shown.clip === 'inset(0px 70% 0px 0px)', `A/B clip is ${shown.clip}`);
+}
+
 async function checkCrops(page) {
     const before = await page.$$eval('.crop', (c) => c.map((x) => x.dataset.crop));
     const frame = await page.$('figure.card[data-id="light"] .frame');
@@ -198,18 +213,25 @@ async function open(browser, dir) {
         await checkTable(page, full.study);
         await checkPlots(page, full.study);
         await checkCrops(page);
+        await checkSlider(page, full.study);
         await checkScreenshot(browser, page);
 
+        // Interrupted: a run missing, and an estimator that has nothing yet.
         const partial = buildPage('partial', (s) => {
             s.partial = true;
             s.estimators[0].runs.pop();
+            s.estimators.push({...s.estimators[1], id: 'late', name: 'late', runs: [],
+                               summary: [], slope: null, images: null});
         });
         const p = await open(browser, partial.dir);
         failures.push(...p.problems);
         const banner = await p.page.$eval('.banner', (b) => b.textContent).catch(() => '');
         const runs = partial.study.estimators.reduce((n, e) => n + e.runs.length, 0);
-        check(banner.includes('Partial study') && banner.includes(`${runs} of`),
+        const expected = partial.study.estimators.length * partial.study.seeds.length *
+                         partial.study.spp.length;
+        check(banner.includes('Partial study') && banner.includes(`${runs} of ${expected}`),
               `partial banner: "${banner}"`);
+        check(await p.page.$('tr[data-id="late"]'), 'partial: the estimator with no runs is not listed');
     } finally {
         await browser.close();
     }
