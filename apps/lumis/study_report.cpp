@@ -63,6 +63,10 @@ json checked_study(const std::filesystem::path& file) {
     require(study.is_object(), file, "/", "an object (a lumis study)");
     require(study.contains("lumis_study") && study["lumis_study"] == 1, file, "/lumis_study",
             "1 (the schema version this lumis reads)");
+    const json& resolution = study.value("resolution", json());
+    require(resolution.is_array() && resolution.size() == 2 && resolution[0].is_number_integer() &&
+                resolution[1].is_number_integer() && resolution[0] > 0 && resolution[1] > 0,
+            file, "/resolution", "[width, height] in pixels");
     require(study.contains("spp") && study["spp"].is_array(), file, "/spp",
             "an array of sample counts");
     require(study.contains("estimators") && study["estimators"].is_array(), file, "/estimators",

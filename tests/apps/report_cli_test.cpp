@@ -79,12 +79,19 @@ TEST_F(ReportCli, StudyJsonThatDoesNotParseIsAnError) {
 }
 
 TEST_F(ReportCli, AStudyOfAnotherSchemaIsAnError) {
-    write("study.json", R"({"lumis_study": 2, "spp": [1], "estimators": []})");
+    write("study.json",
+          R"({"lumis_study": 2, "resolution": [4, 4], "spp": [1], "estimators": []})");
     expect_bad_study("/lumis_study: expected 1");
 }
 
+TEST_F(ReportCli, AStudyWithoutItsResolutionIsAnError) {
+    write("study.json",
+          R"({"lumis_study": 1, "resolution": [0, 4], "spp": [1], "estimators": []})");
+    expect_bad_study("/resolution: expected [width, height] in pixels");
+}
+
 TEST_F(ReportCli, AnEstimatorWithoutItsSummaryIsAnError) {
-    write("study.json", R"({"lumis_study": 1, "spp": [1], "estimators": [
+    write("study.json", R"({"lumis_study": 1, "resolution": [4, 4], "spp": [1], "estimators": [
         {"id": "a", "name": "a", "runs": [], "summary": [{"spp": 1, "time_s": 0.1}],
          "images": {}}]})");
     expect_bad_study("/estimators/0/summary/0/rel_mse: expected a number");

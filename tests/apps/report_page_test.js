@@ -130,6 +130,29 @@ async function checkCrops(page) {
     const after = await page.$$eval('.crop', (c) => c.map((x) => x.dataset.crop));
     check(after.length >= 2 && after.every((c) => c === after[0]), `crops differ: ${after}`);
     check(after[0] !== before[0], 'a click did not move the crop');
+    const rendering = await page.$eval('.crop', (c) => getComputedStyle(c).imageRendering);
+    check(rendering === 'pixelated', `crops are drawn ${rendering}, not pixelated`);
+}
+
+// Each map's colour bar: the estimator's colormap, its ends the ranges of study.json.
+async function checkColourBars(page, study) {
+    const bars = await page.$$eval('#maps .card', (cards) => cards.map((c) => ({
+        id: c.dataset.id,
+        maps: [...c.querySelectorAll('.colourbar')].map((b) => ({
+            colormap: b.querySelector('.ramp').dataset.colormap,
+            ticks: [...b.querySelectorAll('.ticks span')].map((t) => t.textContent)}))})));
+    for (const e of study.estimators) {
+        const bar = bars.find((b) => b.id === e.id);
+        check(bar && bar.maps.length === 2, `maps: ${e.id} lacks its two colour bars`);
+        if (!bar) continue;
+        [e.images.rel_error_range, e.images.variance_range].forEach((range, i) => {
+            const m = bar.maps[i];
+            check(m.colormap === e.images.colormap, `maps: ${e.id} bar ${i} is ${m.colormap}`);
+            check(near(parseShown(m.ticks[0]), range[0], 0.005) &&
+                      near(parseShown(m.ticks[2]), range[1], 0.005),
+                  `maps: ${e.id} bar ${i} reads ${m.ticks} for ${range}`);
+        });
+    }
 }
 
 // The screenshot, decoded by the browser itself (a canvas in a blank page): its luminance
@@ -214,6 +237,7 @@ async function open(browser, dir) {
         await checkPlots(page, full.study);
         await checkCrops(page);
         await checkSlider(page, full.study);
+        await checkColourBars(page, full.study);
         await checkScreenshot(browser, page);
 
         // Interrupted: a run missing, and an estimator that has nothing yet.
