@@ -94,6 +94,9 @@ function(lumis_add_layer layer)
   # does not keep a layer from seeing the headers above it: the CTest test `layering` does that.
   target_include_directories(lumis_${layer} ${scope} ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(lumis_${layer} ${scope} ${arg_LAYERS} ${arg_PUBLIC})
+  # Position-independent, so that the Python module (a shared object) can link the same
+  # libraries as the CLI; the executables are position-independent (PIE) anyway.
+  set_target_properties(lumis_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
 lumis_add_layer(math)
@@ -135,16 +138,26 @@ add_library(lumis INTERFACE)
 list(TRANSFORM LUMIS_LAYERS PREPEND lumis_ OUTPUT_VARIABLE lumis_layer_targets)
 target_link_libraries(lumis INTERFACE ${lumis_layer_targets})
 
+# What the CLI and the Python module share (apps/lumis/render_setup.h): the render options and
+# how they become a scene, an integrator, a sampler and a film; no command-line parsing.
+add_library(lumis_render_setup STATIC apps/lumis/render_setup.cpp)
+target_include_directories(lumis_render_setup PUBLIC ${PROJECT_SOURCE_DIR}/apps/lumis)
+target_link_libraries(lumis_render_setup PUBLIC lumis_math lumis_samplers lumis_image lumis_scene
+                      lumis_render PRIVATE fmt::fmt)
+set_target_properties(lumis_render_setup PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # The CLI links the layers it includes, and the packages its own files include.
 file(GLOB LUMIS_APP_SOURCES CONFIGURE_DEPENDS apps/lumis/*.cpp)
+list(REMOVE_ITEM LUMIS_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/lumis/render_setup.cpp)
 add_executable(lumis_cli ${LUMIS_APP_SOURCES})
 set_target_properties(lumis_cli PROPERTIES OUTPUT_NAME lumis)
-target_link_libraries(lumis_cli PRIVATE lumis_math lumis_samplers lumis_image lumis_scene
-                      lumis_render CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
-                      Threads::Threads)
+target_link_libraries(lumis_cli PRIVATE lumis_render_setup lumis_math lumis_samplers lumis_image
+                      lumis_scene lumis_render CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                      TBB::tbb Threads::Threads)
 
 enable_testing()
 add_subdirectory(tests)
+
 if(LUMIS_FUZZ)
   add_subdirectory(fuzz)
 endif()

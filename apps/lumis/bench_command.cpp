@@ -20,7 +20,7 @@
 #include "allocation_counter.h"
 #include "commands.h"
 #include "lumis/math/error.h"
-#include "render_setup.h"
+#include "render_options.h"
 
 namespace lumis::cli {
 

@@ -22,7 +22,7 @@
 #include "lumis/render/error_spectrum.h"
 #include "lumis/render/interrupt.h"
 #include "point_plots.h"
-#include "render_setup.h"
+#include "render_options.h"
 
 namespace lumis::cli {
 

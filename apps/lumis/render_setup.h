@@ -1,8 +1,8 @@
-// What `render`, `demo` and `bench` share: the options that describe one render, how they are
-// registered on the command line, and how they turn into a scene, an integrator and a film.
+// What `render`, `demo`, `bench` and the Python module (python/) share: the options that
+// describe one render and how they turn into a scene, an integrator and a film. Built as the
+// library lumis_render_setup, without the command line (render_options.h registers the options
+// there), so that a render from Python is the command line's render bit for bit.
 #pragma once
-
-#include <CLI/CLI.hpp>
 
 #include <memory>
 #include <optional>
@@ -55,15 +55,6 @@ struct RenderSetup {
     std::optional<std::string> file_output;
 };
 
-// Records which render options `cmd` was given, after parsing (RenderSetup::given).
-void note_given_options(const CLI::App& cmd, RenderSetup& s);
-
-// Registers the sampling and scene options (everything but the scene argument and output).
-// The demo, which renders every strategy itself, leaves out --strategy and --heuristic.
-enum class StrategyOptions { registered, left_out };
-void add_render_options(CLI::App& cmd, RenderSetup& s,
-                        StrategyOptions strategy = StrategyOptions::registered);
-
 // Checks every option and builds the pieces; throws lumis::Error naming the bad option.
 // load_scene comes first: it applies the scene file's settings to `s` where the command line
 // gave none.
@@ -77,6 +68,14 @@ RenderOptions render_options(const RenderSetup& s);
 
 // The AOVs --aov names.
 std::vector<Aov> aov_list(const RenderSetup& s);
+
+// The film's mean and its layers (`variance`, then the technique and AOV layers), as an image
+// file or the Python module hands them out; with a crop window only that window.
+struct FilmImages {
+    Image mean;
+    std::vector<NamedLayer> layers;
+};
+FilmImages film_images(const Film& film, const PixelBounds& crop = {});
 
 // Writes the film's mean to `path`; an EXR also gets the `variance` layer and the film's
 // technique and AOV layers. With a crop window only that window is written.
