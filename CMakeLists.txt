@@ -158,6 +158,12 @@ target_link_libraries(lumis_cli PRIVATE lumis_render_setup lumis_math lumis_samp
 enable_testing()
 add_subdirectory(tests)
 
+# The Python module `lumis` (python/), for Debian's /usr/bin/python3 with pybind11-dev. Not in
+# the sanitizer build: an instrumented module cannot be loaded by an uninstrumented interpreter.
+option(LUMIS_PYTHON "Build the Python module (python/)" ON)
+if(LUMIS_PYTHON AND NOT LUMIS_SANITIZE)
+  add_subdirectory(python)
+endif()
 if(LUMIS_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -15,10 +15,10 @@
 #
 # Rules, with the table in cmake/lumis_layers.cmake (shared with the build):
 #   1. A file in src/lumis/<L>/ may include "lumis/<M>/..." only if M is L or M is listed in
-#      LUMIS_LAYER_ALLOWS_<L>. apps/lumis/ and bench/ count as layer "apps". A test in tests/<L>/
-#      counts as layer L (a layer's tests build without the layers after it); the helpers in
-#      tests/stats/ count as "sampling" (their users are the tests of sampling and above) and
-#      tests/support/ as "math" (used by every test).
+#      LUMIS_LAYER_ALLOWS_<L>. apps/lumis/, python/ (the Python module) and bench/ count as
+#      layer "apps". A test in tests/<L>/ counts as layer L (a layer's tests build without the
+#      layers after it); the helpers in tests/stats/ count as "sampling" (their users are the
+#      tests of sampling and above) and tests/support/ as "math" (used by every test).
 #   2. An include of "lumis/<M>/..." where M is no known layer, a file in a folder of src/lumis/
 #      or tests/ that the table does not know, and a relative include that climbs out of its
 #      folder ("../x.h", which would hide the layer) are violations too.
@@ -51,7 +51,7 @@ function(lumis_layer_of rel out)
   set(layer "")
   if(rel MATCHES "^src/lumis/([^/]+)/")
     set(layer "${CMAKE_MATCH_1}")
-  elseif(rel MATCHES "^(apps/lumis|bench)/")
+  elseif(rel MATCHES "^(apps/lumis|python|bench)/")
     set(layer apps)
   elseif(rel MATCHES "^tests/stats/")
     set(layer sampling)
@@ -68,7 +68,7 @@ endfunction()
 
 file(GLOB_RECURSE files RELATIVE "${LUMIS_SOURCE_DIR}"
      "${LUMIS_SOURCE_DIR}/src/lumis/*" "${LUMIS_SOURCE_DIR}/apps/lumis/*"
-     "${LUMIS_SOURCE_DIR}/tests/*" "${LUMIS_SOURCE_DIR}/bench/*")
+     "${LUMIS_SOURCE_DIR}/python/*" "${LUMIS_SOURCE_DIR}/tests/*" "${LUMIS_SOURCE_DIR}/bench/*")
 list(FILTER files INCLUDE REGEX "\\.(h|hh|hpp|hxx|inl|ipp|c|cc|cpp|cxx)$")
 list(SORT files)
 if(NOT files)

@@ -6,7 +6,8 @@
 #   math -> sampling -> { samplers, image, geometry, bsdfs }   (side by side: none includes another)
 #        -> textures (image, geometry)
 #        -> { materials, lights }                              (side by side)
-#        -> scene -> render -> apps (apps/lumis, the CLI; not a library)
+#        -> scene -> render -> apps (apps/lumis, the CLI, and python/, the Python module; not
+#                                   layer libraries)
 #
 # This file is read by two users, so the rule is written down once:
 #   - the root CMakeLists.txt, which refuses (at configure time) a layer target that links a layer
