@@ -17,10 +17,16 @@ set_target_properties(lumis_python PROPERTIES OUTPUT_NAME lumis
 target_link_libraries(lumis_python PRIVATE lumis_render_setup lumis fmt::fmt Threads::Threads)
 
 # The tests: pytest on python/tests/ (every binding against the C++ it calls, bad input, the
-# render against the CLI's).
+# render against the CLI's), and the lecture notebook executed through nbclient.
 add_test(NAME python
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/tests
          WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 set_tests_properties(python PROPERTIES LABELS unit TIMEOUT 300
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LUMIS_CLI=$<TARGET_FILE:lumis_cli>")
+add_test(NAME notebook
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.py
+                 ${PROJECT_SOURCE_DIR}/notebooks/monte-carlo-illumination.ipynb
+         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set_tests_properties(notebook PROPERTIES LABELS unit TIMEOUT 180
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;PYDEVD_DISABLE_FILE_VALIDATION=1")
