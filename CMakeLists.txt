@@ -58,6 +58,19 @@ find_package(ZLIB REQUIRED)
 # but their include directories stay out of the layers above (Embree stays inside geometry).
 include(cmake/lumis_layers.cmake)
 
+# Position-independent code, so that the Python module (a shared object) links the same
+# libraries as the CLI. Without semantic interposition: -fPIC alone lets any exported function
+# be replaced at load time, so g++ stops inlining and calling directly within a file, which cost
+# the CLI 4.4 % more instructions per render (callgrind, builtin:cornell-box 64x64, 4 spp);
+# lumis never interposes its own functions.
+function(lumis_position_independent target)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  get_target_property(type ${target} TYPE)
+  if(NOT type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  endif()
+endfunction()
+
 # lumis_add_layer(<layer> [LAYERS <layer>...] [PUBLIC <lib>...] [PRIVATE <lib>...])
 # Builds lumis_<layer> from src/lumis/<layer>/**/*.cpp: a static library, or an INTERFACE library
 # if the folder holds headers only.
@@ -94,9 +107,7 @@ function(lumis_add_layer layer)
   # does not keep a layer from seeing the headers above it: the CTest test `layering` does that.
   target_include_directories(lumis_${layer} ${scope} ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(lumis_${layer} ${scope} ${arg_LAYERS} ${arg_PUBLIC})
-  # Position-independent, so that the Python module (a shared object) can link the same
-  # libraries as the CLI; the executables are position-independent (PIE) anyway.
-  set_target_properties(lumis_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  lumis_position_independent(lumis_${layer})
 endfunction()
 
 lumis_add_layer(math)
@@ -144,7 +155,7 @@ add_library(lumis_render_setup STATIC apps/lumis/render_setup.cpp)
 target_include_directories(lumis_render_setup PUBLIC ${PROJECT_SOURCE_DIR}/apps/lumis)
 target_link_libraries(lumis_render_setup PUBLIC lumis_math lumis_samplers lumis_image lumis_scene
                       lumis_render PRIVATE fmt::fmt)
-set_target_properties(lumis_render_setup PROPERTIES POSITION_INDEPENDENT_CODE ON)
+lumis_position_independent(lumis_render_setup)
 
 # The CLI links the layers it includes, and the packages its own files include.
 file(GLOB LUMIS_APP_SOURCES CONFIGURE_DEPENDS apps/lumis/*.cpp)

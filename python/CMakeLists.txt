@@ -15,6 +15,9 @@ pybind11_add_module(lumis_python MODULE ${LUMIS_PYTHON_SOURCES})
 set_target_properties(lumis_python PROPERTIES OUTPUT_NAME lumis
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(lumis_python PRIVATE lumis_render_setup lumis fmt::fmt Threads::Threads)
+# The static libraries' symbols stay inside the module: not exported, so bound and called
+# directly, as in the CLI, rather than through the PLT (0.6 % of a render's instructions).
+target_link_options(lumis_python PRIVATE -Wl,--exclude-libs,ALL)
 
 # The tests: pytest on python/tests/ (every binding against the C++ it calls, bad input, the
 # render against the CLI's), and the lecture notebook executed through nbclient.
