@@ -89,36 +89,45 @@ std::string option_text(const std::string& name, py::handle value) {
     return text;
 }
 
-void set_option(RenderSetup& s, const std::string& name, py::handle value) {
-    for (const Option& o : kOptions) {
-        if (name != o.name) continue;
-        std::visit(
-            [&](auto field) {
-                using T = std::remove_reference_t<decltype(s.*field)>;
-                if constexpr (std::is_same_v<T, std::string>) {
-                    s.*field = option_text(name, value);
-                } else {
-                    // A bool is no number here, and a float no integer: no silent conversion.
-                    const bool ok =
-                        std::is_same_v<T, bool> ? py::isinstance<py::bool_>(value)
-                        : std::is_integral_v<T>
-                            ? py::isinstance<py::int_>(value) && !py::isinstance<py::bool_>(value)
-                            : py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value);
-                    if (!ok)
-                        throw py::type_error(fmt::format(
-                            "render: {} expects {}, got {}", name,
+// Whether a Python value may set an option of type T: a bool is no number here, and a float no
+// integer (no silent conversion); NumPy's integers and floats count as Python's.
+template <class T>
+bool fits(py::handle v) {
+    if (py::isinstance<py::bool_>(v)) return std::is_same_v<T, bool>;
+    if constexpr (std::is_same_v<T, bool>)
+        return false;
+    else if constexpr (std::is_integral_v<T>)
+        return PyIndex_Check(v.ptr());
+    else
+        return PyIndex_Check(v.ptr()) || PyFloat_Check(v.ptr()) || py::hasattr(v, "__float__");
+}
+
+template <class T>
+void assign(T& field, const std::string& name, py::handle value) {
+    if constexpr (std::is_same_v<T, std::string>) {
+        field = option_text(name, value);
+    } else {
+        if (!fits<T>(value))
+            throw py::type_error(
+                fmt::format("render: {} expects {}, got {}", name,
                             std::is_same_v<T, bool> ? "a bool"
                             : std::is_integral_v<T> ? "an int"
                                                     : "a number",
                             std::string(py::str(py::type::of(value).attr("__name__")))));
-                    if constexpr (std::is_same_v<T, uint64_t>) {
-                        if (value.cast<py::int_>() < py::int_(0))
-                            throw py::value_error(name + " must be >= 0");
-                    }
-                    s.*field = value.cast<T>();
-                }
-            },
-            o.field);
+        try {
+            field = value.cast<T>();
+        } catch (const py::cast_error&) { // out of the type's range (a negative seed, 2**70)
+            PyErr_Clear();
+            throw py::value_error(
+                fmt::format("render: {} = {} is out of range", name, std::string(py::str(value))));
+        }
+    }
+}
+
+void set_option(RenderSetup& s, const std::string& name, py::handle value) {
+    for (const Option& o : kOptions) {
+        if (name != o.name) continue;
+        std::visit([&](auto field) { assign(s.*field, name, value); }, o.field);
         std::string option = "--" + name;
         std::replace(option.begin(), option.end(), '_', '-');
         s.given.insert(option);

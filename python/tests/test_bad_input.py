@@ -58,6 +58,10 @@ def test_bad_render_options():
         lumis.render("cornell-box", spp=2.5)
     with pytest.raises(ValueError, match="--spp must be >= 1"):
         lumis.render("cornell-box", spp=0)
+    with pytest.raises(ValueError, match="seed = -1 is out of range"):
+        lumis.render("cornell-box", seed=-1)
+    with pytest.raises(TypeError, match="quiet expects a bool, got int"):
+        lumis.render("cornell-box", quiet=1)
     with pytest.raises(ValueError, match="strategy"):
         lumis.render("cornell-box", strategy="bdpt", spp=1, resolution=(4, 4))
     with pytest.raises(ValueError, match="no-such-scene"):

@@ -47,8 +47,9 @@ def assert_same_film(mine, cli_film):
 
 
 @pytest.mark.parametrize("options,args", [
-    (dict(spp=4, resolution=(40, 30), max_depth=3, seed=7),
-     ["--spp", "4", "--resolution", "40x30", "--max-depth", "3", "--seed", "7"]),
+    (dict(spp=np.int64(4), resolution=(40, 30), max_depth=3, seed=7, clamp=np.float32(20)),
+     ["--spp", "4", "--resolution", "40x30", "--max-depth", "3", "--seed", "7", "--clamp",
+      "20"]),
     (dict(spp=3, resolution="32x24", integrator="direct", strategy="light", sampler="sobol",
           randomize="owen", light_sampling="area", filter="gaussian", threads=1),
      ["--spp", "3", "--resolution", "32x24", "--integrator", "direct", "--strategy", "light",
