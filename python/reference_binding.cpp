@@ -140,11 +140,19 @@ void bind_bench_loops(py::module_& m) {
               const float *o = wo.data(), *l = ul.data(), *uu = u.data();
               const size_t n = size_t(wo.shape(0));
               py::gil_scoped_release release;
+              // The outputs of PyBsdf::sample, in std::vectors.
               return seconds([&] {
-                  std::vector<std::optional<BsdfSample>> s(n);
-                  for (size_t i = 0; i < n; ++i)
-                      s[i] = b.bsdf().sample(load3(o + 3 * i), l[i], load2(uu + 2 * i));
-                  if (s[n / 2] && !(s[n / 2]->pdf >= 0)) throw std::logic_error("unreachable");
+                  std::vector<Vec3> wi(n), f(n);
+                  std::vector<float> pdf(n), eta(n);
+                  std::vector<uint8_t> flags(n), valid(n);
+                  for (size_t i = 0; i < n; ++i) {
+                      const auto s = b.bsdf().sample(load3(o + 3 * i), l[i], load2(uu + 2 * i));
+                      valid[i] = s.has_value();
+                      const BsdfSample r = s.value_or(BsdfSample{{}, {}, 0, 0, 0});
+                      wi[i] = r.wi, f[i] = {r.f.r, r.f.g, r.f.b}, pdf[i] = r.pdf;
+                      flags[i] = r.flags, eta[i] = r.eta;
+                  }
+                  if (!(pdf[n / 2] >= 0)) throw std::logic_error("unreachable: keeps the loop");
               });
           });
 }
