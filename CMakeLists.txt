@@ -58,6 +58,19 @@ find_package(ZLIB REQUIRED)
 # but their include directories stay out of the layers above (Embree stays inside geometry).
 include(cmake/lumis_layers.cmake)
 
+# Position-independent code, so that the Python module (a shared object) links the same
+# libraries as the CLI. Without semantic interposition: -fPIC alone lets any exported function
+# be replaced at load time, so g++ stops inlining and calling directly within a file, which cost
+# the CLI 4.4 % more instructions per render (callgrind, builtin:cornell-box 64x64, 4 spp);
+# lumis never interposes its own functions.
+function(lumis_position_independent target)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  get_target_property(type ${target} TYPE)
+  if(NOT type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  endif()
+endfunction()
+
 # lumis_add_layer(<layer> [LAYERS <layer>...] [PUBLIC <lib>...] [PRIVATE <lib>...])
 # Builds lumis_<layer> from src/lumis/<layer>/**/*.cpp: a static library, or an INTERFACE library
 # if the folder holds headers only.
@@ -94,6 +107,7 @@ function(lumis_add_layer layer)
   # does not keep a layer from seeing the headers above it: the CTest test `layering` does that.
   target_include_directories(lumis_${layer} ${scope} ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(lumis_${layer} ${scope} ${arg_LAYERS} ${arg_PUBLIC})
+  lumis_position_independent(lumis_${layer})
 endfunction()
 
 lumis_add_layer(math)
@@ -135,18 +149,34 @@ add_library(lumis INTERFACE)
 list(TRANSFORM LUMIS_LAYERS PREPEND lumis_ OUTPUT_VARIABLE lumis_layer_targets)
 target_link_libraries(lumis INTERFACE ${lumis_layer_targets})
 
+# What the CLI and the Python module share (apps/lumis/render_setup.h): the render options and
+# how they become a scene, an integrator, a sampler and a film; no command-line parsing.
+add_library(lumis_render_setup STATIC apps/lumis/render_setup.cpp)
+target_include_directories(lumis_render_setup PUBLIC ${PROJECT_SOURCE_DIR}/apps/lumis)
+target_link_libraries(lumis_render_setup PUBLIC lumis_math lumis_samplers lumis_image lumis_scene
+                      lumis_render PRIVATE fmt::fmt)
+lumis_position_independent(lumis_render_setup)
+
 # The CLI links the layers it includes, and the packages its own files include.
 file(GLOB LUMIS_APP_SOURCES CONFIGURE_DEPENDS apps/lumis/*.cpp)
 include(cmake/lumis_report.cmake)
+list(REMOVE_ITEM LUMIS_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/lumis/render_setup.cpp)
 add_executable(lumis_cli ${LUMIS_APP_SOURCES} ${LUMIS_REPORT_DIR}/report_assets.cpp)
 target_include_directories(lumis_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/lumis)
 set_target_properties(lumis_cli PROPERTIES OUTPUT_NAME lumis)
-target_link_libraries(lumis_cli PRIVATE lumis_math lumis_samplers lumis_image lumis_scene
-                      lumis_render CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
-                      Threads::Threads)
+target_link_libraries(lumis_cli PRIVATE lumis_render_setup lumis_math lumis_samplers lumis_image
+                      lumis_scene lumis_render CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                      TBB::tbb Threads::Threads)
 
 enable_testing()
 add_subdirectory(tests)
+
+# The Python module `lumis` (python/), for Debian's /usr/bin/python3 with pybind11-dev. Not in
+# the sanitizer build: an instrumented module cannot be loaded by an uninstrumented interpreter.
+option(LUMIS_PYTHON "Build the Python module (python/)" ON)
+if(LUMIS_PYTHON AND NOT LUMIS_SANITIZE)
+  add_subdirectory(python)
+endif()
 if(LUMIS_FUZZ)
   add_subdirectory(fuzz)
 endif()
