@@ -101,6 +101,24 @@ lumis_add_layer(math)
 # overrides it at run time.
 target_compile_definitions(lumis_math PRIVATE
   LUMIS_DEFAULT_SPECTRA_DIR="${CMAKE_SOURCE_DIR}/../shared/spectra")
+# The RGB → spectrum coefficient table of sRGB (math/rgb_to_spectrum_table.h), fitted by lumis'
+# own Gauss–Newton fit when the build starts and read at run time (env LUMIS_RGB_TABLE
+# overrides the path). The generator compiles the fit's few sources itself rather than linking
+# lumis_math, so the table is refitted only when those change. docs/design.md gives the timings.
+set(LUMIS_RGB_TABLE_SOURCES rgb_to_spectrum_table spectrum_to_rgb cie cgats piecewise_linear_spectrum)
+list(TRANSFORM LUMIS_RGB_TABLE_SOURCES REPLACE "(.+)" "${PROJECT_SOURCE_DIR}/src/lumis/math/\\1.cpp")
+set(LUMIS_RGB_TABLE ${PROJECT_BINARY_DIR}/srgb_to_spectrum_table.bin)
+add_executable(fit_rgb_table tools/fit_rgb_table.cpp ${LUMIS_RGB_TABLE_SOURCES})
+target_include_directories(fit_rgb_table PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(fit_rgb_table PRIVATE LUMIS_DEFAULT_RGB_TABLE="${LUMIS_RGB_TABLE}")
+target_link_libraries(fit_rgb_table PRIVATE Threads::Threads)
+add_custom_command(OUTPUT ${LUMIS_RGB_TABLE}
+                   COMMAND fit_rgb_table 32 ${LUMIS_RGB_TABLE}
+                   DEPENDS fit_rgb_table
+                   COMMENT "Fitting the sRGB → spectrum table (32³ × 3)")
+add_custom_target(lumis_rgb_table DEPENDS ${LUMIS_RGB_TABLE})
+target_compile_definitions(lumis_math PRIVATE LUMIS_DEFAULT_RGB_TABLE="${LUMIS_RGB_TABLE}")
+add_dependencies(lumis_math lumis_rgb_table)
 # sampling/stats/ (the chi-square kit, header-only) formats its reports with fmt.
 lumis_add_layer(sampling  LAYERS math PUBLIC fmt::fmt)
 lumis_add_layer(samplers  LAYERS math sampling)

@@ -36,6 +36,8 @@ struct Weights {
     // D65 · (M x̄)_i / ∫ D65 (M x̄)_i: so that reflectance_to_rgb(s)_i = ∫ s · reflectance_i.
     // (∫ D65 ȳ of the formula cancels in the division by c(1).)
     std::array<Curve, 3> reflectance;
+    // The same with the trapezoid weights folded in, for reflectance_weights().
+    std::array<Curve, 3> reflectance_trapezoid;
 };
 
 Weights make_weights() {
@@ -52,6 +54,8 @@ Weights make_weights() {
         w.reflectance[c].resize(cie::kSamples);
         for (int i = 0; i < cie::kSamples; ++i)
             w.reflectance[c][i] = d65[i] * w.rgb_bar[c][i] / white;
+        w.reflectance_trapezoid[c] = w.reflectance[c];
+        for (int i = 0; i < cie::kSamples; ++i) w.reflectance_trapezoid[c][i] *= trapezoid(i);
     }
     return w;
 }
@@ -68,6 +72,10 @@ Rgb reflectance_to_rgb(const PiecewiseLinearSpectrum& s) {
     const Curve v = sampled(s);
     return {float(integral(v, w.reflectance[0])), float(integral(v, w.reflectance[1])),
             float(integral(v, w.reflectance[2]))};
+}
+
+const std::array<std::vector<double>, 3>& reflectance_weights() {
+    return weights().reflectance_trapezoid;
 }
 
 Rgb illuminant_to_rgb(const PiecewiseLinearSpectrum& s) {

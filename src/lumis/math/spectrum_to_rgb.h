@@ -29,6 +29,9 @@
 //   A spectrum with ∫ s ȳ ≤ 0 (e.g. zero everywhere) gives black.
 #pragma once
 
+#include <array>
+#include <vector>
+
 #include "lumis/math/piecewise_linear_spectrum.h"
 #include "lumis/math/rgb.h"
 
@@ -36,5 +39,10 @@ namespace lumis {
 
 Rgb reflectance_to_rgb(const PiecewiseLinearSpectrum& s);
 Rgb illuminant_to_rgb(const PiecewiseLinearSpectrum& s);
+
+// The reflectance reduction as weights: reflectance_to_rgb(s)_i = Σ_n s(λ_n) w_i[n] over the
+// integration grid λ_n = cie::kLambdaMin + n (trapezoid weights folded in). The RGB → spectrum fit
+// (rgb_to_spectrum_table.h) inverts exactly this map.
+const std::array<std::vector<double>, 3>& reflectance_weights();
 
 } // namespace lumis

@@ -9,8 +9,12 @@
 // mode. docs/design.md gives the reasons.
 #pragma once
 
+#include <array>
+
 #include "lumis/math/rgb.h"
+#include "lumis/math/sampled_spectrum.h"
 #include "lumis/math/spectrum.h"
+#include "lumis/math/visible_wavelengths.h"
 
 namespace lumis {
 
@@ -18,10 +22,50 @@ namespace lumis {
 // a reflectance is bounded by 1, an emission by nothing and is multiplied by the illuminant.
 enum class ColorRole { reflectance, unbounded, illuminant };
 
-struct SampledWavelengths {
+class SampledWavelengths {
+  public:
     // RGB mode: no wavelengths are sampled; the Spectrum lanes are R, G and B.
     static SampledWavelengths rgb() { return {}; }
-    bool spectral() const { return false; }
+
+    // Spectral mode: four wavelengths from one number u ∈ [0, 1), stratified as pbrt-v4 does
+    // (SampledWavelengths::SampleVisible): u_i = u + i/4 wrapped into [0, 1), λ_i =
+    // sample_visible_wavelengths(u_i). Each λ_i alone has density p(λ); together they cover the
+    // four quarters of the CDF once each, so the film's estimate ¼ Σ f(λ_i) / p(λ_i) is unbiased
+    // with less variance than four independent draws.
+    static SampledWavelengths sample_visible(float u) {
+        SampledWavelengths w;
+        w.spectral_ = true;
+        for (int i = 0; i < kSpectrumSamples; ++i) {
+            float ui = u + float(i) / kSpectrumSamples;
+            if (ui >= 1) ui -= 1;
+            w.lambda_[i] = sample_visible_wavelengths(ui);
+            w.pdf_[i] = visible_wavelengths_pdf(w.lambda_[i]);
+        }
+        return w;
+    }
+
+    bool spectral() const { return spectral_; }
+    float lambda(int i) const { return lambda_[i]; }
+    // The density of λ_i, 0 once terminate_secondary() has dropped it.
+    float pdf(int i) const { return pdf_[i]; }
+
+    // At a wavelength-dependent event (refraction with an η that varies with λ) only λ_0 can go
+    // on: the others' pdfs become 0 and λ_0's is divided by 4, as pbrt-v4's TerminateSecondary,
+    // so the film's ¼ Σ f/p still estimates the same integral from λ_0 alone (its weight ×4).
+    void terminate_secondary() {
+        if (secondary_terminated()) return;
+        for (int i = 1; i < kSpectrumSamples; ++i) pdf_[i] = 0;
+        pdf_[0] /= kSpectrumSamples;
+    }
+    bool secondary_terminated() const {
+        for (int i = 1; i < kSpectrumSamples; ++i)
+            if (pdf_[i] != 0) return false;
+        return spectral_;
+    }
+
+  private:
+    bool spectral_ = false;
+    std::array<float, kSpectrumSamples> lambda_{}, pdf_{};
 };
 
 // A scene colour as a Spectrum at these wavelengths (in RGB mode: the same three numbers).

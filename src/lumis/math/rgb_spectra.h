@@ -1,0 +1,58 @@
+// The spectra of RGB scene colours in spectral mode, with pbrt-v4's semantics
+// (RGBAlbedoSpectrum, RGBUnboundedSpectrum, RGBIlluminantSpectrum; PBRT 4th ed., sec. 4.6.6),
+// each a sigmoid polynomial of Jakob & Hanika (rgb_sigmoid_polynomial.h) for the colour:
+//
+//   RgbAlbedoSpectrum(c)       s(λ) = S(c)(λ), c ∈ [0, 1]³: a reflectance, bounded by 1.
+//   RgbUnboundedSpectrum(c)    s(λ) = 2m · S(c / 2m)(λ), m = max(c): any non-negative colour
+//                              (η, emission scale); c / 2m has its largest component ½, so the
+//                              fit stays away from the steep edges near 0 and 1.
+//   RgbIlluminantSpectrum(c)   s(λ) = 2m · S(c / 2m)(λ) · D65(λ) / ∫ D65 ȳ dλ: a light's colour
+//                              times the colour space's illuminant, normalised to luminance 1 for
+//                              c = (1, 1, 1), which folds in the 1 / SpectrumToPhotometric(D65)
+//                              that pbrt-v4's lights apply to their RGB colours.
+//
+// The coefficients come from RgbToSpectrumTable::fitted (the table refined at the colour): these
+// are built once per scene colour. Negative components are clamped to 0, as pbrt-v4's colour
+// inputs must be non-negative.
+#pragma once
+
+#include "lumis/math/rgb.h"
+#include "lumis/math/rgb_sigmoid_polynomial.h"
+#include "lumis/math/sampled_spectrum.h"
+#include "lumis/math/wavelengths.h"
+
+namespace lumis {
+
+class RgbAlbedoSpectrum {
+  public:
+    explicit RgbAlbedoSpectrum(Rgb c);
+    float operator()(float lambda_nm) const { return p_(lambda_nm); }
+    SampledSpectrum sample(const SampledWavelengths& lambda) const;
+    const RgbSigmoidPolynomial& polynomial() const { return p_; }
+
+  private:
+    RgbSigmoidPolynomial p_;
+};
+
+class RgbUnboundedSpectrum {
+  public:
+    explicit RgbUnboundedSpectrum(Rgb c);
+    float operator()(float lambda_nm) const { return scale_ * p_(lambda_nm); }
+    SampledSpectrum sample(const SampledWavelengths& lambda) const;
+
+  private:
+    float scale_;
+    RgbSigmoidPolynomial p_;
+};
+
+class RgbIlluminantSpectrum {
+  public:
+    explicit RgbIlluminantSpectrum(Rgb c);
+    float operator()(float lambda_nm) const;
+    SampledSpectrum sample(const SampledWavelengths& lambda) const;
+
+  private:
+    RgbUnboundedSpectrum colour_;
+};
+
+} // namespace lumis
