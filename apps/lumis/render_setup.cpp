@@ -113,6 +113,11 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
                    "scale sample values down to at most this (0: off); biased, it trades "
                    "fireflies' energy for less noise")
         ->capture_default_str();
+    cmd.add_flag("--spectral", s.spectral,
+                 "carry radiance as four sampled wavelengths per camera sample (as pbrt-v4 "
+                 "renders) instead of R, G, B: scene colours become smooth spectra (Jakob & "
+                 "Hanika 2019) and the film integrates CIE XYZ; differs from RGB by a few % "
+                 "where saturated colours interreflect or lights are strongly coloured");
     cmd.add_option("--filter", s.filter,
                    "pixel filter: box|triangle|gaussian|mitchell, by filter importance sampling")
         ->capture_default_str();
@@ -281,6 +286,7 @@ RenderOptions render_options(const RenderSetup& s) {
     if (!(s.clamp >= 0) || !std::isfinite(s.clamp))
         throw Error(fmt::format("--clamp must be finite and >= 0 (0: off), got {}", s.clamp));
     o.clamp = s.clamp;
+    o.spectral = s.spectral;
     o.spp = s.spp;
     o.threads = s.threads;
     o.progress = !s.quiet && stderr_is_terminal();

@@ -43,6 +43,7 @@ struct RenderSetup {
     std::string vndf = "heitz";
     std::string layered_exit_weight = "pbrt-v4";
     float clamp = 0;
+    bool spectral = false;
     std::string filter = "box";
     float filter_radius = 0; // 0: the filter's own default
     std::string crop;        // "X0,X1,Y0,Y1", empty for the whole image

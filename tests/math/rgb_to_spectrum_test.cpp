@@ -151,6 +151,26 @@ TEST(RgbToSpectrum, SigmoidPolynomialMaximum) {
     EXPECT_EQ(sigmoid(-INFINITY), 0);
 }
 
+TEST(RgbToSpectrum, PerEvaluationLiftIsTheInterpolatedSpectrumCachedOrNot) {
+    const SampledWavelengths w = SampledWavelengths::sample_visible(0.3f);
+    // More colours than the cache has slots, twice over: misses, hits and evictions.
+    for (int pass = 0; pass < 2; ++pass)
+        for (Rgb c : gamut_grid(6)) {
+            const Rgb e = c * 3.0f;
+            EXPECT_EQ(lift_interpolated(c, ColorRole::reflectance, w),
+                      RgbAlbedoSpectrum(c, kInterpolated).sample(w));
+            EXPECT_EQ(lift_interpolated(e, ColorRole::unbounded, w),
+                      RgbUnboundedSpectrum(e, kInterpolated).sample(w));
+            EXPECT_EQ(lift_interpolated(e, ColorRole::illuminant, w),
+                      RgbIlluminantSpectrum(e, kInterpolated).sample(w));
+        }
+    // to_spectrum reads the mode: RGB lanes (G repeated) or the lifted spectrum.
+    EXPECT_EQ(to_spectrum(Rgb(0.1f, 0.2f, 0.3f), SampledWavelengths::rgb()),
+              Spectrum(0.1f, 0.2f, 0.3f, 0.2f));
+    EXPECT_EQ(to_spectrum(Rgb(0.1f, 0.2f, 0.3f), w, ColorRole::illuminant),
+              RgbIlluminantSpectrum(Rgb(0.1f, 0.2f, 0.3f), kInterpolated).sample(w));
+}
+
 class RgbTableFile : public ::testing::Test {
   protected:
     std::string path(const char* name) {

@@ -137,8 +137,8 @@ TEST(SpectralFilm, BlackbodyMatchesPlancksLawIntegrated) {
         }
         struct Planck {
             double t;
-            SampledSpectrum sample(const SampledWavelengths& w) const {
-                SampledSpectrum s;
+            Spectrum sample(const SampledWavelengths& w) const {
+                Spectrum s;
                 for (int i = 0; i < 4; ++i) s[i] = float(planck(w.lambda(i), t) * 1e-13);
                 return s;
             }

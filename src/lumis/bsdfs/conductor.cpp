@@ -16,7 +16,7 @@ namespace {
 Vec3 upper(Vec3 w, float side) { return {w.x, w.y, w.z * side}; }
 
 bool valid(Spectrum s, bool positive) {
-    for (int c = 0; c < 3; ++c)
+    for (int c = 0; c < kSpectrumSamples; ++c)
         if (!std::isfinite(s[c]) || (positive ? !(s[c] > 0) : !(s[c] >= 0))) return false;
     return true;
 }
@@ -35,11 +35,10 @@ ConductorBsdf::ConductorBsdf(const MicrofacetDistribution& distribution, Spectru
 // F = k²/(4 + k²) = (4r/(1 − r)) / (4/(1 − r)) = r.
 ConductorBsdf ConductorBsdf::from_reflectance(const MicrofacetDistribution& distribution,
                                               Spectrum reflectance) {
-    Spectrum k;
-    for (int c = 0; c < 3; ++c) {
-        const float r = std::clamp(reflectance[c], 0.0f, 0.9999f);
-        (c == 0 ? k.r : c == 1 ? k.g : k.b) = 2.0f * std::sqrt(r) / std::sqrt(1.0f - r);
-    }
+    const Spectrum k = map_lanes(reflectance, [](float r) {
+        r = std::clamp(r, 0.0f, 0.9999f);
+        return 2.0f * std::sqrt(r) / std::sqrt(1.0f - r);
+    });
     return ConductorBsdf(distribution, Spectrum(1.0f), k);
 }
 

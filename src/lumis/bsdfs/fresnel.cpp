@@ -61,8 +61,9 @@ float fresnel_conductor(float cos_i, float eta, float k) {
 }
 
 Spectrum fresnel_conductor(float cos_i, Spectrum eta, Spectrum k) {
-    return {fresnel_conductor(cos_i, eta.r, k.r), fresnel_conductor(cos_i, eta.g, k.g),
-            fresnel_conductor(cos_i, eta.b, k.b)};
+    Spectrum f;
+    for (int i = 0; i < kSpectrumSamples; ++i) f[i] = fresnel_conductor(cos_i, eta[i], k[i]);
+    return f;
 }
 
 } // namespace lumis

@@ -41,10 +41,10 @@ const Bsdf* CoatedConductorMaterial::bsdf(const SurfaceInteraction& si,
             x = std::min(x, 0.9999f);
             return 2 * std::sqrt(x) / std::sqrt(1 - x);
         };
-        k = Spectrum(k_of(r.r), k_of(r.g), k_of(r.b));
+        k = map_lanes(r, k_of);
     } else {
         const Spectrum e = unbounded_at(*conductor_.eta, ctx, lambda);
-        eta = Spectrum(std::max(e.r, 1e-4f), std::max(e.g, 1e-4f), std::max(e.b, 1e-4f));
+        eta = map_lanes(e, [](float x) { return std::max(x, 1e-4f); });
         k = unbounded_at(*conductor_.k, ctx, lambda);
     }
     const float inv = 1 / coat_.eta;

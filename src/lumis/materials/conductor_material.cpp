@@ -16,7 +16,7 @@ const Bsdf* ConductorMaterial::bsdf(const SurfaceInteraction& si, const SampledW
             ConductorBsdf::from_reflectance(d, reflectance_at(*in_.reflectance, ctx, lambda)));
     // η must stay positive for the Fresnel term; a texture reading 0 gets a tiny η.
     const Spectrum e = unbounded_at(*in_.eta, ctx, lambda);
-    const Spectrum eta(std::max(e.r, 1e-4f), std::max(e.g, 1e-4f), std::max(e.b, 1e-4f));
+    const Spectrum eta = map_lanes(e, [](float x) { return std::max(x, 1e-4f); });
     return scratch.make<ConductorBsdf>(d, eta, unbounded_at(*in_.k, ctx, lambda));
 }
 

@@ -11,23 +11,27 @@
 //                              c = (1, 1, 1), which folds in the 1 / SpectrumToPhotometric(D65)
 //                              that pbrt-v4's lights apply to their RGB colours.
 //
-// The coefficients come from RgbToSpectrumTable::fitted (the table refined at the colour): these
-// are built once per scene colour. Negative components are clamped to 0, as pbrt-v4's colour
-// inputs must be non-negative.
+// The coefficients come from RgbToSpectrumTable::fitted (the table refined at the colour: the
+// round trip within 1e-5, ≈ 60 µs) for a colour built once, or from the interpolated table
+// (RgbFit::interpolated: ≈ 1.6e-2 at worst, near white) for one lifted per evaluation.
+// Negative components are clamped to 0, as pbrt-v4's colour inputs must be non-negative.
 #pragma once
 
 #include "lumis/math/rgb.h"
 #include "lumis/math/rgb_sigmoid_polynomial.h"
-#include "lumis/math/sampled_spectrum.h"
+#include "lumis/math/spectrum.h"
 #include "lumis/math/wavelengths.h"
 
 namespace lumis {
 
+enum class RgbFit { fitted, interpolated };
+inline constexpr RgbFit kInterpolated = RgbFit::interpolated;
+
 class RgbAlbedoSpectrum {
   public:
-    explicit RgbAlbedoSpectrum(Rgb c);
+    explicit RgbAlbedoSpectrum(Rgb c, RgbFit fit = RgbFit::fitted);
     float operator()(float lambda_nm) const { return p_(lambda_nm); }
-    SampledSpectrum sample(const SampledWavelengths& lambda) const;
+    Spectrum sample(const SampledWavelengths& lambda) const;
     const RgbSigmoidPolynomial& polynomial() const { return p_; }
 
   private:
@@ -36,9 +40,9 @@ class RgbAlbedoSpectrum {
 
 class RgbUnboundedSpectrum {
   public:
-    explicit RgbUnboundedSpectrum(Rgb c);
+    explicit RgbUnboundedSpectrum(Rgb c, RgbFit fit = RgbFit::fitted);
     float operator()(float lambda_nm) const { return scale_ * p_(lambda_nm); }
-    SampledSpectrum sample(const SampledWavelengths& lambda) const;
+    Spectrum sample(const SampledWavelengths& lambda) const;
 
   private:
     float scale_;
@@ -47,12 +51,20 @@ class RgbUnboundedSpectrum {
 
 class RgbIlluminantSpectrum {
   public:
-    explicit RgbIlluminantSpectrum(Rgb c);
+    explicit RgbIlluminantSpectrum(Rgb c, RgbFit fit = RgbFit::fitted);
     float operator()(float lambda_nm) const;
-    SampledSpectrum sample(const SampledWavelengths& lambda) const;
+    Spectrum sample(const SampledWavelengths& lambda) const;
 
   private:
     RgbUnboundedSpectrum colour_;
 };
+
+// The spectrum of colour c in `role` (reflectance: RgbAlbedoSpectrum, unbounded:
+// RgbUnboundedSpectrum, illuminant: RgbIlluminantSpectrum) at the four wavelengths, from the
+// interpolated table: to_spectrum()'s spectral mode, which runs per evaluation. The coefficients
+// of the last colours each thread lifted are kept (64 slots by a hash of the colour), so a
+// constant colour costs its table look-up once; a cache hit returns the same coefficients a miss
+// computes, so the image does not depend on the cache.
+Spectrum lift_interpolated(Rgb c, ColorRole role, const SampledWavelengths& lambda);
 
 } // namespace lumis

@@ -18,7 +18,7 @@ const MatchingFunctions& matching_functions() {
 
 } // namespace
 
-cie::Xyz to_xyz(const SampledSpectrum& radiance, const SampledWavelengths& lambda) {
+cie::Xyz to_xyz(const Spectrum& radiance, const SampledWavelengths& lambda) {
     const MatchingFunctions& m = matching_functions();
     cie::Xyz xyz{};
     for (int i = 0; i < kSpectrumSamples; ++i) {
@@ -30,7 +30,7 @@ cie::Xyz to_xyz(const SampledSpectrum& radiance, const SampledWavelengths& lambd
     return xyz;
 }
 
-Rgb to_linear_srgb(const SampledSpectrum& radiance, const SampledWavelengths& lambda) {
+Rgb to_linear_srgb(const Spectrum& radiance, const SampledWavelengths& lambda) {
     const auto rgb = cie::xyz_to_linear_srgb(to_xyz(radiance, lambda));
     return {float(rgb[0]), float(rgb[1]), float(rgb[2])};
 }

@@ -13,12 +13,12 @@
 
 #include "lumis/math/cie.h"
 #include "lumis/math/rgb.h"
-#include "lumis/math/sampled_spectrum.h"
+#include "lumis/math/spectrum.h"
 #include "lumis/math/wavelengths.h"
 
 namespace lumis {
 
-cie::Xyz to_xyz(const SampledSpectrum& radiance, const SampledWavelengths& lambda);
-Rgb to_linear_srgb(const SampledSpectrum& radiance, const SampledWavelengths& lambda);
+cie::Xyz to_xyz(const Spectrum& radiance, const SampledWavelengths& lambda);
+Rgb to_linear_srgb(const Spectrum& radiance, const SampledWavelengths& lambda);
 
 } // namespace lumis

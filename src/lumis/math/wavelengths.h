@@ -1,18 +1,16 @@
 // SampledWavelengths: the wavelengths a camera sample carries, and the one place where scene
 // colours (Rgb) become what transport carries (Spectrum) and back.
 //
-// lumis renders in RGB today. The spectral mode to come (a few wavelengths per camera sample, as
-// pbrt-v4 renders) is a run-time choice, not a template parameter of the transport code: every
-// material, BSDF, light and the film already take a SampledWavelengths (as pbrt-v4's GetBSDF(…,
-// lambda) and SampleLi(…, lambda) do), Spectrum becomes a fixed four-lane value whose lanes are
-// R, G, B in RGB mode and four wavelengths in spectral mode, and the conversions below read the
-// mode. docs/design.md gives the reasons.
+// RGB and spectral rendering are a run-time choice, not a template parameter of the transport
+// code: every material, BSDF, light and the film take a SampledWavelengths (as pbrt-v4's
+// GetBSDF(…, lambda) and SampleLi(…, lambda) do), Spectrum is a fixed four-lane value whose lanes
+// are R, G, B (and G again) in RGB mode and four wavelengths in spectral mode, and only the
+// conversions below read the mode. docs/design.md gives the reasons and the measurements.
 #pragma once
 
 #include <array>
 
 #include "lumis/math/rgb.h"
-#include "lumis/math/sampled_spectrum.h"
 #include "lumis/math/spectrum.h"
 #include "lumis/math/visible_wavelengths.h"
 
@@ -68,12 +66,25 @@ class SampledWavelengths {
     std::array<float, kSpectrumSamples> lambda_{}, pdf_{};
 };
 
+// The spectral mode's conversions (wavelengths.cpp): the colour's Jakob–Hanika spectrum
+// (rgb_spectra.h, from the interpolated table) at the four wavelengths, and the film's
+// XYZ → linear sRGB of the four values (sampled_spectrum_to_rgb.h).
+Spectrum spectral_lift(Rgb c, const SampledWavelengths& lambda, ColorRole role);
+Rgb spectral_film_rgb(const Spectrum& s, const SampledWavelengths& lambda);
+
 // A scene colour as a Spectrum at these wavelengths (in RGB mode: the same three numbers).
-inline Spectrum to_spectrum(Rgb c, const SampledWavelengths&, ColorRole = ColorRole::reflectance) {
+inline Spectrum to_spectrum(Rgb c, const SampledWavelengths& lambda,
+                            ColorRole role = ColorRole::reflectance) {
+    if (lambda.spectral()) [[unlikely]]
+        return spectral_lift(c, lambda, role);
     return {c.r, c.g, c.b};
 }
 
 // What a camera sample's radiance adds to the image (in RGB mode: the same three numbers).
-inline Rgb to_rgb(Spectrum s, const SampledWavelengths&) { return {s.r, s.g, s.b}; }
+inline Rgb to_rgb(Spectrum s, const SampledWavelengths& lambda) {
+    if (lambda.spectral()) [[unlikely]]
+        return spectral_film_rgb(s, lambda);
+    return {s.r, s.g, s.b};
+}
 
 } // namespace lumis

@@ -28,6 +28,8 @@ struct CameraSample {
     Ray ray; // in render space
     PixelCoord pixel;
     uint32_t index; // the sample index within the pixel
+    // The sample's wavelengths: drawn from the sampler in spectral mode (renderer.h).
+    SampledWavelengths lambda = SampledWavelengths::rgb();
 };
 
 class Integrator {

@@ -59,6 +59,8 @@ struct PathIntegrator::PathWorkspace : Integrator::Workspace {
     std::vector<std::optional<SurfaceHit>> hits;
     std::vector<PixelCoord> pixels;
     std::vector<uint32_t> indices;
+    // Each sample's wavelengths (SampledWavelengths::rgb() in RGB mode).
+    std::vector<SampledWavelengths> lambdas;
     // Each sample's sampler where its last vertex stopped, when the sampler can save it: the next
     // vertex resumes there instead of starting the sample over at its dimension.
     std::vector<std::optional<Sampler::State>> saved;
@@ -111,9 +113,9 @@ uint32_t PathIntegrator::vertex_dimensions(int depth) const {
 }
 
 void PathIntegrator::add_emission(const Scene& scene, const Path& path,
-                                  const std::optional<SurfaceHit>& hit, SampleValue& value) const {
+                                  const std::optional<SurfaceHit>& hit,
+                                  const SampledWavelengths& lambda, SampleValue& value) const {
     const Ray& ray = path.ray;
-    const SampledWavelengths lambda = SampledWavelengths::rgb();
     const int technique = path.depth == 0 ? kEmitted : kBsdfTechnique;
     // Weighs the emission le of light `index` found along the ray.
     const auto count = [&](uint32_t index, Spectrum le) {
@@ -144,7 +146,7 @@ void PathIntegrator::add_emission(const Scene& scene, const Path& path,
 
 void PathIntegrator::sample_lights(const Scene& scene, const Path& path, const SurfaceHit& hit,
                                    const Shading& sh, Sampler& sampler, PathWorkspace& ws) const {
-    const SampledWavelengths lambda = SampledWavelengths::rgb();
+    const SampledWavelengths& lambda = ws.lambdas[path.sample];
     const int n = light_count(path.depth);
     // MIS's rival technique: the n_b BSDF directions at the first vertex, one deeper.
     const int n_bsdf =
@@ -240,11 +242,11 @@ void PathIntegrator::record_first_hit(const Scene& scene, const SurfaceHit& hit,
 
 bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<SurfaceHit>& hit,
                             Sampler& sampler, PathWorkspace& ws, SampleValue& value) const {
-    add_emission(scene, path, hit, value);
+    const SampledWavelengths& lambda = ws.lambdas[path.sample];
+    add_emission(scene, path, hit, lambda, value);
     if (opt_.aovs && hit && path.depth == 0) record_first_hit(scene, *hit, value);
     if (!hit || path.depth >= opt_.max_depth) return false;
     ws.scratch.reset();
-    const SampledWavelengths lambda = SampledWavelengths::rgb();
     const ShadingPoint sp = scene.shade(*hit, lambda, ws.scratch, path.depth == 0);
     if (!sp.bsdf) return false; // a surface that reflects nothing
     const Frame frame(sp.ns);
@@ -289,7 +291,7 @@ void PathIntegrator::resolve(const Scene& scene, PathWorkspace& ws, std::span<Sa
         for (size_t k = 0; k < ws.extra.size(); ++k) {
             const Path& p = ws.extra[k];
             if (p.sample >= values.size()) throw Error("a ray for a sample outside the batch");
-            add_emission(scene, p, ws.hits[k], values[p.sample]);
+            add_emission(scene, p, ws.hits[k], ws.lambdas[p.sample], values[p.sample]);
         }
         ws.extra.clear();
     }
@@ -307,6 +309,7 @@ void PathIntegrator::li_batch(const Scene& scene, std::span<const CameraSample> 
     ws.paths.clear();
     ws.pixels.resize(samples.size());
     ws.indices.resize(samples.size());
+    ws.lambdas.resize(samples.size());
     ws.saved.assign(samples.size(), std::nullopt);
     for (size_t k = 0; k < samples.size(); ++k) {
         Path p;
@@ -316,6 +319,7 @@ void PathIntegrator::li_batch(const Scene& scene, std::span<const CameraSample> 
         ws.paths.push_back(p);
         ws.pixels[k] = samples[k].pixel;
         ws.indices[k] = samples[k].index;
+        ws.lambdas[k] = samples[k].lambda;
         values[k] = {};
     }
     // One bounce of every live path at a time: camera rays as a coherent stream, the rest as
@@ -359,6 +363,7 @@ void PathIntegrator::li_batch(const Scene& scene, std::span<const CameraSample> 
 SampleValue PathIntegrator::li(const Scene& scene, const Ray& ray, Sampler& sampler,
                                TraceContext& ctx) const {
     PathWorkspace ws;
+    ws.lambdas = {SampledWavelengths::rgb()}; // the scalar recipe renders in RGB
     SampleValue value;
     Path path;
     path.ray = ray;

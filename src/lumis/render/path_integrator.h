@@ -117,7 +117,7 @@ class PathIntegrator : public Integrator {
     // The emission the path's ray finds at `hit` (or, escaping, from the infinite lights),
     // weighted by the path's rule, added to `value`.
     void add_emission(const Scene& scene, const Path& path, const std::optional<SurfaceHit>& hit,
-                      SampleValue& value) const;
+                      const SampledWavelengths& lambda, SampleValue& value) const;
     void sample_lights(const Scene& scene, const Path& path, const SurfaceHit& hit,
                        const Shading& sh, Sampler& sampler, PathWorkspace& ws) const;
     bool sample_directions(const Path& path, const SurfaceHit& hit, const Shading& sh,

@@ -68,7 +68,7 @@ void clamp_value(SampleValue& v, float clamp) {
 // Sample `index` of every pixel of a tile: the camera rays are drawn first, then the integrator
 // estimates them together (tracing them as a batch), and each pixel receives its value.
 void render_tile_sample(const Scene& scene, const Integrator& integrator, const Filter& filter,
-                        const Tile& tile, uint32_t index, Film& film, float clamp,
+                        const Tile& tile, uint32_t index, Film& film, float clamp, bool spectral,
                         ThreadState& ts) {
     const size_t n = size_t(tile.x1 - tile.x0) * size_t(tile.y1 - tile.y0);
     ts.samples.resize(n);
@@ -77,20 +77,20 @@ void render_tile_sample(const Scene& scene, const Integrator& integrator, const 
     for (int y = tile.y0; y < tile.y1; ++y)
         for (int x = tile.x0; x < tile.x1; ++x, ++k)
             ts.weights[k] = make_camera_sample(scene.camera(), filter, *ts.sampler, {x, y}, index,
-                                               ts.samples[k]);
+                                               ts.samples[k], spectral);
     ts.values.resize(n);
-    integrator.li_batch(scene, ts.samples, scene.camera().sample_dimensions(), *ts.sampler,
-                        *ts.workspace, ts.values, ts.trace);
+    integrator.li_batch(scene, ts.samples, first_integrator_dimension(scene.camera(), spectral),
+                        *ts.sampler, *ts.workspace, ts.values, ts.trace);
     for (k = 0; k < n; ++k) {
         clamp_value(ts.values[k], clamp);
-        film.add(ts.samples[k].pixel, ts.values[k], ts.weights[k]);
+        film.add(ts.samples[k].pixel, ts.values[k], ts.weights[k], ts.samples[k].lambda);
     }
 }
 
 } // namespace
 
 float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, Sampler& sampler,
-                         PixelCoord pixel, uint32_t index, CameraSample& out) {
+                         PixelCoord pixel, uint32_t index, CameraSample& out, bool spectral) {
     sampler.start_pixel_sample(pixel, index);
     const FilterSample fs = filter.sample(sampler.get_pixel2d());
     const Vec2 raster{float(pixel.x) + 0.5f + fs.p.x, float(pixel.y) + 0.5f + fs.p.y};
@@ -99,7 +99,13 @@ float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, 
                                 : camera.generate_ray(raster);
     out.pixel = pixel;
     out.index = index;
+    out.lambda =
+        spectral ? SampledWavelengths::sample_visible(sampler.get1d()) : SampledWavelengths::rgb();
     return fs.weight;
+}
+
+uint32_t first_integrator_dimension(const PerspectiveCamera& camera, bool spectral) {
+    return uint32_t(camera.sample_dimensions()) + (spectral ? 1 : 0);
 }
 
 RenderStats render(const Scene& scene, const Integrator& integrator, const Sampler& sampler,
@@ -145,7 +151,7 @@ RenderStats render(const Scene& scene, const Integrator& integrator, const Sampl
                 const Tile& tile = tiles[t];
                 for (int i = first_index; i < first_index + pass_spp; ++i)
                     render_tile_sample(scene, integrator, filter, tile, uint32_t(i), film,
-                                       options.clamp, ts);
+                                       options.clamp, options.spectral, ts);
                 progress.advance(uint64_t(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * pass_spp);
             });
         });

@@ -34,6 +34,8 @@ struct RenderOptions {
     // Sample values whose largest channel exceeds this are scaled down to it (0: off). Biased:
     // it trades the energy of rare bright paths (fireflies) for less variance.
     float clamp = 0;
+    // Spectral mode: four wavelengths per camera sample instead of R, G, B (math/wavelengths.h).
+    bool spectral = false;
     // With a log, every traced ray is recorded per tile (for the raw-Embree benchmark).
     std::vector<std::vector<TracedRay>>* ray_log = nullptr;
 };
@@ -49,9 +51,14 @@ inline constexpr int kTileSize = 16;
 
 // Camera sample `index` of `pixel`, as the renderer draws it: the sampler is started at (pixel,
 // index), get_pixel2d() draws the filter offset p and its weight w = f/p (render/filter.h), and
-// the ray leaves through raster position pixel + (0.5, 0.5) + p. Returns the weight.
+// the ray leaves through raster position pixel + (0.5, 0.5) + p. In spectral mode the next
+// get1d() (dimension camera.sample_dimensions()) draws the sample's four wavelengths
+// (SampledWavelengths::sample_visible), and the integrator starts one dimension later
+// (first_integrator_dimension). Returns the weight.
 float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, Sampler& sampler,
-                         PixelCoord pixel, uint32_t index, CameraSample& out);
+                         PixelCoord pixel, uint32_t index, CameraSample& out,
+                         bool spectral = false);
+uint32_t first_integrator_dimension(const PerspectiveCamera& camera, bool spectral);
 
 RenderStats render(const Scene& scene, const Integrator& integrator, const Sampler& sampler,
                    Film& film, const RenderOptions& options);

@@ -1,0 +1,128 @@
+// The spectral mode end to end (RenderOptions::spectral: four wavelengths per camera sample,
+// colours lifted by Jakob & Hanika's spectra, the film's CIE XYZ → linear sRGB):
+//   - a grey closed furnace (Lambertian ρ = ½ emitting white, furnace_test.cpp's scene) gives the
+//     closed form L_D = Le (1 − ρ^{D+1}) / (1 − ρ) per channel, as in RGB mode: grey spectra are
+//     constant and a white light films as (1, 1, 1) to the 2e-4 of the sRGB matrix's digits;
+//   - the same grey scene rendered in RGB and spectrally agrees within the noise of the two;
+//   - the Cornell box (orange light 17:12:4, saturated walls) against pbrt-v4's spectral render
+//     (shared/refs/cornell-box-512-pbrt1024.pfm, box-downsampled to 64²): channel means within
+//     1 % + 4σ of the render's own noise (σ_rel = √(Σ σ_p²) / Σ ref_p, required below 0.5 %),
+//     where the RGB render differs by 4 % in blue (shared/refs/README.md). At 128², 256 spp the
+//     ratios are 1.0003, 0.9989, 0.9943 (R, G, B).
+// Significance: the furnace checks are z-tests at α = 0.01, Šidák-corrected over the 3 channels;
+// the Cornell box's bound is 4σ beyond the 1 % allowed (p < 1e-4 by noise). Fixed seeds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "lumis/image/image_io.h"
+#include "lumis/image/metrics.h"
+#include "lumis/materials/diffuse_material.h"
+#include "lumis/render/path_integrator.h"
+#include "lumis/render/renderer.h"
+#include "lumis/samplers/independent.h"
+#include "lumis/scene/builtin_scenes.h"
+#include "lumis/scene/scene.h"
+#include "render/render_stats.h"
+
+namespace lumis {
+namespace {
+
+constexpr float kRho = 0.5f;
+constexpr int kDepth = 3;
+
+std::unique_ptr<Scene> grey_furnace() {
+    auto scene = std::make_unique<Scene>(
+        PerspectiveCamera(Transform::look_at({0, 0, 0}, {0, 0, 1}, {0, 1, 0}), 90.0f, 8, 8));
+    scene->add_sphere(Sphere({0, 0, 0}, 1.0f), std::make_shared<DiffuseMaterial>(Rgb(kRho)),
+                      AreaEmission{Rgb(1), AreaSampling::solid_angle, true});
+    scene->commit();
+    return scene;
+}
+
+struct Mean {
+    double value[3], standard_error[3];
+};
+
+// The image's channel means and their standard errors (from the film's variance of each mean).
+Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed) {
+    const PathIntegrator integrator(
+        PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, kDepth, kDepth + 1});
+    Film film(scene.camera().width(), scene.camera().height());
+    RenderOptions ro;
+    ro.spp = spp;
+    ro.threads = 2;
+    ro.spectral = spectral;
+    render(scene, integrator, IndependentSampler(seed), film, ro);
+    const Image m = film.mean(), v = film.variance_of_mean();
+    const int n = m.width() * m.height();
+    Mean out{};
+    for (int c = 0; c < 3; ++c) {
+        double sum = 0, var = 0;
+        for (int y = 0; y < m.height(); ++y)
+            for (int x = 0; x < m.width(); ++x) sum += m.at(x, y)[c], var += v.at(x, y)[c];
+        out.value[c] = sum / n;
+        out.standard_error[c] = std::sqrt(var) / n;
+    }
+    return out;
+}
+
+TEST(SpectralRender, GreyFurnaceMatchesTheClosedForm) {
+    const double expected = (1 - std::pow(kRho, kDepth + 1)) / (1 - kRho);
+    const double z = test::sidak_z(0.01, 3);
+    const Mean m = render_mean(*grey_furnace(), true, 2048, 7);
+    for (int c = 0; c < 3; ++c) {
+        // 2e-4 · expected: the white light's film RGB is (1, 1, 1) to the matrix's rounding.
+        EXPECT_TRUE(stats::within_z(m.value[c], m.standard_error[c], expected, z, 2e-4 * expected))
+            << "channel " << c << ": " << m.value[c] << " ± " << m.standard_error[c] << " vs "
+            << expected;
+        EXPECT_LT(z * m.standard_error[c], 0.01 * expected) << "too noisy to see 1 %";
+    }
+}
+
+TEST(SpectralRender, GreySceneAgreesWithRgbWithinNoise) {
+    const auto scene = grey_furnace();
+    const Mean rgb = render_mean(*scene, false, 64, 11),
+               spectral = render_mean(*scene, true, 64, 12);
+    const double z = test::sidak_z(0.01, 3);
+    for (int c = 0; c < 3; ++c) {
+        const double se = std::hypot(rgb.standard_error[c], spectral.standard_error[c]);
+        EXPECT_LT(std::abs(rgb.value[c] - spectral.value[c]), z * se + 2e-4 * rgb.value[c])
+            << "channel " << c << ": RGB " << rgb.value[c] << ", spectral " << spectral.value[c];
+    }
+}
+
+TEST(CornellBox, SpectralMatchesPbrtV4sSpectralRender) {
+    const int res = 64, spp = 512;
+    auto scene = make_cornell_box_scene({});
+    scene->set_resolution(res, res);
+    const PathIntegrator integrator(PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, 65, 1});
+    Film film(res, res);
+    RenderOptions ro;
+    ro.spp = spp;
+    ro.threads = 2;
+    ro.spectral = true;
+    render(*scene, integrator, IndependentSampler(2026), film, ro);
+    const Image mean = film.mean(), var = film.variance_of_mean();
+    const Image full =
+        read_image(std::string(LUMIS_SHARED_DIR) + "/refs/cornell-box-512-pbrt1024.pfm");
+    const Image ref = box_downsample(full, full.width() / res);
+    ASSERT_EQ(ref.width(), res);
+    const ImageMetrics metrics = compare_images(mean, ref);
+    EXPECT_EQ(metrics.nonfinite_pixels, 0);
+    for (int c = 0; c < 3; ++c) {
+        double sum_var = 0, sum_ref = 0;
+        for (int y = 0; y < res; ++y)
+            for (int x = 0; x < res; ++x) sum_var += var.at(x, y)[c], sum_ref += ref.at(x, y)[c];
+        const double sigma_rel = std::sqrt(sum_var) / sum_ref;
+        EXPECT_LT(4 * sigma_rel, 0.02) << "channel " << c << ": too noisy to test 3 %";
+        EXPECT_NEAR(metrics.channel[c].mean_ratio, 1.0, 0.01 + 4 * sigma_rel) << "channel " << c;
+        std::printf("spectral vs pbrt-v4, channel %d: mean ratio %.4f (σ %.4f), within 5%% %.3f\n",
+                    c, metrics.channel[c].mean_ratio, sigma_rel, metrics.channel[c].within_5);
+    }
+}
+
+} // namespace
+} // namespace lumis
