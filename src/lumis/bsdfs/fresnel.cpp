@@ -61,9 +61,8 @@ float fresnel_conductor(float cos_i, float eta, float k) {
 }
 
 Spectrum fresnel_conductor(float cos_i, Spectrum eta, Spectrum k) {
-    Spectrum f;
-    for (int i = 0; i < kSpectrumSamples; ++i) f[i] = fresnel_conductor(cos_i, eta[i], k[i]);
-    return f;
+    return {fresnel_conductor(cos_i, eta.r, k.r), fresnel_conductor(cos_i, eta.g, k.g),
+            fresnel_conductor(cos_i, eta.b, k.b), fresnel_conductor(cos_i, eta.l3, k.l3)};
 }
 
 } // namespace lumis

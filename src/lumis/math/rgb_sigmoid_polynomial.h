@@ -31,8 +31,11 @@ struct RgbSigmoidPolynomial {
         return {0, 0, (v - 0.5f) / std::sqrt(v * (1 - v))};
     }
 
+    // Horner's rule. Not std::fma: without -mfma that is a call into libm's software fma, which
+    // made the spectral mode's colour lift 3× as costly; the rounding of the plain form is below
+    // 1e-5 of the argument here.
     float operator()(float lambda_nm) const {
-        return sigmoid(std::fma(std::fma(c0, lambda_nm, c1), lambda_nm, c2));
+        return sigmoid((c0 * lambda_nm + c1) * lambda_nm + c2);
     }
 
     // The largest value over the visible range 360–830 nm: at an end or at the parabola's vertex.

@@ -17,9 +17,9 @@ Rgb non_negative(Rgb c) { return {std::max(c.r, 0.f), std::max(c.g, 0.f), std::m
 
 template <typename S>
 Spectrum sample_each(const S& s, const SampledWavelengths& lambda) {
-    Spectrum out;
+    float out[kSpectrumSamples]; // lanes: Spectrum::operator[] picks a member by branches
     for (int i = 0; i < kSpectrumSamples; ++i) out[i] = s(lambda.lambda(i));
-    return out;
+    return {out[0], out[1], out[2], out[3]};
 }
 
 // D65 / ∫ D65 ȳ: the illuminant of linear sRGB at luminance 1.
@@ -93,13 +93,13 @@ Spectrum lift_interpolated(Rgb c, ColorRole role, const SampledWavelengths& lamb
         s = {c, role, bounded ? 1.0f : 2 * m,
              coefficients(bounded ? c : (m > 0 ? c / (2 * m) : Rgb(0)), RgbFit::interpolated)};
     }
-    Spectrum out;
+    float out[kSpectrumSamples]; // lanes: Spectrum::operator[] picks a member by branches
     for (int i = 0; i < kSpectrumSamples; ++i) out[i] = s.scale * s.p(lambda.lambda(i));
     if (role == ColorRole::illuminant) {
         const DenselySampledSpectrum& d65 = d65_unit_luminance();
         for (int i = 0; i < kSpectrumSamples; ++i) out[i] *= d65(lambda.lambda(i));
     }
-    return out;
+    return {out[0], out[1], out[2], out[3]};
 }
 
 } // namespace lumis

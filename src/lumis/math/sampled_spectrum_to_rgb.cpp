@@ -21,9 +21,10 @@ const MatchingFunctions& matching_functions() {
 cie::Xyz to_xyz(const Spectrum& radiance, const SampledWavelengths& lambda) {
     const MatchingFunctions& m = matching_functions();
     cie::Xyz xyz{};
+    const float value[kSpectrumSamples] = {radiance.r, radiance.g, radiance.b, radiance.l3};
     for (int i = 0; i < kSpectrumSamples; ++i) {
         if (lambda.pdf(i) == 0) continue;
-        const double l = lambda.lambda(i), f = radiance[i] / double(lambda.pdf(i));
+        const double l = lambda.lambda(i), f = value[i] / double(lambda.pdf(i));
         xyz[0] += m.x(l) * f, xyz[1] += m.y(l) * f, xyz[2] += m.z(l) * f;
     }
     for (double& c : xyz) c /= kSpectrumSamples;
