@@ -286,6 +286,12 @@ RenderOptions render_options(const RenderSetup& s) {
     if (!(s.clamp >= 0) || !std::isfinite(s.clamp))
         throw Error(fmt::format("--clamp must be finite and >= 0 (0: off), got {}", s.clamp));
     o.clamp = s.clamp;
+    // The first-hit views (normals, albedo, depth) are not radiance: the film's XYZ of them
+    // would mean nothing.
+    if (s.spectral && s.integrator != "path" && s.integrator != "direct")
+        throw Error(fmt::format("--spectral renders radiance: it needs --integrator path or "
+                                "direct, got {}",
+                                s.integrator));
     o.spectral = s.spectral;
     o.spp = s.spp;
     o.threads = s.threads;

@@ -13,7 +13,7 @@
 //
 // The coefficients come from RgbToSpectrumTable::fitted (the table refined at the colour: the
 // round trip within 1e-5, ≈ 60 µs) for a colour built once, or from the interpolated table
-// (RgbFit::interpolated: ≈ 1.6e-2 at worst, near white) for one lifted per evaluation.
+// (RgbFit::interpolated: ≈ 2.6e-2 at worst, near white) for one lifted per evaluation.
 // Negative components are clamped to 0, as pbrt-v4's colour inputs must be non-negative.
 #pragma once
 

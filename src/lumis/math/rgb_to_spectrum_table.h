@@ -37,14 +37,14 @@ class RgbToSpectrumTable {
     static const RgbToSpectrumTable& srgb();
 
     // The coefficients of a reflectance colour, c ∈ [0, 1]³ (values outside are clamped),
-    // interpolated trilinearly: fast (for texels), but the round trip is off by up to 1.6e-2
+    // interpolated trilinearly: fast (for texels), but the round trip is off by up to 2.6e-2
     // near white at n = 32 (the coefficients grow like 1 / √(1 − z) there, which no linear
     // interpolation follows; the error halves per doubling of n; 6.6e-3 at worst over a 21³
-    // grid, 1.6e-2 at the cell centres next to white). docs/design.md has the figures.
+    // grid). docs/design.md has the figures.
     RgbSigmoidPolynomial operator()(Rgb c) const;
     // The same colour's coefficients refined by the fit, starting from the interpolated ones: the
-    // round trip within 1e-5 (6.5e-6 at worst over a 21³ grid). About 60 µs: for colours fixed
-    // when the scene is built.
+    // round trip within 1e-5 (7.4e-6 at worst over 20 000 random colours). About 60 µs: for colours
+    // fixed when the scene is built.
     RgbSigmoidPolynomial fitted(Rgb c) const;
 
     int resolution() const { return n_; }
