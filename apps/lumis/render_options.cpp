@@ -103,6 +103,11 @@ void add_render_options(CLI::App& cmd, RenderSetup& s, StrategyOptions strategy)
                    "scale sample values down to at most this (0: off); biased, it trades "
                    "fireflies' energy for less noise")
         ->capture_default_str();
+    cmd.add_flag("--spectral", s.spectral,
+                 "carry radiance as four sampled wavelengths per camera sample (as pbrt-v4 "
+                 "renders) instead of R, G, B: scene colours become smooth spectra (Jakob & "
+                 "Hanika 2019) and the film integrates CIE XYZ; differs from RGB by a few % "
+                 "where saturated colours interreflect or lights are strongly coloured");
     cmd.add_option("--filter", s.filter,
                    "pixel filter: box|triangle|gaussian|mitchell, by filter importance sampling")
         ->capture_default_str();
