@@ -45,5 +45,17 @@ TEST_F(SpectralCliTest, FirstHitViewsAreRefused) {
     EXPECT_NE(r.err.find("--spectral renders radiance"), std::string::npos) << r.err;
 }
 
+// A material built once from RGB parameters (Veach's Phong plates) cannot follow the
+// wavelengths: the spectral mode must refuse the scene rather than render it wrong.
+TEST_F(SpectralCliTest, RgbOnlyMaterialsAreRefused) {
+    const ProcessResult r =
+        run_process(LUMIS_CLI_PATH,
+                    {"render", "builtin:veach-mis", "--resolution", "16x16", "--spp", "1", "-o",
+                     file("v.exr"), "--quiet", "--spectral"},
+                    {});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("fixed R, G, B"), std::string::npos) << r.err;
+}
+
 } // namespace
 } // namespace lumis

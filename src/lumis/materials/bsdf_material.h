@@ -11,8 +11,11 @@ namespace lumis {
 
 class BsdfMaterial final : public Material {
   public:
-    // A null BSDF makes a surface that reflects nothing.
-    explicit BsdfMaterial(std::shared_ptr<const Bsdf> bsdf) : bsdf_(std::move(bsdf)) {}
+    // A null BSDF makes a surface that reflects nothing. `grey`: the BSDF's parameters are the
+    // same at every wavelength (a dielectric of one η, a grey reflectance), so the one BSDF
+    // serves the spectral mode too.
+    explicit BsdfMaterial(std::shared_ptr<const Bsdf> bsdf, bool grey = false)
+        : bsdf_(std::move(bsdf)), grey_(grey || !bsdf_) {}
     const Bsdf* bsdf(const SurfaceInteraction&, const SampledWavelengths&,
                      ScratchBuffer&) const override {
         return bsdf_.get();
@@ -21,10 +24,12 @@ class BsdfMaterial final : public Material {
                        ScratchBuffer&) const override {
         return {bsdf_.get(), si.ns}; // one virtual call per shading point instead of two
     }
+    bool follows_wavelengths() const override { return grey_; }
     std::string describe() const override { return bsdf_ ? bsdf_->describe() : "black"; }
 
   private:
     std::shared_ptr<const Bsdf> bsdf_;
+    bool grey_;
 };
 
 } // namespace lumis

@@ -208,6 +208,12 @@ void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<S
     }
 }
 
+std::string Scene::rgb_only_material() const {
+    for (const Geometry& g : geometries_)
+        if (g.material && !g.material->follows_wavelengths()) return g.material->describe();
+    return {};
+}
+
 std::string Scene::describe() const {
     return fmt::format("{} shapes, {} lights, camera {}x{} fov {}", geometries_.size(),
                        lights_.size(), camera_.width(), camera_.height(), camera_.fov_degrees());
