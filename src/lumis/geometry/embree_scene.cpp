@@ -11,6 +11,8 @@
 
 namespace lumis {
 
+static_assert(kNoInstance == RTC_INVALID_GEOMETRY_ID);
+
 namespace {
 
 void on_embree_error(void*, RTCError code, const char* message) {
@@ -128,9 +130,12 @@ void triangle_filter(const RTCFilterFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const Ray r = ray_from_n(args->ray, args->N, i);
-        const GeometryHit h{r.t_max, RTCHitN_geomID(args->hit, args->N, i),
-                            RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
-                            RTCHitN_v(args->hit, args->N, i)};
+        const GeometryHit h{r.t_max,
+                            RTCHitN_geomID(args->hit, args->N, i),
+                            RTCHitN_primID(args->hit, args->N, i),
+                            RTCHitN_u(args->hit, args->N, i),
+                            RTCHitN_v(args->hit, args->N, i),
+                            RTCHitN_instID(args->hit, args->N, i, 0)};
         if (!filter->accept(r, h)) args->valid[i] = 0;
     }
 }
@@ -168,11 +173,44 @@ EmbreeScene::EmbreeScene() {
 }
 
 EmbreeScene::~EmbreeScene() {
+    // The instances hold references to the objects: release the top level first.
     if (scene_) rtcReleaseScene(scene_);
+    for (RTCScene o : objects_) rtcReleaseScene(o);
     if (device_) rtcReleaseDevice(device_);
 }
 
-unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh, const HitFilter* filter) {
+RTCScene EmbreeScene::target(unsigned object) const {
+    if (object == kTopLevel) return scene_;
+    if (object >= objects_.size())
+        throw Error("Embree scene: object " + std::to_string(object) + " does not exist");
+    return objects_[object];
+}
+
+unsigned EmbreeScene::add_object() {
+    RTCScene o = rtcNewScene(device_);
+    rtcSetSceneBuildQuality(o, RTC_BUILD_QUALITY_HIGH);
+    check(device_, "object creation");
+    objects_.push_back(o);
+    return unsigned(objects_.size() - 1);
+}
+
+unsigned EmbreeScene::add_instance(unsigned object, const Transform& render_from_object) {
+    RTCScene o = target(object);
+    if (o == scene_) throw Error("Embree scene: an instance places an object, not the top level");
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(g, o);
+    rtcSetGeometryTimeStepCount(g, 1);
+    // Column-major 3 × 4: the linear part's columns, then the translation.
+    const auto& m = render_from_object.matrix().m;
+    float xfm[12];
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) xfm[3 * c + r] = float(m[r][c]);
+    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    return attach(device_, scene_, g, "adding an instance");
+}
+
+unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh, const HitFilter* filter, unsigned object) {
+    RTCScene into = target(object);
     mesh.validate();
     RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -191,26 +229,32 @@ unsigned EmbreeScene::add_mesh(const TriangleMesh& mesh, const HitFilter* filter
         rtcSetGeometryIntersectFilterFunction(g, triangle_filter);
         rtcSetGeometryOccludedFilterFunction(g, triangle_filter);
     }
-    return attach(device_, scene_, g, "adding a triangle mesh");
+    triangles_ += mesh.triangle_count();
+    return attach(device_, into, g, "adding a triangle mesh");
 }
 
-unsigned EmbreeScene::add_sphere(const Sphere& sphere, const HitFilter* filter) {
+unsigned EmbreeScene::add_sphere(const Sphere& sphere, const HitFilter* filter, unsigned object) {
+    RTCScene into = target(object);
     spheres_.push_back(std::make_unique<SphereData>(SphereData{sphere, filter}));
-    return attach(device_, scene_,
+    return attach(device_, into,
                   new_user_geometry(device_, spheres_.back().get(), sphere_bounds, sphere_intersect,
                                     sphere_occluded),
                   "adding a sphere");
 }
 
-unsigned EmbreeScene::add_disk(const Disk& disk) {
+unsigned EmbreeScene::add_disk(const Disk& disk, unsigned object) {
+    RTCScene into = target(object);
     disks_.push_back(std::make_unique<Disk>(disk));
     return attach(
-        device_, scene_,
+        device_, into,
         new_user_geometry(device_, disks_.back().get(), disk_bounds, disk_intersect, disk_occluded),
         "adding a disk");
 }
 
 void EmbreeScene::commit() {
+    // Embree builds an instance over its object's committed structure.
+    for (RTCScene o : objects_) rtcCommitScene(o);
+    check(device_, "object commit");
     rtcCommitScene(scene_);
     check(device_, "scene commit");
 }
@@ -261,6 +305,7 @@ std::optional<GeometryHit> from_embree(const RTCRayHit& rh) {
     h.primitive_id = rh.hit.primID;
     h.u = rh.hit.u;
     h.v = rh.hit.v;
+    h.instance_id = rh.hit.instID[0];
     return h;
 }
 

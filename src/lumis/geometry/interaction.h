@@ -21,6 +21,9 @@
 
 namespace lumis {
 
+// The instance id of a hit on a shape that is not in an instanced object (geometry/instance.h).
+inline constexpr unsigned kNoInstance = ~0u;
+
 // What a light or a shape sampling toward a point needs of that point.
 struct Receiver {
     Vec3 p;
@@ -43,7 +46,8 @@ struct SurfaceInteraction {
     float dudx = 0, dvdx = 0, dudy = 0, dvdy = 0;
     Vec3 wo; // unit, toward where the ray came from
     float t = 0;
-    unsigned geometry_id = 0, primitive_id = 0;
+    // The shape's geometry id: within its object when instance_id is set (geometry/instance.h).
+    unsigned geometry_id = 0, primitive_id = 0, instance_id = kNoInstance;
 
     Receiver receiver() const { return {p, ng, p_error}; }
 

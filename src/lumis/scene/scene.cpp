@@ -25,9 +25,9 @@ Scene::Scene(const PerspectiveCamera& camera)
       world_from_render_(render_from_world_.inverse()),
       camera_(camera.transformed(render_from_world_)) {}
 
-void Scene::attach(unsigned geometry_id, Geometry g) {
-    if (geometries_.size() <= geometry_id) geometries_.resize(geometry_id + 1);
-    geometries_[geometry_id] = std::move(g);
+void Scene::attach(std::vector<Geometry>& into, unsigned geometry_id, Geometry g) {
+    if (into.size() <= geometry_id) into.resize(geometry_id + 1);
+    into[geometry_id] = std::move(g);
 }
 
 uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e,
@@ -70,7 +70,7 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
     const HitFilter* filter = nullptr;
     if (alpha)
         filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(m, nullptr, alpha)).get();
-    attach(embree_.add_mesh(*m, filter), std::move(g));
+    attach(geometries_, embree_.add_mesh(*m, filter), std::move(g));
 }
 
 void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> material,
@@ -86,7 +86,7 @@ void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> mat
     const HitFilter* filter = nullptr;
     if (alpha)
         filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(nullptr, s, alpha)).get();
-    attach(embree_.add_sphere(*s, filter), std::move(g));
+    attach(geometries_, embree_.add_sphere(*s, filter), std::move(g));
 }
 
 void Scene::add_disk(const Disk& disk, std::shared_ptr<const Material> material,
@@ -99,7 +99,76 @@ void Scene::add_disk(const Disk& disk, std::shared_ptr<const Material> material,
     bounds_.expand(b.hi);
     Geometry g{nullptr, nullptr, d, std::move(material), kNoLight, false};
     if (emission) g.first_light = add_emitter(d, *emission);
-    attach(embree_.add_disk(*d), std::move(g));
+    attach(geometries_, embree_.add_disk(*d), std::move(g));
+}
+
+uint32_t Scene::add_object() {
+    if (committed_) throw Error("scene: objects must be added before commit()");
+    objects_.push_back({embree_.add_object(), {}, {}});
+    return uint32_t(objects_.size() - 1);
+}
+
+Scene::Object& Scene::object(uint32_t object) {
+    if (committed_) throw Error("scene: shapes must be added before commit()");
+    if (object >= objects_.size())
+        throw Error(fmt::format("scene: object {} does not exist", object));
+    return objects_[object];
+}
+
+void Scene::add_object_mesh(uint32_t object_id, const TriangleMesh& mesh,
+                            std::shared_ptr<const Material> material,
+                            const Transform& object_from_mesh,
+                            std::shared_ptr<const FloatTexture> alpha) {
+    Object& o = object(object_id);
+    mesh.validate();
+    auto transformed = std::make_shared<TriangleMesh>(mesh.transformed(object_from_mesh));
+    transformed->compute_face_normals();
+    std::shared_ptr<const TriangleMesh> m = std::move(transformed);
+    for (const Vec3& p : m->positions) o.bounds.expand(p);
+    const HitFilter* filter = nullptr;
+    if (alpha)
+        filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(m, nullptr, alpha)).get();
+    const unsigned id = embree_.add_mesh(*m, filter, o.embree_id);
+    attach(o.geometries, id, {m, nullptr, nullptr, std::move(material), kNoLight, false});
+}
+
+void Scene::add_object_sphere(uint32_t object_id, const Sphere& sphere,
+                              std::shared_ptr<const Material> material,
+                              std::shared_ptr<const FloatTexture> alpha) {
+    Object& o = object(object_id);
+    auto s = std::make_shared<const Sphere>(sphere);
+    o.bounds.expand(s->center - Vec3(s->radius, s->radius, s->radius));
+    o.bounds.expand(s->center + Vec3(s->radius, s->radius, s->radius));
+    const HitFilter* filter = nullptr;
+    if (alpha)
+        filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(nullptr, s, alpha)).get();
+    const unsigned id = embree_.add_sphere(*s, filter, o.embree_id);
+    attach(o.geometries, id, {nullptr, s, nullptr, std::move(material), kNoLight, false});
+}
+
+void Scene::add_object_disk(uint32_t object_id, const Disk& disk,
+                            std::shared_ptr<const Material> material) {
+    Object& o = object(object_id);
+    auto d = std::make_shared<const Disk>(disk);
+    const auto b = d->bounds()->box;
+    o.bounds.expand(b.lo);
+    o.bounds.expand(b.hi);
+    const unsigned id = embree_.add_disk(*d, o.embree_id);
+    attach(o.geometries, id, {nullptr, nullptr, d, std::move(material), kNoLight, false});
+}
+
+void Scene::add_instance(uint32_t object_id, const Transform& world_from_object) {
+    const Object& o = object(object_id);
+    if (o.geometries.empty()) return; // as pbrt-v4 skips an empty instance
+    const Transform render_from_object = render_from_world_ * world_from_object;
+    const unsigned id = embree_.add_instance(o.embree_id, render_from_object);
+    for (int corner = 0; corner < 8; ++corner)
+        bounds_.expand(render_from_object.point({corner & 1 ? o.bounds.hi.x : o.bounds.lo.x,
+                                                 corner & 2 ? o.bounds.hi.y : o.bounds.lo.y,
+                                                 corner & 4 ? o.bounds.hi.z : o.bounds.lo.z}));
+    if (instance_of_geometry_.size() <= id) instance_of_geometry_.resize(id + 1, kNoInstance);
+    instance_of_geometry_[id] = uint32_t(instances_.size());
+    instances_.push_back({object_id, InstanceTransform(render_from_object)});
 }
 
 void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf,
@@ -131,22 +200,45 @@ void Scene::commit(LightSelection selection) {
     committed_ = true;
 }
 
+const Scene::Geometry& Scene::geometry(unsigned instance_id, unsigned geometry_id,
+                                       const Instance*& instance) const {
+    if (instance_id == kNoInstance) {
+        instance = nullptr;
+        return geometries_[geometry_id];
+    }
+    instance = &instances_[instance_of_geometry_[instance_id]];
+    return objects_[instance->object].geometries[geometry_id];
+}
+
+void Scene::interaction(const Geometry& geo, const Ray& ray, const GeometryHit& g,
+                        SurfaceInteraction& si) {
+    if (geo.mesh)
+        geo.mesh->interaction(g.primitive_id, g.u, g.v, ray, g.t, si);
+    else if (geo.sphere)
+        si = geo.sphere->interaction(ray, g.t);
+    else
+        si = geo.disk->interaction(ray, g.t);
+}
+
 void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
                         std::optional<SurfaceHit>& out) const {
     if (!g) {
         out.reset();
         return;
     }
-    const Geometry& geo = geometries_[g->geometry_id];
+    const Instance* instance;
+    const Geometry& geo = geometry(g->instance_id, g->geometry_id, instance);
     SurfaceHit& h = out.emplace();
-    if (geo.mesh)
-        geo.mesh->interaction(g->primitive_id, g->u, g->v, ray, g->t, h.si);
-    else if (geo.sphere)
-        h.si = geo.sphere->interaction(ray, g->t);
-    else
-        h.si = geo.disk->interaction(ray, g->t);
+    if (instance) {
+        // In the object's space, where the shape is, then moved to render space (instance.h).
+        interaction(geo, instance->transform.to_object(ray), *g, h.si);
+        instance->transform.to_render(h.si, -normalize(ray.d));
+    } else {
+        interaction(geo, ray, *g, h.si);
+    }
     h.si.geometry_id = g->geometry_id;
     h.si.primitive_id = g->primitive_id;
+    h.si.instance_id = g->instance_id;
     h.material = geo.material.get();
     if (geo.first_light != kNoLight) {
         h.light_index = geo.first_light + (geo.mesh && !geo.one_light ? g->primitive_id : 0);
@@ -154,15 +246,27 @@ void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
     }
 }
 
-void Scene::parametrise(SurfaceInteraction& si) const {
-    if (si.parametrised) return;
-    const Geometry& geo = geometries_[si.geometry_id];
+void Scene::parametrise(const Geometry& geo, SurfaceInteraction& si) {
     if (geo.mesh)
         geo.mesh->parametrise(si);
     else if (geo.sphere)
         geo.sphere->parametrise(si);
     else
         geo.disk->parametrise(si);
+}
+
+void Scene::parametrise(SurfaceInteraction& si) const {
+    if (si.parametrised) return;
+    const Instance* instance;
+    const Geometry& geo = geometry(si.instance_id, si.geometry_id, instance);
+    if (!instance) {
+        parametrise(geo, si);
+        return;
+    }
+    SurfaceInteraction local = si;
+    instance->transform.to_object(local);
+    parametrise(geo, local);
+    instance->transform.parametrisation_to_render(local, si);
 }
 
 void Scene::set_footprint(SurfaceInteraction& si, bool camera_hit) const {
@@ -209,8 +313,18 @@ void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<S
 }
 
 std::string Scene::describe() const {
-    return fmt::format("{} shapes, {} lights, camera {}x{} fov {}", geometries_.size(),
-                       lights_.size(), camera_.width(), camera_.height(), camera_.fov_degrees());
+    const auto count = [](const std::vector<Geometry>& gs) {
+        return std::count_if(gs.begin(), gs.end(),
+                             [](const Geometry& g) { return g.mesh || g.sphere || g.disk; });
+    };
+    const auto shapes = count(geometries_);
+    ptrdiff_t object_shapes = 0;
+    for (const Object& o : objects_) object_shapes += count(o.geometries);
+    return fmt::format("{} shapes, {} instances of {} objects ({} shapes), {} triangles stored, "
+                       "{} lights, camera {}x{} fov {}",
+                       shapes, instances_.size(), objects_.size(), object_shapes,
+                       embree_.triangle_count(), lights_.size(), camera_.width(), camera_.height(),
+                       camera_.fov_degrees());
 }
 
 } // namespace lumis

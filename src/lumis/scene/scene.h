@@ -15,6 +15,11 @@
 // per triangle, except a mesh that is a rectangle (two triangles: geometry/rectangle.h), which
 // is one light sampled as a rectangle. A hit finds its light by (geometry id, primitive id).
 // Infinite lights (the environment) are added with add_light and are seen by rays that escape.
+//
+// Objects (pbrt-v4's ObjectBegin/ObjectInstance): shapes stored once, in the object's own space,
+// and drawn wherever add_instance places the object (Embree instancing, geometry/instance.h). A
+// hit on an instance is computed in the object's space and moved to render space. Objects do
+// not emit: pbrt-v4 has no area lights in instances.
 #pragma once
 
 #include <memory>
@@ -25,6 +30,7 @@
 
 #include "lumis/geometry/disk.h"
 #include "lumis/geometry/embree_scene.h"
+#include "lumis/geometry/instance.h"
 #include "lumis/geometry/interaction.h"
 #include "lumis/geometry/sphere.h"
 #include "lumis/geometry/triangle_mesh.h"
@@ -86,6 +92,21 @@ class Scene {
                   const std::optional<AreaEmission>& emission = std::nullopt);
     void add_sphere(const Sphere& sphere, std::shared_ptr<const Bsdf> bsdf,
                     const std::optional<AreaEmission>& emission = std::nullopt);
+    // A new, empty object; its shapes are given in its own space (a mesh through
+    // object_from_mesh), and placed by add_instance. Spheres and disks work as in the world
+    // (Embree user geometry inside the object).
+    uint32_t add_object();
+    void add_object_mesh(uint32_t object, const TriangleMesh& mesh,
+                         std::shared_ptr<const Material> material,
+                         const Transform& object_from_mesh = {},
+                         std::shared_ptr<const FloatTexture> alpha = nullptr);
+    void add_object_sphere(uint32_t object, const Sphere& sphere,
+                           std::shared_ptr<const Material> material,
+                           std::shared_ptr<const FloatTexture> alpha = nullptr);
+    void add_object_disk(uint32_t object, const Disk& disk,
+                         std::shared_ptr<const Material> material);
+    // Places the object in the world; an object without shapes places nothing.
+    void add_instance(uint32_t object, const Transform& world_from_object);
     // A light without a shape: an infinite one (the environment) or a delta light (point, spot,
     // distant), given in render space (to_render). Shapes emit through AreaEmission instead.
     void add_light(std::shared_ptr<Light> light);
@@ -143,7 +164,24 @@ class Scene {
         uint32_t first_light = kNoLight; // primitive i emits through light first_light + i,
         bool one_light = false;          // or every primitive through first_light (a rectangle)
     };
-    void attach(unsigned geometry_id, Geometry g);
+    struct Object {
+        unsigned embree_id;
+        std::vector<Geometry> geometries; // by Embree geometry id within the object
+        Bounds3 bounds;                   // in the object's space
+    };
+    struct Instance {
+        uint32_t object;
+        InstanceTransform transform;
+    };
+    void attach(std::vector<Geometry>& into, unsigned geometry_id, Geometry g);
+    Object& object(uint32_t object);
+    // The geometry a hit or an interaction is on, and its instance (null outside instances).
+    const Geometry& geometry(unsigned instance_id, unsigned geometry_id,
+                             const Instance*& instance) const;
+    // The interaction of a geometry hit, in the geometry's own space.
+    static void interaction(const Geometry& geo, const Ray& ray, const GeometryHit& g,
+                            SurfaceInteraction& si);
+    static void parametrise(const Geometry& geo, SurfaceInteraction& si);
     // `share`: the light's part of its emitter's uniform selection probability (a triangle's
     // area over its mesh's; 1 for a light that is a whole emitter).
     uint32_t add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e,
@@ -156,6 +194,10 @@ class Scene {
     PerspectiveCamera camera_;
     EmbreeScene embree_;
     std::vector<Geometry> geometries_; // indexed by Embree geometry id
+    std::vector<Object> objects_;
+    // By the Embree geometry id of each instance (kNoInstance elsewhere): its index in instances_.
+    std::vector<uint32_t> instance_of_geometry_;
+    std::vector<Instance> instances_;
     std::vector<std::shared_ptr<Light>> lights_;
     std::vector<float> uniform_share_;                    // per light: see add_emitter
     std::vector<std::unique_ptr<AlphaTest>> alpha_tests_; // Embree holds pointers to them

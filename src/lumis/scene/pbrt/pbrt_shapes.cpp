@@ -190,7 +190,10 @@ void SceneBuilder::add_disk(const ParamList& params, const FileLocation& loc, co
     const Disk disk(t.point({0, 0, h}), n, x, r * scale, ri * scale);
     if (emission && power > 0)
         emission->scale *= power / ((emission->two_sided ? 2 : 1) * disk.area() * kPi);
-    scene_->add_disk(disk, c.material, emission);
+    if (c.object)
+        scene_->add_object_disk(*c.object, disk, c.material);
+    else
+        scene_->add_disk(disk, c.material, emission);
 }
 
 void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
@@ -236,7 +239,10 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                                 c.reverse_orientation != mirrored);
             if (emission && power > 0)
                 emission->scale *= power / ((emission->two_sided ? 2 : 1) * sphere.area() * kPi);
-            scene_->add_sphere(sphere, c.material, emission, alpha);
+            if (c.object)
+                scene_->add_object_sphere(*c.object, sphere, c.material, alpha);
+            else
+                scene_->add_sphere(sphere, c.material, emission, alpha);
         } else if (type == "disk" && !alpha && params.get_float("phimax", 360) >= 360) {
             add_disk(params, loc, c, emission, power);
         } else {
@@ -261,7 +267,10 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
             // As pbrt-v4 samples them: a triangle mesh by its triangles, a bilinear patch that
             // is a rectangle as one rectangle (pbrt-v4's BilinearPatch samples it so).
             if (emission) emission->rectangle = type == "bilinearmesh";
-            scene_->add_mesh(*mesh, c.material, c.world_from_object, emission, alpha);
+            if (c.object)
+                scene_->add_object_mesh(*c.object, *mesh, c.material, c.world_from_object, alpha);
+            else
+                scene_->add_mesh(*mesh, c.material, c.world_from_object, emission, alpha);
         }
     } catch (const Error& e) {
         const std::string what = e.what();

@@ -289,6 +289,7 @@ ShapeContext SceneBuilder::shape_context() {
     c.reverse_orientation = state_.reverse_orientation;
     c.material = state_.material;
     c.interface = state_.interface;
+    if (current_object_) c.object = objects_.at(*current_object_).id;
     if (state_.area_light) {
         c.area_light = state_.area_light;
         c.emission = area_emission(*state_.area_light, state_.area_light_location);
@@ -302,31 +303,34 @@ void SceneBuilder::shape(const std::string& type, const ParamList& params,
     ParamList merged = state_.shape_defaults;
     for (const Param& p : params.params()) merged.set(p);
     ShapeContext context = shape_context();
-    if (current_object_) {
-        if (context.emission)
-            warnings_.warn(loc, "area lights inside ObjectBegin/End: the instances do not emit "
-                                "(as in pbrt-v4)");
+    if (context.object && context.emission) {
+        // pbrt-v4 warns "Area lights not supported with object instancing" and its instances do
+        // not emit.
+        warnings_.warn(state_.area_light_location,
+                       "area lights are not supported inside ObjectBegin/End (as in pbrt-v4): "
+                       "the object's shapes do not emit");
         context.emission.reset();
         context.area_light.reset();
-        objects_[*current_object_].shapes.push_back({type, merged, loc, context});
-        return;
     }
     add_shape(type, merged, loc, context);
 }
 
+// Nested objects are refused, as pbrt-v4 refuses them ("ObjectBegin called inside of instance
+// definition", "ObjectInstance can't be called inside instance definition"), and so is an object
+// defined twice ("trying to redefine an object instance").
 void SceneBuilder::object_begin(const std::string& name, const FileLocation& loc) {
     require_world("ObjectBegin", loc);
     if (current_object_)
         throw error_at(loc, fmt::format("ObjectBegin \"{}\" inside the definition of \"{}\" (at "
-                                        "{})",
-                                        name, *current_object_, object_location_.str()));
-    if (objects_.count(name))
-        warnings_.warn(loc,
-                       fmt::format("object '{}' is defined again; the new one replaces it", name));
+                                        "{}): objects cannot be nested",
+                                        name, *current_object_,
+                                        objects_.at(*current_object_).location.str()));
+    if (const auto it = objects_.find(name); it != objects_.end())
+        throw error_at(loc, fmt::format("object '{}' is already defined (at {})", name,
+                                        it->second.location.str()));
     attribute_begin(loc);
     current_object_ = name;
-    object_location_ = loc;
-    objects_[name] = {};
+    objects_.emplace(name, ObjectDefinition{scene_->add_object(), loc});
 }
 void SceneBuilder::object_end(const FileLocation& loc) {
     if (!current_object_) throw error_at(loc, "ObjectEnd without a matching ObjectBegin");
@@ -336,28 +340,31 @@ void SceneBuilder::object_end(const FileLocation& loc) {
 void SceneBuilder::object_instance(const std::string& name, const FileLocation& loc) {
     require_world("ObjectInstance", loc);
     if (current_object_)
-        throw error_at(loc, "ObjectInstance inside an object definition is not allowed");
-    const auto it = objects_.find(name);
-    if (it == objects_.end()) throw error_at(loc, fmt::format("object '{}' is not defined", name));
+        throw error_at(loc,
+                       fmt::format("ObjectInstance inside the definition of \"{}\" (at {}): "
+                                   "objects cannot be nested",
+                                   *current_object_, objects_.at(*current_object_).location.str()));
     // The instance's transform applies on top of each shape's own (world-from-instance ·
-    // instance-from-object).
-    for (const ShapeRecord& r : it->second.shapes) {
-        ShapeContext c = r.context;
-        c.world_from_object = state_.ctm * r.context.world_from_object;
-        add_shape(r.type, r.params, r.location, c);
-    }
+    // instance-from-shape, the CTM inside the definition).
+    instance_uses_.push_back({name, state_.ctm, loc});
 }
 
 void SceneBuilder::end_of_files() {
     if (!in_world_) throw Error(path_ + ": the file has no WorldBegin");
     if (current_object_)
-        throw error_at(object_location_, fmt::format("ObjectBegin \"{}\" is never closed by "
-                                                     "ObjectEnd",
-                                                     *current_object_));
+        throw error_at(
+            objects_.at(*current_object_).location,
+            fmt::format("ObjectBegin \"{}\" is never closed by ObjectEnd", *current_object_));
     if (!stack_.empty())
         throw error_at(stack_.back().pushed_at, stack_.back().transform_only
                                                     ? "TransformBegin is never closed"
                                                     : "AttributeBegin is never closed");
+    for (const InstanceUse& use : instance_uses_) {
+        const auto it = objects_.find(use.name);
+        if (it == objects_.end())
+            throw error_at(use.location, fmt::format("object '{}' is not defined", use.name));
+        scene_->add_instance(it->second.id, use.world_from_object);
+    }
 }
 
 std::unique_ptr<Scene> SceneBuilder::finish() {

@@ -37,6 +37,9 @@ struct ShapeContext {
     bool interface = false; // pbrt's "interface" material: the shape only bounds media
     std::optional<AreaEmission> emission;
     std::optional<ParamList> area_light; // its parameters, for `power` (needs the shape's area)
+    // Inside ObjectBegin/End: the scene's object the shape belongs to, world_from_object then
+    // being the object's own space from the shape's (pbrt-v4's CTM inside the definition).
+    std::optional<uint32_t> object;
 };
 
 class SceneBuilder final : public ParserTarget {
@@ -115,15 +118,18 @@ class SceneBuilder final : public ParserTarget {
         bool transform_only = false; // pushed by TransformBegin
         FileLocation pushed_at;
     };
-    // A shape inside ObjectBegin/End, added again at each ObjectInstance.
-    struct ShapeRecord {
-        std::string type;
-        ParamList params;
-        FileLocation location;
-        ShapeContext context;
-    };
+    // An object (ObjectBegin/End): its shapes go into a Scene object as they come, and each
+    // ObjectInstance places it (Embree instancing: the shapes are stored once).
     struct ObjectDefinition {
-        std::vector<ShapeRecord> shapes;
+        uint32_t id;
+        FileLocation location;
+    };
+    // An ObjectInstance, resolved at the end of the files: as in pbrt-v4, an instance may come
+    // before its object's definition.
+    struct InstanceUse {
+        std::string name;
+        Transform world_from_object;
+        FileLocation location;
     };
 
     void post_multiply(const Transform& t);
@@ -215,7 +221,7 @@ class SceneBuilder final : public ParserTarget {
     std::map<std::string, std::shared_ptr<const SpectrumTexture>> spectrum_textures_;
     std::map<std::string, ObjectDefinition> objects_;
     std::optional<std::string> current_object_;
-    FileLocation object_location_;
+    std::vector<InstanceUse> instance_uses_;
 
     // Before WorldBegin: the camera and the render's directives.
     bool in_world_ = false;
