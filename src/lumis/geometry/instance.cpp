@@ -59,10 +59,13 @@ void InstanceTransform::to_render(SurfaceInteraction& si, Vec3 wo) const {
     const Vec3 embree =
         (times(abs_m_abs_inv_, abs(si.p)) + abs_m_abs_inv_t_) * gamma(kEmbreeRoundings);
     si.p_error = (carried + rounding + embree) * (1 + gamma(1));
+    if (si.parametrised) {
+        const SurfaceInteraction local = si;
+        parametrisation_to_render(local, si);
+    }
     si.ng = normalize(render_from_object_.normal(si.ng));
     si.ns = normalize(render_from_object_.normal(si.ns));
     si.wo = wo;
-    if (si.parametrised) parametrisation_to_render(si, si);
 }
 
 void InstanceTransform::to_object(SurfaceInteraction& si) const {
@@ -76,9 +79,13 @@ void InstanceTransform::parametrisation_to_render(const SurfaceInteraction& loca
     si.uv = local.uv;
     si.dpdu = render_from_object_.vector(local.dpdu);
     si.dpdv = render_from_object_.vector(local.dpdv);
-    // ∂n/∂u transforms as a normal, not renormalised (pbrt-v4's Transform of an interaction).
-    si.dndu = render_from_object_.normal(local.dndu);
-    si.dndv = render_from_object_.normal(local.dndv);
+    // ∂n/∂u of the unit normal n̂ = M⁻ᵀ n / |M⁻ᵀ n|: M⁻ᵀ ∂n/∂u / |M⁻ᵀ n| to first order (the part
+    // along n̂ left, as the mesh's own ∂n/∂u leaves it). So a scaled instance's ∂n/∂u is its
+    // copy's; pbrt-v4's TransformedPrimitive leaves out the 1/|M⁻ᵀ n| (its instances scaled by s
+    // bump-map with ∂n/∂u divided by s).
+    const float inv_length = 1 / length(render_from_object_.normal(local.ns));
+    si.dndu = render_from_object_.normal(local.dndu) * inv_length;
+    si.dndv = render_from_object_.normal(local.dndv) * inv_length;
     si.parametrised = true;
 }
 

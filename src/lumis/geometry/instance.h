@@ -5,9 +5,10 @@
 //
 // Points move by the transform, tangents (∂p/∂u, ∂p/∂v) by its linear part, normals and their
 // derivatives by the inverse transpose (PBRT 4th ed., sec. 3.10.3), so a non-uniform scale keeps
-// the normal perpendicular to the surface. The normal of a mirroring transform needs no flip:
-// cross(M a, M b) = det M · M⁻ᵀ (a × b), so the inverse transpose turns the object's normal
-// where a copy of the mesh transformed and re-oriented (TriangleMesh::transformed) puts it.
+// the normal perpendicular to the surface (the derivatives of the unit normal: see the .cpp). The
+// normal of a mirroring transform needs no flip: cross(M a, M b) = det M · M⁻ᵀ (a × b), so the
+// inverse transpose turns the object's normal where a copy of the mesh transformed and re-oriented
+// (TriangleMesh::transformed) puts it.
 //
 // The point's error bound (interaction.h) grows by three terms, so that spawn_ray moves the
 // origin past every rounding between the object and the ray Embree traces:
