@@ -5,7 +5,9 @@
 // The scene: a diffuse floor, a box resting on it, a sphere light above, in object space; placed
 // in the world by T = translate(offset) · scale(s) (meshes through add_mesh's world_from_object,
 // the sphere and the camera through T's points). Radiance does not change with the placement,
-// so every placement has the same expected image.
+// so every placement has the same expected image. The floor and the box are also placed as one
+// instanced object (Scene::add_object, add_instance), whose hits carry the error of Embree's
+// move of each ray into the object (geometry/instance.h): the contact must stay as clean.
 //
 // Significance: α = 0.01 per test, Šidák-corrected over the test's z checks; fixed seeds.
 #include <gtest/gtest.h>
@@ -17,6 +19,7 @@
 #include <fmt/format.h>
 
 #include "lumis/bsdfs/lambert.h"
+#include "lumis/materials/bsdf_material.h"
 #include "lumis/render/direct_integrator.h"
 #include "lumis/render/renderer.h"
 #include "lumis/scene/scene.h"
@@ -52,16 +55,25 @@ struct Placement {
     }
 };
 
-std::unique_ptr<Scene> contact_scene(const Placement& pl, int res, AreaSampling sampling) {
+std::unique_ptr<Scene> contact_scene(const Placement& pl, int res, AreaSampling sampling,
+                                     bool instanced = false) {
     const Transform w = pl.world();
     auto scene = std::make_unique<Scene>(PerspectiveCamera(
         Transform::look_at(w.point(kEye), w.point(kTarget), {0, 0, 1}), 40.0f, res, res));
-    scene->add_mesh(TriangleMesh::quad({-4, -4, 0}, {4, -4, 0}, {4, 4, 0}, {-4, 4, 0}),
-                    std::shared_ptr<const Bsdf>(std::make_shared<Lambert>(Spectrum(kFloorAlbedo))),
-                    w);
-    scene->add_mesh(box_mesh(),
-                    std::shared_ptr<const Bsdf>(std::make_shared<Lambert>(Spectrum(kBoxAlbedo))),
-                    w);
+    const TriangleMesh floor = TriangleMesh::quad({-4, -4, 0}, {4, -4, 0}, {4, 4, 0}, {-4, 4, 0});
+    const auto floor_material =
+        std::make_shared<BsdfMaterial>(std::make_shared<Lambert>(Spectrum(kFloorAlbedo)));
+    const auto box_material =
+        std::make_shared<BsdfMaterial>(std::make_shared<Lambert>(Spectrum(kBoxAlbedo)));
+    if (instanced) {
+        const uint32_t object = scene->add_object();
+        scene->add_object_mesh(object, floor, floor_material);
+        scene->add_object_mesh(object, box_mesh(), box_material);
+        scene->add_instance(object, w);
+    } else {
+        scene->add_mesh(floor, floor_material, w);
+        scene->add_mesh(box_mesh(), box_material, w);
+    }
     scene->add_sphere(Sphere(w.point(kLightCenter), float(pl.scale) * kLightRadius), kBlack,
                       AreaEmission{Rgb(kLightRadiance), sampling});
     scene->commit();
@@ -79,8 +91,9 @@ struct Rendered {
     Image mean, var;
 };
 
-Rendered render_placement(const Placement& pl, int res, int spp, uint64_t seed) {
-    const auto scene = contact_scene(pl, res, AreaSampling::solid_angle);
+Rendered render_placement(const Placement& pl, int res, int spp, uint64_t seed,
+                          bool instanced = false) {
+    const auto scene = contact_scene(pl, res, AreaSampling::solid_angle, instanced);
     const PathIntegrator integrator(PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, 3, 3});
     Film film(res, res);
     RenderOptions ro;
@@ -154,6 +167,29 @@ TEST(Robustness, SameImageAtEveryScaleAndFarFromTheOrigin) {
     }
 }
 
+// The floor and the box as one instanced object render the image of the same meshes in the
+// world, sample for sample (the same seed): to float rounding, but for the few paths that a
+// rounding sends another way (at most 1 % of the pixels differ by more than 1e-4 relative, and
+// the image's mean by less than 1e-4), at the unit placement and 1e5 from the origin.
+TEST(Robustness, InstancedObjectRendersTheImageOfItsCopies) {
+    for (size_t p : {size_t(0), size_t(3)}) {
+        const Rendered world = render_placement(kPlacements[p], 32, 16, 5);
+        const Rendered inst = render_placement(kPlacements[p], 32, 16, 5, true);
+        double sum_world = 0, sum_inst = 0;
+        int differ = 0;
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 32; ++x) {
+                const Rgb a = world.mean.at(x, y), b = inst.mean.at(x, y);
+                sum_world += a.r + a.g + a.b;
+                sum_inst += b.r + b.g + b.b;
+                for (int k = 0; k < 3; ++k) differ += std::abs(a[k] - b[k]) > 1e-4f * a[k] + 1e-7f;
+            }
+        EXPECT_LE(differ, 3 * 32 * 32 / 100) << kPlacements[p].name;
+        EXPECT_NEAR(sum_inst / sum_world, 1, 1e-4) << kPlacements[p].name;
+        EXPECT_GT(sum_world, 0);
+    }
+}
+
 // Direct light at a point p of normal n from the sphere light (center c, wholly above p's
 // horizon, unoccluded): L_r = ρ L (r/d)² cos α, d = |c − p|, cos α = n·(c − p)/d.
 double closed_form(double albedo, Vec3 p, Vec3 n, Vec3 c, double r, double radiance) {
@@ -223,58 +259,62 @@ TEST(Robustness, NoAcneOnAPlaneFarFromTheCamera) {
 // on both surfaces, at every placement: a self- or neighbour-occluded ray (a dark fringe) or a
 // light leak (bright) fails the check.
 TEST(Robustness, NoFringeWhereTwoSurfacesTouch) {
-    const float distances[] = {1e-5f, 1e-3f, 3e-2f};
-    const float ys[] = {0.0f, 0.7f};
-    const Strategy strategies[] = {Strategy::light, Strategy::mis, Strategy::cosine};
-    const int checks = int(std::size(kPlacements) * std::size(distances) * std::size(ys) * 2 *
-                           std::size(strategies));
-    const double z = test::sidak_z(0.01, checks);
-    uint64_t seed = 70;
-    int floor_hits = 0, wall_hits = 0;
-    for (const Placement& pl : kPlacements) {
-        const auto scene = contact_scene(pl, 8, AreaSampling::solid_angle);
-        const Transform w = pl.world();
-        const Vec3 c = scene->to_render(w.point(kLightCenter));
-        const Vec3 eye = scene->to_render(w.point(kEye));
-        for (float dist : distances)
-            for (float y : ys)
-                for (bool on_floor : {true, false}) {
-                    const Vec3 target_obj = on_floor ? Vec3(dist, y, 0) : Vec3(0, y, dist);
-                    // The target in render space, in double through the placement.
-                    const Vec3 target = (scene->render_from_world() * w).point(target_obj);
-                    const Ray ray{eye, normalize(target - eye)};
-                    const auto hit = scene->intersect(ray);
-                    ASSERT_TRUE(hit.has_value()) << pl.name;
-                    // Which surface the ray met decides the albedo and the normal.
-                    const bool floor = std::abs(hit->si.ng.z) > 0.99f;
-                    const bool wall = std::abs(hit->si.ng.x) > 0.99f;
-                    ASSERT_TRUE(floor || wall) << pl.name << ": hit neither surface";
-                    floor_hits += floor;
-                    wall_hits += wall;
-                    const Vec3 normal = floor ? Vec3(0, 0, 1) : Vec3(1, 0, 0);
-                    const double expected =
-                        closed_form(floor ? kFloorAlbedo : kBoxAlbedo, hit->si.p, normal, c,
-                                    pl.scale * kLightRadius, kLightRadiance);
-                    for (Strategy s : strategies) {
-                        const DirectIntegrator integrator(DirectOptions{s});
-                        const int n_samples = s == Strategy::cosine ? 120000 : 10000;
-                        const auto st = test::estimate_li(integrator, *scene, n_samples, ++seed,
-                                                          [&](int) { return ray; });
-                        const std::string what = fmt::format(
-                            "{}, {} at distance {} from the contact, y = {}, {}", pl.name,
-                            floor ? "floor" : "wall", dist, y, strategy_name(s));
-                        EXPECT_TRUE(
-                            stats::within_z(st.c[1].mean(), st.c[1].standard_error(), expected, z))
-                            << what;
-                        // A fringe is a gross error (a surface half in its neighbour's shadow):
-                        // the check resolves 10 %.
-                        EXPECT_LT(z * st.c[1].standard_error(), 0.1 * expected) << what;
+    for (bool instanced : {false, true}) {
+        SCOPED_TRACE(instanced ? "instanced" : "in the world");
+        const float distances[] = {1e-5f, 1e-3f, 3e-2f};
+        const float ys[] = {0.0f, 0.7f};
+        const Strategy strategies[] = {Strategy::light, Strategy::mis, Strategy::cosine};
+        // Both scenes' checks (world and instanced) are corrected for together.
+        const int checks = 2 * int(std::size(kPlacements) * std::size(distances) * std::size(ys) *
+                                   2 * std::size(strategies));
+        const double z = test::sidak_z(0.01, checks);
+        uint64_t seed = 70;
+        int floor_hits = 0, wall_hits = 0;
+        for (const Placement& pl : kPlacements) {
+            const auto scene = contact_scene(pl, 8, AreaSampling::solid_angle, instanced);
+            const Transform w = pl.world();
+            const Vec3 c = scene->to_render(w.point(kLightCenter));
+            const Vec3 eye = scene->to_render(w.point(kEye));
+            for (float dist : distances)
+                for (float y : ys)
+                    for (bool on_floor : {true, false}) {
+                        const Vec3 target_obj = on_floor ? Vec3(dist, y, 0) : Vec3(0, y, dist);
+                        // The target in render space, in double through the placement.
+                        const Vec3 target = (scene->render_from_world() * w).point(target_obj);
+                        const Ray ray{eye, normalize(target - eye)};
+                        const auto hit = scene->intersect(ray);
+                        ASSERT_TRUE(hit.has_value()) << pl.name;
+                        // Which surface the ray met decides the albedo and the normal.
+                        const bool floor = std::abs(hit->si.ng.z) > 0.99f;
+                        const bool wall = std::abs(hit->si.ng.x) > 0.99f;
+                        ASSERT_TRUE(floor || wall) << pl.name << ": hit neither surface";
+                        floor_hits += floor;
+                        wall_hits += wall;
+                        const Vec3 normal = floor ? Vec3(0, 0, 1) : Vec3(1, 0, 0);
+                        const double expected =
+                            closed_form(floor ? kFloorAlbedo : kBoxAlbedo, hit->si.p, normal, c,
+                                        pl.scale * kLightRadius, kLightRadiance);
+                        for (Strategy s : strategies) {
+                            const DirectIntegrator integrator(DirectOptions{s});
+                            const int n_samples = s == Strategy::cosine ? 130000 : 10000;
+                            const auto st = test::estimate_li(integrator, *scene, n_samples, ++seed,
+                                                              [&](int) { return ray; });
+                            const std::string what = fmt::format(
+                                "{}, {} at distance {} from the contact, y = {}, {}", pl.name,
+                                floor ? "floor" : "wall", dist, y, strategy_name(s));
+                            EXPECT_TRUE(stats::within_z(st.c[1].mean(), st.c[1].standard_error(),
+                                                        expected, z))
+                                << what;
+                            // A fringe is a gross error (a surface half in its neighbour's shadow):
+                            // the check resolves 10 %.
+                            EXPECT_LT(z * st.c[1].standard_error(), 0.1 * expected) << what;
+                        }
                     }
-                }
+        }
+        // Both surfaces were tested near the line.
+        EXPECT_GT(floor_hits, 8);
+        EXPECT_GT(wall_hits, 8);
     }
-    // Both surfaces were tested near the line.
-    EXPECT_GT(floor_hits, 8);
-    EXPECT_GT(wall_hits, 8);
 }
 
 } // namespace
