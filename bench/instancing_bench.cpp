@@ -19,6 +19,7 @@
 #include "lumis/render/renderer.h"
 #include "lumis/samplers/independent.h"
 #include "lumis/sampling/rng.h"
+#include "lumis/scene/scene.h"
 #include "lumis/scene/scene_loader.h"
 
 namespace {
@@ -77,11 +78,12 @@ void BM_PbrtInstances(benchmark::State& state) {
     const std::string path =
         (std::filesystem::temp_directory_path() / "lumis_bench_instances.pbrt").string();
     std::ofstream(path) << instances_scene();
-    double load = 0, render_s = 0;
+    double load = 0, render_s = 0, triangles = 0;
     for (auto _ : state) {
         const auto t0 = std::chrono::steady_clock::now();
         LoadedScene loaded = load_scene(path, {});
         load += seconds_since(t0);
+        triangles = double(loaded.scene->embree().triangle_count());
         loaded.scene->set_resolution(160, 120);
         const PathIntegrator integrator(PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, 3});
         Film film(160, 120);
@@ -98,6 +100,7 @@ void BM_PbrtInstances(benchmark::State& state) {
     state.counters["load_s"] = load / n;
     state.counters["render_s"] = render_s / n;
     state.counters["peak_rss_MB"] = double(usage.ru_maxrss) / 1024;
+    state.counters["triangles"] = triangles;
 }
 BENCHMARK(BM_PbrtInstances)->Unit(benchmark::kSecond)->Iterations(1);
 
