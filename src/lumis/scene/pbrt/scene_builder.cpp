@@ -185,13 +185,16 @@ void SceneBuilder::world_begin(const FileLocation& loc) {
 void SceneBuilder::attribute_begin(const FileLocation& loc) {
     stack_.push_back(state_);
     stack_.back().transform_only = false;
+    stack_.back().object_definition = false;
     stack_.back().pushed_at = loc;
 }
 void SceneBuilder::attribute_end(const FileLocation& loc) {
     if (stack_.empty()) throw error_at(loc, "AttributeEnd without a matching AttributeBegin");
-    if (stack_.back().transform_only)
-        throw error_at(loc, fmt::format("AttributeEnd closes the TransformBegin of {}",
-                                        stack_.back().pushed_at.str()));
+    if (stack_.back().transform_only || stack_.back().object_definition)
+        throw error_at(loc,
+                       fmt::format("AttributeEnd closes the {} of {}",
+                                   stack_.back().transform_only ? "TransformBegin" : "ObjectBegin",
+                                   stack_.back().pushed_at.str()));
     state_ = stack_.back();
     stack_.pop_back();
 }
@@ -199,6 +202,7 @@ void SceneBuilder::transform_begin(const FileLocation& loc) {
     warnings_.warn(loc, "TransformBegin is deprecated (pbrt-v4 accepts it); use AttributeBegin");
     GraphicsState saved = state_;
     saved.transform_only = true;
+    saved.object_definition = false;
     saved.pushed_at = loc;
     stack_.push_back(saved);
 }
@@ -329,13 +333,21 @@ void SceneBuilder::object_begin(const std::string& name, const FileLocation& loc
         throw error_at(loc, fmt::format("object '{}' is already defined (at {})", name,
                                         it->second.location.str()));
     attribute_begin(loc);
+    stack_.back().object_definition = true;
     current_object_ = name;
     objects_.emplace(name, ObjectDefinition{scene_->add_object(), loc});
 }
 void SceneBuilder::object_end(const FileLocation& loc) {
     if (!current_object_) throw error_at(loc, "ObjectEnd without a matching ObjectBegin");
+    // pbrt-v4: "Mismatched nesting: open AttributeBegin from … at ObjectEnd".
+    if (!stack_.back().object_definition)
+        throw error_at(
+            loc, fmt::format("ObjectEnd while the {} of {} is open",
+                             stack_.back().transform_only ? "TransformBegin" : "AttributeBegin",
+                             stack_.back().pushed_at.str()));
     current_object_.reset();
-    attribute_end(loc);
+    state_ = stack_.back();
+    stack_.pop_back();
 }
 void SceneBuilder::object_instance(const std::string& name, const FileLocation& loc) {
     require_world("ObjectInstance", loc);

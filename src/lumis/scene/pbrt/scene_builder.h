@@ -115,7 +115,8 @@ class SceneBuilder final : public ParserTarget {
         std::optional<ParamList> area_light;
         FileLocation area_light_location;
         ParamList shape_defaults, light_defaults, material_defaults;
-        bool transform_only = false; // pushed by TransformBegin
+        bool transform_only = false;    // pushed by TransformBegin
+        bool object_definition = false; // pushed by ObjectBegin
         FileLocation pushed_at;
     };
     // An object (ObjectBegin/End): its shapes go into a Scene object as they come, and each
