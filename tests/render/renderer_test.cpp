@@ -122,7 +122,7 @@ TEST(Renderer, MisBeatsBothTechniquesOnTheVeachScene) {
 // get_pixel2d() (pixel (x, y) covers [x, x+1) × [y, y+1)), and the pixel's samples reach the
 // film in index order. Replaying that recipe by hand gives the renderer's film bit for bit, for
 // an image that is not a multiple of the tile size and a sample count split over several passes
-// (1 + 2 + 4 + 2 samples).
+// (1 + 1 + 2 + 4 + 1 samples).
 TEST(Renderer, FilmIsTheDocumentedSampleRecipeBitForBit) {
     const int w = 37, h = 19, spp = 9;
     const uint64_t seed = 21;
@@ -146,6 +146,39 @@ TEST(Renderer, FilmIsTheDocumentedSampleRecipeBitForBit) {
     EXPECT_EQ(stats.rays, ctx.rays);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) ASSERT_EQ(film.samples({x, y}), uint64_t(spp)) << x << "," << y;
+}
+
+// RenderOptions::on_pass: the passes end at every power of two, the film seen there is the
+// n-spp render bit for bit (so a study keeps all its counts from one render), and returning
+// false stops the render after that pass.
+TEST(Renderer, PassesEndAtEveryPowerOfTwoWithTheFilmOfThatCount) {
+    const int w = 21, h = 13;
+    auto scene = make_veach_mis_scene({});
+    scene->set_resolution(w, h);
+    const DirectIntegrator integrator({});
+    Film film(w, h);
+    RenderOptions ro;
+    ro.spp = 64;
+    ro.threads = 2;
+    std::vector<int> seen;
+    ro.on_pass = [&](int spp, const Film& f) {
+        seen.push_back(spp);
+        if (spp == 4 || spp == 32) {
+            Film alone(w, h);
+            RenderOptions ra = ro;
+            ra.spp = spp;
+            ra.on_pass = nullptr;
+            render(*scene, integrator, IndependentSampler(3), alone, ra);
+            EXPECT_TRUE(identical(f.mean(), alone.mean())) << spp;
+            EXPECT_TRUE(identical(f.variance_of_mean(), alone.variance_of_mean())) << spp;
+        }
+        return spp < 48;
+    };
+    const RenderStats stats = render(*scene, integrator, IndependentSampler(3), film, ro);
+    EXPECT_EQ(seen, (std::vector<int>{1, 2, 4, 8, 16, 32, 48}));
+    EXPECT_EQ(stats.spp_done, 48);
+    EXPECT_FALSE(stats.interrupted);
+    EXPECT_EQ(film.total_samples(), uint64_t(w) * h * 48);
 }
 
 } // namespace

@@ -29,18 +29,20 @@ std::vector<Tile> make_tiles(const PixelBounds& b) {
 }
 
 // Samples per pixel of each pass: small first passes so an early Ctrl-C still has samples
-// everywhere, growing to bound the per-pass overhead.
+// everywhere, growing to bound the per-pass overhead. Passes of 1, 1, 2, 4, 8 and then 16 end at
+// every power of two (1, 2, 4, 8, 16, 32, 48, 64, …), where a study keeps the image
+// (RenderOptions::on_pass).
 std::vector<int> make_passes(int spp) {
     std::vector<int> passes;
-    // Passes of 1, 2, 4, 8 and then 16: at most 5 + spp/16 of them, reserved so that the render
-    // allocates the same at any spp (the bench counts what grows with it).
-    passes.reserve(size_t(spp) / 16 + 5);
+    // At most 6 + spp/16 of them, reserved so that the render allocates the same at any spp
+    // (the bench counts what grows with it).
+    passes.reserve(size_t(spp) / 16 + 6);
     int batch = 1, done = 0;
     while (done < spp) {
         const int n = std::min(batch, spp - done);
         passes.push_back(n);
         done += n;
-        batch = std::min(batch * 2, 16);
+        if (done > 1) batch = std::min(batch * 2, 16);
     }
     return passes;
 }
@@ -149,8 +151,9 @@ RenderStats render(const Scene& scene, const Integrator& integrator, const Sampl
                 progress.advance(uint64_t(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * pass_spp);
             });
         });
-        first_index += pass_spp;
         if (stopped || interrupt_requested()) break;
+        first_index += pass_spp;
+        if (options.on_pass && !options.on_pass(first_index, film)) break;
     }
     progress.finish();
 
@@ -158,6 +161,7 @@ RenderStats render(const Scene& scene, const Integrator& integrator, const Sampl
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const ThreadState& ts : state) stats.rays += ts.trace.rays;
     stats.camera_samples = film.total_samples() + film.dropped_samples();
+    stats.spp_done = first_index;
     stats.interrupted = stopped || interrupt_requested();
     return stats;
 }

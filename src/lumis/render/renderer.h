@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "lumis/render/film.h"
@@ -36,12 +37,17 @@ struct RenderOptions {
     float clamp = 0;
     // With a log, every traced ray is recorded per tile (for the raw-Embree benchmark).
     std::vector<std::vector<TracedRay>>* ray_log = nullptr;
+    // Called after each pass, on the calling thread, with the samples per pixel finished so far
+    // and the film holding exactly those: a study keeps the image at every power of two (the
+    // passes end at each of them). Returning false stops the render there (not "interrupted").
+    std::function<bool(int spp_done, const Film& film)> on_pass;
 };
 
 struct RenderStats {
     double seconds = 0;
     uint64_t rays = 0;
     uint64_t camera_samples = 0;
+    int spp_done = 0; // samples per pixel of the passes finished
     bool interrupted = false;
 };
 
