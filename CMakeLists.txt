@@ -47,6 +47,7 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(tomlplusplus REQUIRED) # study files (apps/lumis/study_file.cpp)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 
@@ -141,7 +142,7 @@ add_executable(lumis_cli ${LUMIS_APP_SOURCES})
 set_target_properties(lumis_cli PROPERTIES OUTPUT_NAME lumis)
 target_link_libraries(lumis_cli PRIVATE lumis_math lumis_samplers lumis_image lumis_scene
                       lumis_render CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
-                      Threads::Threads)
+                      tomlplusplus::tomlplusplus Threads::Threads)
 
 enable_testing()
 add_subdirectory(tests)

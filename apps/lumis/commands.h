@@ -17,6 +17,7 @@ Run add_compare_command(CLI::App& app);
 Run add_bench_command(CLI::App& app);
 Run add_points_command(CLI::App& app);
 Run add_check_bsdf_command(CLI::App& app);
+Run add_study_command(CLI::App& app);
 
 // Exit statuses: 2 for bad input (pbrt's and most CLIs' convention), 130 after Ctrl-C.
 inline constexpr int kExitBadInput = 2;

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(0, 1);
     std::vector<Run> commands = {add_render_command(app),  add_demo_command(app),
                                  add_compare_command(app), add_bench_command(app),
-                                 add_points_command(app),  add_check_bsdf_command(app)};
+                                 add_points_command(app),  add_check_bsdf_command(app),
+                                 add_study_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -2,6 +2,7 @@
 // Unlike Image it holds display values, not radiance: never average or compare these.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -1,0 +1,40 @@
+// The reference of a study: the image every run's error is measured against. Either given
+// (--reference FILE, .exr or .pfm, checked for size) or rendered with the best estimator of
+// the lecture (MIS, power heuristic; the scene's own sampler, else independent; with the
+// scene options all estimators share, study_plan.h's common_scene_options) at many
+// samples, with a seed no study run uses, and cached in DIR/reference.exr under a key of the
+// scene and the settings (DIR/reference.key): a study rerun with the same key reuses it, a
+// changed key renders it again.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lumis/image/image.h"
+#include "study_plan.h"
+
+namespace lumis::cli {
+
+struct StudyReference {
+    Image image;          // as read back from its file, so metrics equal `lumis compare` on it
+    std::string exr, png; // relative to the study directory ("" for a given PFM)
+    std::string source;   // "rendered" or "given"
+    int spp = 0;          // rendered only
+    std::vector<std::string> options; // rendered only: the render options beyond the study's
+    // Its own expected relMSE: mean over pixels and channels of its variance of the mean over
+    // (r² + 0.01), from its variance layer (absent for a given image without one).
+    std::optional<double> rel_mse_estimate;
+};
+
+// The default reference count: 16 × the study's largest, at least 1024 and at most 4096, so
+// the reference's relMSE stays ≤ 1/16 of the best estimator's at the largest count (kept out
+// of the slope fits by study_metrics.h's rule) while the benchmark study stays inside
+// its 5 minutes.
+int default_reference_spp(const std::vector<int>& spp);
+
+// Reads the given reference, or the cached one, or renders it (lumis::Error on a bad file or
+// size). Returns nullopt if Ctrl-C stopped its render.
+std::optional<StudyReference> prepare_reference(const StudyPlan& plan, const std::string& dir);
+
+} // namespace lumis::cli
