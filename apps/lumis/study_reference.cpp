@@ -42,37 +42,57 @@ std::string read_text(const fs::path& p) {
     return ss.str();
 }
 
+// A file named with its size and modification time, so that a changed file changes a key.
+std::string file_identity(const std::string& path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return path;
+    return fmt::format("{} ({} bytes, modified {})", path, fs::file_size(path, ec),
+                       fs::last_write_time(path, ec).time_since_epoch().count());
+}
+
 // What the cached reference depends on: the scene (a file by its size and time too), the
 // resolution, the options, the count and the seed.
 std::string reference_key(const StudyPlan& plan, const std::vector<std::string>& options, int spp) {
-    std::string scene = plan.spec.scene;
-    std::error_code ec;
-    if (fs::is_regular_file(scene, ec))
-        scene += fmt::format(" ({} bytes, modified {})", fs::file_size(scene, ec),
-                             fs::last_write_time(scene, ec).time_since_epoch().count());
+    const std::string scene = file_identity(plan.spec.scene);
     return fmt::format("lumis study reference 1\nscene {}\nresolution {}x{}\noptions {}\nspp "
                        "{}\nseed {}\n",
                        scene, plan.width, plan.height, fmt::join(options, " "), spp,
                        kReferenceSeed);
 }
 
-StudyReference given_reference(const StudyPlan& plan) {
+// The given image, copied into the study directory (with its variance layer, if it has one)
+// so that the directory holds everything its page shows.
+StudyReference given_reference(const StudyPlan& plan, const std::string& dir) {
     StudyReference ref;
     ref.source = "given";
     const std::string& path = plan.spec.reference;
-    ref.image = read_image(path);
-    if (ref.image.width() != plan.width || ref.image.height() != plan.height)
-        throw Error(fmt::format("--reference {} is {}x{}, the study renders {}x{}", path,
-                                ref.image.width(), ref.image.height(), plan.width, plan.height));
+    ref.key = "given " + file_identity(path);
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     if (ext != ".exr" && ext != ".pfm")
         throw Error(fmt::format("--reference {}: expected an .exr or .pfm file", path));
+    const Image image = read_image(path);
+    if (image.width() != plan.width || image.height() != plan.height)
+        throw Error(fmt::format("--reference {} is {}x{}, the study renders {}x{}", path,
+                                image.width(), image.height(), plan.width, plan.height));
+    std::vector<NamedLayer> layers;
     if (ext == ".exr")
-        for (const NamedLayer& l : read_exr_layers(path))
-            if (l.name == "variance") ref.rel_mse_estimate = estimated_rel_mse(ref.image, l.image);
-    ref.exr = fs::absolute(path).string();
+        for (NamedLayer& l : read_exr_layers(path))
+            if (l.name == "variance") layers.push_back(std::move(l));
+    ref.exr = "reference.exr";
+    ref.png = "reference.png";
+    write_image((fs::path(dir) / ref.exr).string(), image, layers);
+    write_image((fs::path(dir) / ref.png).string(), image, {}, plan.spec.exposure);
+    fs::remove(fs::path(dir) / "reference.key"); // what is there is no cached render
     return ref;
+}
+
+// The reference as read back from DIR/reference.exr, with its own estimated relMSE.
+void read_back(const std::string& dir, StudyReference& ref) {
+    const std::string exr = (fs::path(dir) / ref.exr).string();
+    ref.image = read_exr(exr);
+    for (const NamedLayer& l : read_exr_layers(exr))
+        if (l.name == "variance") ref.rel_mse_estimate = estimated_rel_mse(ref.image, l.image);
 }
 
 } // namespace
@@ -82,7 +102,11 @@ int default_reference_spp(const std::vector<int>& spp) {
 }
 
 std::optional<StudyReference> prepare_reference(const StudyPlan& plan, const std::string& dir) {
-    if (!plan.spec.reference.empty()) return given_reference(plan);
+    if (!plan.spec.reference.empty()) {
+        StudyReference ref = given_reference(plan, dir);
+        read_back(dir, ref);
+        return ref;
+    }
     StudyReference ref;
     ref.source = "rendered";
     ref.options = plan.reference_options;
@@ -92,6 +116,7 @@ std::optional<StudyReference> prepare_reference(const StudyPlan& plan, const std
     ref.png = "reference.png";
     const fs::path exr = fs::path(dir) / ref.exr, key_file = fs::path(dir) / "reference.key";
     const std::string key = reference_key(plan, ref.options, ref.spp);
+    ref.key = key;
     const bool cached = fs::exists(exr) && fs::exists(key_file) && read_text(key_file) == key;
     if (!cached) {
         RenderSetup s = parse_render_setup(plan.spec, ref.options, "the reference");
@@ -112,9 +137,7 @@ std::optional<StudyReference> prepare_reference(const StudyPlan& plan, const std
         write_file_atomically(key_file.string(),
                               [&](const std::string& tmp) { std::ofstream(tmp) << key; });
     }
-    ref.image = read_exr(exr.string());
-    for (const NamedLayer& l : read_exr_layers(exr.string()))
-        if (l.name == "variance") ref.rel_mse_estimate = estimated_rel_mse(ref.image, l.image);
+    read_back(dir, ref);
     return ref;
 }
 

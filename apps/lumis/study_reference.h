@@ -18,13 +18,16 @@ namespace lumis::cli {
 
 struct StudyReference {
     Image image;          // as read back from its file, so metrics equal `lumis compare` on it
-    std::string exr, png; // relative to the study directory ("" for a given PFM)
+    std::string exr, png; // relative to the study directory (a given image is copied there)
     std::string source;   // "rendered" or "given"
     int spp = 0;          // rendered only
     std::vector<std::string> options; // rendered only: the render options beyond the study's
     // Its own expected relMSE: mean over pixels and channels of its variance of the mean over
     // (r² + 0.01), from its variance layer (absent for a given image without one).
     std::optional<double> rel_mse_estimate;
+    // What the reference depends on (the cache key; for a given file its path, size and time):
+    // part of every stored run's key.
+    std::string key;
 };
 
 // The default reference count: 16 × the study's largest, at least 1024 and at most 4096, so

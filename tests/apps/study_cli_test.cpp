@@ -244,6 +244,35 @@ TEST_F(StudyCliTest, InterruptedStudyResumesToTheUninterruptedResult) {
               without_timings(read_json("whole/study.json")));
 }
 
+// --reference FILE: the given image is copied into the study (its variance layer with it, so
+// its own error is still estimated) and every run is measured against it: a study given the
+// reference another study rendered has that study's numbers.
+TEST_F(StudyCliTest, GivenReferenceGivesTheSameNumbersAsTheRenderedOne) {
+    const std::vector<std::string> args = {"builtin:veach-mis",
+                                           "--resolution",
+                                           "24x16",
+                                           "--spp",
+                                           "1..4",
+                                           "--seeds",
+                                           "1",
+                                           "--variant",
+                                           "light: --strategy light",
+                                           "--reference-spp",
+                                           "64"};
+    const json a = study("a", args);
+    std::vector<std::string> given = args;
+    given.insert(given.end(), {"--reference", "a/reference.exr"});
+    const json b = study("b", given);
+    EXPECT_EQ(b.at("reference").at("source"), "given");
+    EXPECT_EQ(b.at("reference").at("rel_mse_estimate"), a.at("reference").at("rel_mse_estimate"));
+    EXPECT_TRUE(fs::exists(dir_ / "b/reference.exr"));
+    EXPECT_EQ(without_timings(a).at("estimators"), without_timings(b).at("estimators"));
+    const ProcessResult wrong = lumis({"study", "builtin:veach-mis", "--resolution", "20x16",
+                                       "--reference", "a/reference.exr", "-o", "c", "--quiet"});
+    EXPECT_EQ(wrong.exit_code, 2);
+    EXPECT_NE(wrong.err.find("is 24x16, the study renders 20x16"), std::string::npos) << wrong.err;
+}
+
 TEST_F(StudyCliTest, BadStudyFilesAndOptionsExitWithTwoAndTheLocation) {
     struct Case {
         std::string toml;              // a study file's text, or empty
