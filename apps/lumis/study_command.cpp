@@ -76,7 +76,7 @@ Run add_study_command(CLI::App& app) {
                     "the reference image (.exr, .pfm; default: rendered with MIS and the power "
                     "heuristic, cached in DIR/reference.exr)");
     cmd->add_option("--reference-spp", s.reference_spp,
-                    "samples per pixel of the rendered reference (default: 16 x the largest "
+                    "samples per pixel of the rendered reference (default: 8 x the largest "
                     "--spp, from 1024 to 4096)");
     cmd->add_option("--equal-time", s.equal_time,
                     "compare at equal time: each run stops at the first kept count past this "

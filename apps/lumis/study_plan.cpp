@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <optional>
 #include <set>
+#include <tuple>
 
 #include "lumis/math/error.h"
 #include "lumis/samplers/samplers.h"
@@ -210,7 +211,7 @@ std::vector<std::string> split_options(const std::string& text) {
 }
 
 RenderSetup parse_render_setup(const StudySpec& spec, const std::vector<std::string>& options,
-                               const std::string& what) {
+                               const std::string& what, std::pair<int, int>* size) {
     RenderSetup s;
     CLI::App app("options of " + what);
     add_render_options(app, s);
@@ -232,7 +233,8 @@ RenderSetup parse_render_setup(const StudySpec& spec, const std::vector<std::str
     s.quiet = true; // the study reports progress over all runs itself
     if (!spec.resolution.empty()) s.given.insert("--resolution");
     try {
-        load_scene(s); // applies a scene file's settings to `s`
+        const auto scene = load_scene(s); // applies a scene file's settings to `s`
+        if (size) *size = {scene->camera().width(), scene->camera().height()};
         make_integrator(s);
         make_sampler(s);
         render_options(s);
@@ -292,13 +294,9 @@ StudyPlan make_study_plan(const StudySpec& spec) {
         if (!ids.insert(e.id).second)
             throw Error(
                 fmt::format("two estimators are named '{}' (variant names must differ)", e.id));
-        e.setup = parse_render_setup(spec, e.options, fmt::format("estimator '{}'", e.name));
-        if (plan.width == 0) {
-            RenderSetup probe = e.setup;
-            const auto scene = load_scene(probe);
-            plan.width = scene->camera().width();
-            plan.height = scene->camera().height();
-        }
+        std::pair<int, int> size;
+        e.setup = parse_render_setup(spec, e.options, fmt::format("estimator '{}'", e.name), &size);
+        std::tie(plan.width, plan.height) = size; // the study's resolution: the same for all
         e.progressive = sample_prefixes_match(e.setup, plan.spp, plan.width, plan.height);
         if (!e.progressive)
             plan.notes.push_back(fmt::format("{}: the first n samples of the sampler ({}) are not "

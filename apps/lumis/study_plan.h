@@ -69,9 +69,9 @@ std::vector<std::string> split_options(const std::string& text);
 // Parses `options` as `lumis render` options for the study's scene, resolution and threads
 // (which, with --spp, --seed, --crop and --quiet, the study sets itself), loads the scene once
 // to check them and apply its settings, and builds the integrator and sampler once. `what`
-// names the options in every error ("variant 'bsdf'").
+// names the options in every error ("variant 'bsdf'"). `size` receives the image size.
 RenderSetup parse_render_setup(const StudySpec& spec, const std::vector<std::string>& options,
-                               const std::string& what);
+                               const std::string& what, std::pair<int, int>* size = nullptr);
 
 // The options every estimator gives with the same value, but for those that choose the
 // estimator's techniques (strategy, heuristic, counts, sampler, light and environment sampling,

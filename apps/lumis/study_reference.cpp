@@ -98,7 +98,7 @@ void read_back(const std::string& dir, StudyReference& ref) {
 } // namespace
 
 int default_reference_spp(const std::vector<int>& spp) {
-    return std::clamp(16 * spp.back(), 1024, 4096);
+    return std::clamp(8 * spp.back(), 1024, 4096);
 }
 
 std::optional<StudyReference> prepare_reference(const StudyPlan& plan, const std::string& dir) {

@@ -30,10 +30,10 @@ struct StudyReference {
     std::string key;
 };
 
-// The default reference count: 16 × the study's largest, at least 1024 and at most 4096, so
-// the reference's relMSE stays ≤ 1/16 of the best estimator's at the largest count (kept out
-// of the slope fits by study_metrics.h's rule) while the benchmark study stays inside
-// its 5 minutes.
+// The default reference count: 8 × the study's largest, at least 1024 and at most 4096. The
+// reference's relMSE is then at most 1/8 of the best estimator's at the largest count (counts
+// where it is not negligible are left out of the slope fits by study_metrics.h's rule), and on
+// the benchmark study (256 spp) it costs 2048 spp, about an eighth of the study.
 int default_reference_spp(const std::vector<int>& spp);
 
 // Reads the given reference, or the cached one, or renders it (lumis::Error on a bad file or
