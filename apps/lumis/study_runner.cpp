@@ -195,8 +195,15 @@ int run_study(const StudyPlan& plan) {
                                 results[units[k].estimator]);
         if (missing[k]) work += uint64_t(units[k].spp.back()) * plan.width * plan.height;
     }
-    write_study_files(dir, plan, &*ref, results, work > 0);
 
+    // Whether the study is partial: runs are missing that the time budget does not rule out.
+    const auto runs_left = [&] {
+        for (size_t k = 0; k < units.size(); ++k)
+            if (missing[k] && !beyond_budget(plan, units[k], results[units[k].estimator]))
+                return true;
+        return false;
+    };
+    write_study_files(dir, plan, &*ref, results, runs_left());
     Progress progress(work, !plan.spec.quiet && stderr_is_terminal());
     bool interrupted = false;
     for (size_t e = 0; e < plan.estimators.size() && !interrupted; ++e) {
@@ -212,7 +219,7 @@ int run_study(const StudyPlan& plan) {
             }
             const std::optional<UnitResult> r =
                 render_unit(plan, u, *scene, *integrator, *ref, dir, progress);
-            if (!r || interrupt_requested()) {
+            if (!r) { // Ctrl-C stopped the render: the run is still to do
                 interrupted = true;
                 break;
             }
@@ -225,13 +232,12 @@ int run_study(const StudyPlan& plan) {
                 out.images_spp = r->images_spp;
             }
             missing[k] = false;
-            bool left = false;
-            for (const bool m : missing) left = left || m;
-            write_study_files(dir, plan, &*ref, results, left);
+            write_study_files(dir, plan, &*ref, results, runs_left());
+            interrupted = interrupt_requested(); // after the render: it is kept
         }
     }
     progress.finish();
-    write_study_files(dir, plan, &*ref, results, interrupted);
+    write_study_files(dir, plan, &*ref, results, runs_left());
     write_study_report(dir);
     if (!plan.spec.quiet) {
         fmt::print(stderr, "{}: study.json, study.csv and index.html{}\n", dir,
