@@ -63,10 +63,12 @@ Run add_study_command(CLI::App& app) {
         ->required();
     cmd->add_option("--variant", s.variants,
                     "\"NAME: render options\", an estimator to compare (repeatable; default: "
-                    "bsdf, light, mis-balance and mis-power, the strategies of Veach's figure)");
+                    "bsdf, light, mis-balance and mis-power, the strategies of Veach's figure)")
+        ->allow_extra_args(false); // one value per --variant, so a SCENE after it stays the SCENE
     cmd->add_option("--vary", s.vary,
                     "OPTION=v1,v2,…: a render option (long name without dashes) whose values "
-                    "are crossed with every variant (repeatable)");
+                    "are crossed with every variant (repeatable)")
+        ->allow_extra_args(false);
     cmd->add_option("--spp", s.spp, "the counts kept: A..B, powers of two from A to B, or one N")
         ->capture_default_str();
     cmd->add_option("--seeds", s.seeds, "runs per estimator, with seeds 1 … N")
