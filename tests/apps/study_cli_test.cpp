@@ -224,9 +224,16 @@ TEST_F(StudyCliTest, InterruptedStudyResumesToTheUninterruptedResult) {
     const ProcessResult whole = lumis(with_output("whole"));
     ASSERT_EQ(whole.exit_code, 0) << whole.err;
 
-    testing_process::ProcessOptions stop;
-    stop.sigint_after = std::chrono::milliseconds(int(whole.seconds * 500));
-    const ProcessResult cut = lumis(with_output("cut"), stop);
+    // Ctrl-C half way through the uninterrupted run's time; on a busy machine the second run
+    // can be the faster one and finish first, so earlier and earlier until one is cut.
+    ProcessResult cut;
+    for (const double fraction : {0.5, 0.3, 0.15, 0.05}) {
+        std::filesystem::remove_all(dir_ / "cut");
+        testing_process::ProcessOptions stop;
+        stop.sigint_after = std::chrono::milliseconds(int(whole.seconds * 1000 * fraction));
+        cut = lumis(with_output("cut"), stop);
+        if (cut.exit_code != 0) break;
+    }
     ASSERT_EQ(cut.exit_code, 130) << cut.err;
     EXPECT_TRUE(read_json("cut/study.json").at("partial"));
     const auto before = run_files(dir_ / "cut");
