@@ -17,34 +17,22 @@
 #include "lumis/math/error.h"
 #include "lumis/scene/pbrt/pbrt_scene.h"
 #include "lumis/scene/pbrt/scene_builder.h"
+#include "pbrt_text_test.h"
 #include "support/temp_dir.h"
 
 namespace lumis::pbrt {
 namespace {
 
-class PbrtInstances : public testing_support::TempDirTest {
+class PbrtInstances : public PbrtTextTest {
   protected:
-    std::unique_ptr<Scene> load(const std::string& text) {
-        std::ofstream(file("scene.pbrt")) << text;
-        return load_pbrt_scene(file("scene.pbrt"), {}, settings);
-    }
-    std::string error_of(const std::string& text) {
-        try {
-            load(text);
-        } catch (const Error& e) {
-            return e.what();
-        }
-        return "";
-    }
     // The warnings loading `text` gives.
     int warnings_of(const std::string& text) {
-        std::ofstream(file("scene.pbrt")) << text;
+        write("scene.pbrt", text);
         SceneBuilder builder(file("scene.pbrt"), {}, settings);
         parse_file(file("scene.pbrt"), builder);
         builder.finish();
         return builder.warnings().count();
     }
-    SceneFileSettings settings;
 };
 
 const std::string kCamera = R"(LookAt 7 -7 8  7 5 0  0 0 1

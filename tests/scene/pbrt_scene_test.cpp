@@ -19,6 +19,7 @@
 #include "lumis/sampling/equal_area.h"
 #include "lumis/scene/pbrt/pbrt_scene.h"
 #include "lumis/scene/pbrt/scene_builder.h"
+#include "pbrt_text_test.h"
 #include "support/temp_dir.h"
 
 namespace lumis::pbrt {
@@ -26,27 +27,7 @@ namespace {
 
 const std::string kShared = LUMIS_SHARED_DIR;
 
-class PbrtScene : public testing_support::TempDirTest {
-  protected:
-    // Writes `text` to a file of the test's directory and loads it.
-    std::unique_ptr<Scene> load(const std::string& text, const std::string& name = "scene.pbrt") {
-        write(name, text);
-        return load_pbrt_scene(file(name), {}, settings);
-    }
-    void write(const std::string& name, const std::string& text) {
-        std::ofstream(file(name)) << text;
-    }
-    // The message of the lumis::Error that loading `text` throws ("" if none).
-    std::string error_of(const std::string& text) {
-        try {
-            load(text);
-        } catch (const Error& e) {
-            return e.what();
-        }
-        return "";
-    }
-    SceneFileSettings settings;
-};
+class PbrtScene : public PbrtTextTest {};
 
 const std::string kCamera = R"(LookAt 0 0 -5  0 0 0  0 1 0
 Camera "perspective" "float fov" [ 45 ]
@@ -213,11 +194,13 @@ TEST_F(PbrtScene, QuadLightsAreSampledAsPbrtV4SamplesThem) {
     const std::string quad = R"("point3 P" [ -1 -1 3  1 -1 3  1 1 3  -1 1 3 ])";
     const auto triangles = load(kCamera + R"(
 AreaLightSource "diffuse" "rgb L" [ 1 1 1 ]
-Shape "trianglemesh" "integer indices" [ 0 1 2  0 2 3 ] )" + quad + "\n");
+Shape "trianglemesh" "integer indices" [ 0 1 2  0 2 3 ] )" +
+                                quad + "\n");
     EXPECT_EQ(triangles->lights().size(), 2u);
     const auto patch = load(kCamera + R"(
 AreaLightSource "diffuse" "rgb L" [ 1 1 1 ]
-Shape "bilinearmesh" "integer indices" [ 0 1 3 2 ] )" + quad + "\n");
+Shape "bilinearmesh" "integer indices" [ 0 1 3 2 ] )" +
+                            quad + "\n");
     ASSERT_EQ(patch->lights().size(), 1u);
     const auto* light = dynamic_cast<const DiffuseAreaLight*>(patch->lights()[0].get());
     ASSERT_TRUE(light);

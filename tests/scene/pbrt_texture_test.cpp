@@ -13,6 +13,7 @@
 #include "lumis/math/error.h"
 #include "lumis/sampling/rng.h"
 #include "lumis/scene/pbrt/pbrt_scene.h"
+#include "pbrt_text_test.h"
 #include "support/temp_dir.h"
 
 namespace lumis::pbrt {
@@ -30,20 +31,8 @@ const std::string kPlane = R"(Shape "trianglemesh" "point3 P" [ -4 -4 0  4 -4 0 
   "point2 uv" [ 0 0  1 0  1 1  0 1 ] "integer indices" [ 0 1 2  0 2 3 ]
 )";
 
-class PbrtTextures : public testing_support::TempDirTest {
+class PbrtTextures : public PbrtTextTest {
   protected:
-    std::unique_ptr<Scene> load(const std::string& text) {
-        std::ofstream(file("scene.pbrt")) << text;
-        return load_pbrt_scene(file("scene.pbrt"), {}, settings);
-    }
-    std::string error_of(const std::string& text) {
-        try {
-            load(text);
-        } catch (const Error& e) {
-            return e.what();
-        }
-        return "";
-    }
     // The hit of the ray from the camera through the world point (x, y, 0).
     static std::optional<SurfaceHit> hit_at(const Scene& scene, float x, float y) {
         const Vec3 o(0, 0, -5);
@@ -64,7 +53,6 @@ class PbrtTextures : public testing_support::TempDirTest {
         EXPECT_NEAR(a.g, b.g, tol) << what;
         EXPECT_NEAR(a.b, b.b, tol) << what;
     }
-    SceneFileSettings settings;
 };
 
 TEST_F(PbrtTextures, ACheckerboardGivesEachSquareItsColour) {
