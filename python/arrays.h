@@ -58,4 +58,22 @@ FloatArray map_rows(py::handle in_obj, const char* name, F f) {
     return out;
 }
 
+// The same over two arrays of N rows each (the second's row count checked against the first's):
+// out row i = f(a row i, b row i), as f(const float* a, const float* b, float* out).
+template <int InA, int InB, int Out, class F>
+FloatArray map_row_pairs(py::handle a_obj, const char* a_name, py::handle b_obj, const char* b_name,
+                         F f) {
+    const FloatArray a = float_rows(a_obj, a_name, InA == 1 ? 0 : InA);
+    const py::ssize_t n = a.shape(0);
+    const FloatArray b = float_rows(b_obj, b_name, InB == 1 ? 0 : InB, n);
+    FloatArray out = new_rows(n, Out == 1 ? 0 : Out);
+    const float *pa = a.data(), *pb = b.data();
+    float* dst = out.mutable_data();
+    {
+        py::gil_scoped_release release;
+        for (py::ssize_t i = 0; i < n; ++i) f(pa + InA * i, pb + InB * i, dst + Out * i);
+    }
+    return out;
+}
+
 } // namespace lumis::python

@@ -27,29 +27,18 @@ std::string parameter_text(py::handle value) {
 } // namespace
 
 FloatArray PyBsdf::eval(py::handle wo_obj, py::handle wi_obj) const {
-    const FloatArray wo = float_rows(wo_obj, "wo", 3);
-    const FloatArray wi = float_rows(wi_obj, "wi", 3, wo.shape(0));
-    FloatArray f = new_rows(wo.shape(0), 3);
-    const float *a = wo.data(), *b = wi.data();
-    float* out = f.mutable_data();
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < wo.shape(0); ++i) {
-        const Spectrum s = bsdf_->eval(load3(a + 3 * i), load3(b + 3 * i));
-        store(out + 3 * i, Vec3{s.r, s.g, s.b});
-    }
-    return f;
+    return map_row_pairs<3, 3, 3>(wo_obj, "wo", wi_obj, "wi",
+                                  [&](const float* wo, const float* wi, float* out) {
+                                      const Spectrum s = bsdf_->eval(load3(wo), load3(wi));
+                                      store(out, Vec3{s.r, s.g, s.b});
+                                  });
 }
 
 FloatArray PyBsdf::pdf(py::handle wo_obj, py::handle wi_obj) const {
-    const FloatArray wo = float_rows(wo_obj, "wo", 3);
-    const FloatArray wi = float_rows(wi_obj, "wi", 3, wo.shape(0));
-    FloatArray pdf = new_rows(wo.shape(0), 0);
-    const float *a = wo.data(), *b = wi.data();
-    float* out = pdf.mutable_data();
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < wo.shape(0); ++i)
-        out[i] = bsdf_->pdf(load3(a + 3 * i), load3(b + 3 * i));
-    return pdf;
+    return map_row_pairs<3, 3, 1>(wo_obj, "wo", wi_obj, "wi",
+                                  [&](const float* wo, const float* wi, float* out) {
+                                      *out = bsdf_->pdf(load3(wo), load3(wi));
+                                  });
 }
 
 py::dict PyBsdf::sample(py::handle wo_obj, py::handle u_lobe_obj, py::handle u_obj) const {

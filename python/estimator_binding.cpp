@@ -14,14 +14,9 @@ void bind_estimators(py::module_& m) {
         "mis_weight",
         [](const std::string& heuristic, py::handle p_self_obj, py::handle p_other_obj) {
             const mis::Heuristic h = mis::heuristic_from_name(heuristic);
-            const FloatArray p_self = float_rows(p_self_obj, "p_self", 0);
-            const FloatArray p_other = float_rows(p_other_obj, "p_other", 0, p_self.shape(0));
-            FloatArray w = new_rows(p_self.shape(0), 0);
-            const float *a = p_self.data(), *b = p_other.data();
-            float* out = w.mutable_data();
-            py::gil_scoped_release release;
-            for (py::ssize_t i = 0; i < p_self.shape(0); ++i) out[i] = mis::weight(h, a[i], b[i]);
-            return w;
+            return map_row_pairs<1, 1, 1>(
+                p_self_obj, "p_self", p_other_obj, "p_other",
+                [h](const float* a, const float* b, float* out) { *out = mis::weight(h, *a, *b); });
         },
         py::arg("heuristic"), py::arg("p_self"), py::arg("p_other"),
         "the MIS weight of a sample of the technique with density n_self p_self against "
