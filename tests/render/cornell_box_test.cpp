@@ -23,25 +23,14 @@
 
 #include "lumis/image/image_io.h"
 #include "lumis/image/metrics.h"
-#include "lumis/render/path_integrator.h"
-#include "lumis/render/renderer.h"
-#include "lumis/samplers/independent.h"
-#include "lumis/scene/builtin_scenes.h"
+#include "render/cornell_render.h"
 
 namespace lumis {
 namespace {
 
 TEST(CornellBox, MatchesTheTungstenReference) {
     const int res = 64, spp = 1024;
-    auto scene = make_cornell_box_scene({});
-    scene->set_resolution(res, res);
-    const PathIntegrator integrator(PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, 65, 1});
-    Film film(res, res);
-    RenderOptions ro;
-    ro.spp = spp;
-    ro.threads = 2;
-    render(*scene, integrator, IndependentSampler(2024), film, ro);
-    const Image mean = film.mean(), var = film.variance_of_mean();
+    const auto [mean, var] = test::render_cornell_box(res, spp, 2024);
 
     const Image full = read_image(std::string(LUMIS_SHARED_DIR) + "/refs/cornell-box-tungsten.pfm");
     ASSERT_EQ(full.width(), 1024);

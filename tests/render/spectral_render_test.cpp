@@ -25,6 +25,7 @@
 #include "lumis/samplers/independent.h"
 #include "lumis/scene/builtin_scenes.h"
 #include "lumis/scene/scene.h"
+#include "render/cornell_render.h"
 #include "render/render_stats.h"
 
 namespace lumis {
@@ -96,16 +97,7 @@ TEST(SpectralRender, GreySceneAgreesWithRgbWithinNoise) {
 
 TEST(CornellBox, SpectralMatchesPbrtV4sSpectralRender) {
     const int res = 64, spp = 512;
-    auto scene = make_cornell_box_scene({});
-    scene->set_resolution(res, res);
-    const PathIntegrator integrator(PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, 65, 1});
-    Film film(res, res);
-    RenderOptions ro;
-    ro.spp = spp;
-    ro.threads = 2;
-    ro.spectral = true;
-    render(*scene, integrator, IndependentSampler(2026), film, ro);
-    const Image mean = film.mean(), var = film.variance_of_mean();
+    const auto [mean, var] = test::render_cornell_box(res, spp, 2026, true);
     const Image full =
         read_image(std::string(LUMIS_SHARED_DIR) + "/refs/cornell-box-512-pbrt1024.pfm");
     const Image ref = box_downsample(full, full.width() / res);
