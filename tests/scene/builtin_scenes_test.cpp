@@ -8,6 +8,7 @@
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/math/error.h"
 #include "lumis/scene/builtin_scenes.h"
+#include "lumis/scene/scene_loader.h"
 
 namespace lumis {
 namespace {
@@ -249,6 +250,13 @@ TEST(BuiltinScenes, UnknownNameListsTheValidOnes) {
         EXPECT_NE(std::string(e.what()).find("veach-mis"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("sphere-over-plane"), std::string::npos);
     }
+}
+
+// Veach's figure is direct light: the scene asks for depth 1, as a scene file's Integrator would
+// (the command line still overrides it); the others keep lumis' default.
+TEST(BuiltinScenes, VeachSceneAsksForDirectLightOnly) {
+    EXPECT_EQ(load_scene("builtin:veach-mis", {}).settings.max_depth, std::optional<int>(1));
+    EXPECT_FALSE(load_scene("builtin:cornell-box", {}).settings.max_depth);
 }
 
 } // namespace

@@ -137,8 +137,12 @@ void finish_builtin_scene(Scene& scene, const SceneOptions& o) {
 
 const std::vector<BuiltinScene>& builtin_scenes() {
     static const std::vector<BuiltinScene> scenes = {
-        {"veach-mis", "Veach's MIS comparison: four glossy plates, four sphere lights",
-         make_veach_mis_scene},
+        // Veach's glossy-highlights figure (thesis, ch. 9) is direct light: its estimators are the
+        // comparison.
+        {"veach-mis",
+         "Veach's MIS comparison: four glossy plates, four sphere lights; direct light, as his "
+         "figure (--max-depth 1 unless given)",
+         make_veach_mis_scene, 1},
         {"cornell-box", "Bitterli's Cornell box (diffuse walls and boxes, one area light), 256x256",
          make_cornell_box_scene},
         {"area-light", "a large square light close above a floor: area vs solid-angle sampling",
@@ -161,13 +165,17 @@ const std::vector<BuiltinScene>& builtin_scenes() {
     return scenes;
 }
 
-std::unique_ptr<Scene> make_builtin_scene(const std::string& name, const SceneOptions& options) {
+const BuiltinScene& builtin_scene(const std::string& name) {
     std::string valid;
     for (const auto& s : builtin_scenes()) {
-        if (s.name == name) return s.build(options);
+        if (s.name == name) return s;
         valid += (valid.empty() ? "" : ", ") + s.name;
     }
     throw Error("unknown built-in scene 'builtin:" + name + "' (expected one of: " + valid + ")");
+}
+
+std::unique_ptr<Scene> make_builtin_scene(const std::string& name, const SceneOptions& options) {
+    return builtin_scene(name).build(options);
 }
 
 } // namespace lumis

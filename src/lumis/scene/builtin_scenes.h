@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,7 +65,12 @@ struct BuiltinScene {
     std::string name;
     std::string summary;
     std::unique_ptr<Scene> (*build)(const SceneOptions&);
+    // The path depth the scene is rendered at unless told otherwise (as a scene file's
+    // Integrator says it): empty for lumis' default.
+    std::optional<int> max_depth = {};
 };
+// The built-in scene of that name (without "builtin:"); throws lumis::Error listing the names.
+const BuiltinScene& builtin_scene(const std::string& name);
 
 const std::vector<BuiltinScene>& builtin_scenes();
 // What every built-in scene does last: adds the options' environment, commits.

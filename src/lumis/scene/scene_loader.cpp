@@ -11,8 +11,12 @@ namespace lumis {
 
 LoadedScene load_scene(const std::string& name, const SceneOptions& options) {
     const std::string prefix = "builtin:";
-    if (name.rfind(prefix, 0) == 0)
-        return {make_builtin_scene(name.substr(prefix.size()), options), {}};
+    if (name.rfind(prefix, 0) == 0) {
+        const BuiltinScene& builtin = builtin_scene(name.substr(prefix.size()));
+        LoadedScene loaded{builtin.build(options), {}};
+        loaded.settings.max_depth = builtin.max_depth;
+        return loaded;
+    }
     if (!std::filesystem::exists(name))
         throw Error(fmt::format("cannot open scene '{}': no such file", name));
     if (std::filesystem::is_directory(name))
