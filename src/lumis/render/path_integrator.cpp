@@ -112,6 +112,16 @@ uint32_t PathIntegrator::vertex_dimensions(int depth) const {
     return uint32_t(3 * light_count(depth) + 3 * direction_count(depth) + 1);
 }
 
+PathIntegrator::EmissionRule PathIntegrator::direction_rule(int depth) const {
+    // Emission the first vertex's directions find is an estimate over n_b of them; the
+    // continuation of n_b = 0 is no BSDF-technique sample and finds nothing by this rule.
+    if (depth == 0 && opt_.strategy == Strategy::mis && opt_.bsdf_samples == 0)
+        return EmissionRule::none;
+    return opt_.strategy == Strategy::mis     ? EmissionRule::mis
+           : opt_.strategy == Strategy::light ? EmissionRule::none
+                                              : EmissionRule::full;
+}
+
 void PathIntegrator::add_emission(const Scene& scene, const Path& path,
                                   const std::optional<SurfaceHit>& hit,
                                   const SampledWavelengths& lambda, SampleValue& value) const {
@@ -182,13 +192,7 @@ void PathIntegrator::sample_lights(const Scene& scene, const Path& path, const S
 bool PathIntegrator::sample_directions(const Path& path, const SurfaceHit& hit, const Shading& sh,
                                        Sampler& sampler, PathWorkspace& ws, Path& next) const {
     const int n = direction_count(path.depth);
-    // Emission the first vertex's directions find is an estimate over n_b of them; the
-    // continuation of n_b = 0 is no BSDF-technique sample and finds nothing by this rule.
-    EmissionRule rule = opt_.strategy == Strategy::mis     ? EmissionRule::mis
-                        : opt_.strategy == Strategy::light ? EmissionRule::none
-                                                           : EmissionRule::full;
-    if (path.depth == 0 && opt_.strategy == Strategy::mis && opt_.bsdf_samples == 0)
-        rule = EmissionRule::none;
+    const EmissionRule rule = direction_rule(path.depth);
     bool goes_on = false;
     for (int j = 0; j < n; ++j) {
         const float u_lobe = sampler.get1d();
@@ -252,6 +256,12 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     const Frame frame(sp.ns);
     const Shading sh{sp.bsdf, frame, frame.to_local(hit->si.wo)};
     sample_lights(scene, path, *hit, sh, sampler, ws);
+    // At the last vertex, directions that can find no emission (no BSDF technique, no specular
+    // lobe) would be drawn for nothing: light sampling's direct light ends here. (The albedo
+    // AOV is the first direction's estimate, so it still needs one.)
+    if (path.depth + 1 >= opt_.max_depth && direction_rule(path.depth) == EmissionRule::none &&
+        !is_specular(sp.bsdf->flags()) && !(opt_.aovs && path.depth == 0))
+        return false;
     Path next;
     const bool goes_on = sample_directions(path, *hit, sh, sampler, ws, next);
     const float u_rr = sampler.get1d();
@@ -287,7 +297,8 @@ void PathIntegrator::resolve(const Scene& scene, PathWorkspace& ws, std::span<Sa
             ctx.record(ws.rays[k], RayKind::bsdf);
         }
         ws.hits.resize(ws.rays.size());
-        scene.intersect_batch(ws.rays, ws.hits, RayCoherence::incoherent);
+        scene.intersect_batch(ws.rays, ws.hits, RayCoherence::incoherent,
+                              Scene::HitDetail::emitters);
         for (size_t k = 0; k < ws.extra.size(); ++k) {
             const Path& p = ws.extra[k];
             if (p.sample >= values.size()) throw Error("a ray for a sample outside the batch");
@@ -331,8 +342,12 @@ void PathIntegrator::li_batch(const Scene& scene, std::span<const CameraSample> 
             ctx.record(ws.rays[k], camera ? RayKind::camera : RayKind::bsdf);
         }
         ws.hits.resize(ws.rays.size());
+        // The paths of one bounce have one depth: at max_depth they only collect emission (and
+        // record_first_hit needs the camera hit's interaction).
+        const bool last = ws.paths.front().depth >= opt_.max_depth && !(opt_.aovs && camera);
         scene.intersect_batch(ws.rays, ws.hits,
-                              camera ? RayCoherence::coherent : RayCoherence::incoherent);
+                              camera ? RayCoherence::coherent : RayCoherence::incoherent,
+                              last ? Scene::HitDetail::emitters : Scene::HitDetail::full);
         // The live paths are compacted in place: path k moves to slot `live` ≤ k, which has been
         // processed already.
         size_t live = 0;

@@ -107,6 +107,8 @@ class PathIntegrator : public Integrator {
     int light_count(int depth) const;
     int direction_count(int depth) const;
     uint32_t vertex_dimensions(int depth) const;
+    // How the emission found by the directions drawn at a vertex of depth `depth` counts.
+    EmissionRule direction_rule(int depth) const;
 
     // The vertex step, shared by the batched loop and li(): emission found, light samples filed,
     // the next direction drawn. Returns false when the path ends here.

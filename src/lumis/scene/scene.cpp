@@ -221,7 +221,7 @@ void Scene::interaction(const Geometry& geo, const Ray& ray, const GeometryHit& 
 }
 
 void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
-                        std::optional<SurfaceHit>& out) const {
+                        std::optional<SurfaceHit>& out, HitDetail detail) const {
     if (!g) {
         out.reset();
         return;
@@ -229,6 +229,7 @@ void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
     const Instance* instance;
     const Geometry& geo = geometry(g->instance_id, g->geometry_id, instance);
     SurfaceHit& h = out.emplace();
+    if (detail == HitDetail::emitters && geo.first_light == kNoLight) return;
     if (instance) {
         // In the object's space, where the shape is, then moved to render space (instance.h).
         interaction(geo, instance->transform.to_object(ray), *g, h.si);
@@ -301,14 +302,14 @@ std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
 }
 
 void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits,
-                            RayCoherence coherence) const {
+                            RayCoherence coherence, HitDetail detail) const {
     if (hits.size() != rays.size()) throw Error("intersect_batch: one hit slot per ray");
     // Geometry hits become surface hits a tile's worth at a time, through a stack buffer.
     std::array<std::optional<GeometryHit>, kRayStreamChunk> g;
     for (size_t start = 0; start < rays.size(); start += kRayStreamChunk) {
         const size_t n = std::min(kRayStreamChunk, rays.size() - start);
         embree_.intersect_batch(rays.subspan(start, n), std::span(g).first(n), coherence);
-        for (size_t i = 0; i < n; ++i) surface_hit(rays[start + i], g[i], hits[start + i]);
+        for (size_t i = 0; i < n; ++i) surface_hit(rays[start + i], g[i], hits[start + i], detail);
     }
 }
 

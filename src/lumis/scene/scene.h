@@ -128,9 +128,12 @@ class Scene {
     // of a camera ray). The BSDF lives until `scratch` is reset.
     ShadingPoint shade(const SurfaceHit& hit, const SampledWavelengths& lambda,
                        ScratchBuffer& scratch, bool camera_hit = false) const;
-    // The same for a batch of rays, traced together (see EmbreeScene).
+    // The same for a batch of rays, traced together (see EmbreeScene). Rays that only look for
+    // emission (a path's last bounce) ask for HitDetail::emitters: a hit on a surface that emits
+    // nothing then comes back bare, with no interaction or material, which saves building them.
+    enum class HitDetail : uint8_t { full, emitters };
     void intersect_batch(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits,
-                         RayCoherence coherence) const;
+                         RayCoherence coherence, HitDetail detail = HitDetail::full) const;
     void occluded_batch(std::span<const Ray> rays, std::span<uint8_t> blocked,
                         RayCoherence coherence) const {
         embree_.occluded_batch(rays, blocked, coherence);
@@ -191,7 +194,7 @@ class Scene {
                          float share = 1);
     // The surface hit of a geometry hit, written in place (a hit is a few hundred bytes).
     void surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
-                     std::optional<SurfaceHit>& out) const;
+                     std::optional<SurfaceHit>& out, HitDetail detail = HitDetail::full) const;
 
     Transform render_from_world_, world_from_render_;
     PerspectiveCamera camera_;
