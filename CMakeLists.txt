@@ -176,16 +176,30 @@ target_link_libraries(lumis_render_setup PUBLIC lumis_math lumis_samplers lumis_
                       lumis_render PRIVATE fmt::fmt)
 lumis_position_independent(lumis_render_setup)
 
+# The study runner (apps/lumis/study_*.cpp but the subcommand's option parsing, with the files
+# they call: the render options a variant is parsed with, the point plots, the report page's
+# assets), shared by `lumis study` and lumis.study in Python.
+file(GLOB LUMIS_STUDY_SOURCES CONFIGURE_DEPENDS apps/lumis/study_*.cpp)
+list(REMOVE_ITEM LUMIS_STUDY_SOURCES ${PROJECT_SOURCE_DIR}/apps/lumis/study_command.cpp)
+list(APPEND LUMIS_STUDY_SOURCES apps/lumis/render_options.cpp apps/lumis/point_plots.cpp)
+include(cmake/lumis_report.cmake)
+add_library(lumis_study STATIC ${LUMIS_STUDY_SOURCES} ${LUMIS_REPORT_DIR}/report_assets.cpp)
+target_link_libraries(lumis_study PUBLIC lumis_render_setup lumis_math lumis_samplers lumis_image
+                      lumis_scene lumis_render CLI11::CLI11 nlohmann_json::nlohmann_json
+                      PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
+lumis_position_independent(lumis_study)
+
 # The CLI links the layers it includes, and the packages its own files include.
 file(GLOB LUMIS_APP_SOURCES CONFIGURE_DEPENDS apps/lumis/*.cpp)
-include(cmake/lumis_report.cmake)
-list(REMOVE_ITEM LUMIS_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/lumis/render_setup.cpp)
-add_executable(lumis_cli ${LUMIS_APP_SOURCES} ${LUMIS_REPORT_DIR}/report_assets.cpp)
+list(REMOVE_ITEM LUMIS_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/lumis/render_setup.cpp
+     ${LUMIS_STUDY_SOURCES})
+add_executable(lumis_cli ${LUMIS_APP_SOURCES})
 target_include_directories(lumis_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/lumis)
 set_target_properties(lumis_cli PROPERTIES OUTPUT_NAME lumis)
-target_link_libraries(lumis_cli PRIVATE lumis_render_setup lumis_math lumis_samplers lumis_image
-                      lumis_scene lumis_render CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
-                      TBB::tbb tomlplusplus::tomlplusplus Threads::Threads)
+target_link_libraries(lumis_cli PRIVATE lumis_study lumis_render_setup lumis_math lumis_samplers
+                      lumis_image lumis_scene lumis_render CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json TBB::tbb tomlplusplus::tomlplusplus
+                      Threads::Threads)
 
 enable_testing()
 add_subdirectory(tests)

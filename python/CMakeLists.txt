@@ -2,7 +2,8 @@
 # first on PATH may be another interpreter, without numpy, pytest and nbclient):
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import lumis"
 # It sits above every layer, like the CLI, and shares the CLI's render set-up
-# (lumis_render_setup), so that a render from Python equals `lumis render` bit for bit.
+# (lumis_render_setup) and study runner (lumis_study), so that a render from Python equals
+# `lumis render` bit for bit and a study `lumis study`.
 set(LUMIS_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
     "the Python the module is built for and its tests run with")
 set(Python3_EXECUTABLE ${LUMIS_PYTHON_EXECUTABLE} CACHE FILEPATH "" FORCE)
@@ -14,7 +15,7 @@ file(GLOB LUMIS_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 pybind11_add_module(lumis_python MODULE ${LUMIS_PYTHON_SOURCES})
 set_target_properties(lumis_python PROPERTIES OUTPUT_NAME lumis
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(lumis_python PRIVATE lumis_render_setup lumis fmt::fmt Threads::Threads)
+target_link_libraries(lumis_python PRIVATE lumis_study lumis_render_setup lumis fmt::fmt Threads::Threads)
 # The static libraries' symbols stay inside the module: not exported, so bound and called
 # directly, as in the CLI, rather than through the PLT (0.6 % of a render's instructions).
 target_link_options(lumis_python PRIVATE -Wl,--exclude-libs,ALL)

@@ -11,6 +11,7 @@ void bind_bsdfs(pybind11::module_& m);      // lumis.bsdf(name, **parameters)
 void bind_lights(pybind11::module_& m);     // area lights on spheres, disks and rectangles
 void bind_samplers(pybind11::module_& m);   // lumis.sampler(name, ...).values(...)
 void bind_estimators(pybind11::module_& m); // MIS weights, image metrics
+void bind_study(pybind11::module_& m);      // lumis.study: `lumis study` (study_runner.h)
 void bind_reference(pybind11::module_& m);  // lumis._reference: the scalar C++ calls, for tests
 
 } // namespace lumis::python

@@ -20,6 +20,7 @@ PYBIND11_MODULE(lumis, m) {
     lumis::python::bind_lights(m);
     lumis::python::bind_samplers(m);
     lumis::python::bind_estimators(m);
+    lumis::python::bind_study(m);
     py::module_ reference =
         m.def_submodule("_reference", "the C++ calls one value at a time, for the tests");
     lumis::python::bind_reference(reference);

@@ -1,5 +1,5 @@
-// The C++ objects behind lumis.Bsdf, lumis.AreaLight and lumis.Sampler: each holds the lumis
-// object and loops its calls over arrays. Declared here so that the test-only bindings
+// The C++ objects behind lumis.Bsdf, lumis.AreaLight, lumis.MeshLight and lumis.Sampler: each holds
+// the lumis object and loops its calls over arrays. Declared here so that the test-only bindings
 // (reference_binding.cpp) call the very same object one value at a time.
 #pragma once
 
@@ -9,7 +9,9 @@
 
 #include "arrays.h"
 #include "lumis/bsdfs/bsdf.h"
+#include "lumis/geometry/triangle_mesh.h"
 #include "lumis/lights/diffuse_area_light.h"
+#include "lumis/lights/light_sampler.h"
 #include "lumis/samplers/sampler.h"
 
 namespace lumis::python {
@@ -39,6 +41,27 @@ class PyLight {
 
   private:
     DiffuseAreaLight light_;
+};
+
+// An emitting triangle mesh as a scene makes it (Scene::add_mesh): one light per triangle, a
+// triangle chosen by its share of the mesh's area through the scene's uniform LightSampler.
+class PyMeshLight {
+  public:
+    PyMeshLight(TriangleMesh mesh, std::array<float, 3> radiance, const std::string& sampling,
+                bool two_sided, float scale);
+    // {wi, li, pdf, point, normal, triangle, pmf, valid} for u in [0,1)³: u[:, 0] chooses the
+    // triangle (with probability pmf), u[:, 1:] samples it; pdf is pmf times the triangle's
+    // density, as the integrator weighs a light sample.
+    py::dict sample_li(py::handle p, py::handle n, py::handle u) const;
+    // The density of wi over the whole mesh: Σ_k pmf_k · pdf_k(wi), in triangle order.
+    FloatArray pdf_li(py::handle p, py::handle n, py::handle wi) const;
+    const std::vector<DiffuseAreaLight>& lights() const { return lights_; }
+    const LightSampler& selection() const { return selection_; }
+
+  private:
+    std::shared_ptr<const TriangleMesh> mesh_;
+    std::vector<DiffuseAreaLight> lights_;
+    LightSampler selection_;
 };
 
 class PySampler {

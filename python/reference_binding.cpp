@@ -95,6 +95,25 @@ void bind_object_reference(py::module_& m) {
     m.def("light_pdf_li", [](const PyLight& l, V3 p, V3 n, V3 wi) {
         return l.light().pdf_li({vec3(p), vec3(n), {}}, vec3(wi));
     });
+    // A mesh: the triangle the scene's light sampler chooses, then its own sample.
+    m.def("mesh_light_sample_li",
+          [](const PyMeshLight& l, V3 p, V3 n, V3 u) -> std::optional<py::tuple> {
+              const Receiver ref{vec3(p), vec3(n), {}};
+              const auto c = l.selection().sample(ref, u[0]);
+              if (!c) return std::nullopt;
+              const auto s =
+                  l.lights()[c->index].sample_li(ref, {u[1], u[2]}, SampledWavelengths::rgb());
+              if (!s) return std::nullopt;
+              return py::make_tuple(arr(s->wi), arr(s->li), c->pmf * s->pdf, arr(s->p), arr(s->n),
+                                    c->index, c->pmf);
+          });
+    m.def("mesh_light_pdf_li", [](const PyMeshLight& l, V3 p, V3 n, V3 wi) {
+        const Receiver ref{vec3(p), vec3(n), {}};
+        float pdf = 0;
+        for (uint32_t k = 0; k < l.lights().size(); ++k)
+            pdf += l.selection().pmf(ref, k) * l.lights()[k].pdf_li(ref, vec3(wi));
+        return pdf;
+    });
     // One sample's values: started at (pixel, index, first_dimension), then `requests` calls.
     m.def("sampler_values", [](const PySampler& s, int x, int y, uint32_t index,
                                uint32_t first_dimension, int requests, bool pairs) {

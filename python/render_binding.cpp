@@ -3,26 +3,19 @@
 // the same checks, the same scene-file defaults for the options not given, the same objects),
 // so the image equals the command line's bit for bit (python/tests/test_render.py).
 //
-// The render runs on a worker thread with the GIL released; the calling thread wakes every
-// 50 ms, takes the GIL for a moment and lets Python handle its signals (PyErr_CheckSignals).
-// A KeyboardInterrupt (Ctrl-C) then asks the renderer to stop between tiles
-// (render/interrupt.h), and render() returns the samples finished so far, marked interrupted.
+// The render runs with the GIL released (interruptible.h); after a KeyboardInterrupt (Ctrl-C)
+// render() returns the samples finished so far, marked interrupted.
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <variant>
 
 #include "arrays.h"
 #include "bindings.h"
+#include "interruptible.h"
 #include "lumis/image/exr_io.h"
 #include "lumis/image/image_io.h"
 #include "lumis/math/error.h"
-#include "lumis/render/interrupt.h"
 #include "lumis/scene/builtin_scenes.h"
 #include "render_setup.h"
 
@@ -137,51 +130,6 @@ void set_option(RenderSetup& s, const std::string& name, py::handle value) {
         fmt::format("render: unknown option '{}' (options: {})", name, option_names()));
 }
 
-// "cornell-box" names the built-in scene builtin:cornell-box; anything else is a path.
-std::string scene_name(const std::string& scene) {
-    for (const BuiltinScene& b : builtin_scenes())
-        if (scene == b.name) return "builtin:" + scene;
-    return scene;
-}
-
-// Runs the render on a worker thread while this thread, GIL released, polls Python's signals.
-RenderStats render_interruptibly(const Scene& scene, const Integrator& integrator,
-                                 const Sampler& sampler, Film& film, const RenderOptions& options) {
-    clear_interrupt();
-    RenderStats stats;
-    std::exception_ptr error;
-    std::mutex mutex;
-    std::condition_variable finished;
-    bool done = false;
-    py::gil_scoped_release release;
-    std::thread worker([&] {
-        try {
-            stats = render(scene, integrator, sampler, film, options);
-        } catch (...) {
-            error = std::current_exception();
-        }
-        const std::lock_guard lock(mutex);
-        done = true;
-        finished.notify_one();
-    });
-    std::unique_lock lock(mutex);
-    while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) {
-        lock.unlock();
-        {
-            py::gil_scoped_acquire acquire;
-            if (PyErr_CheckSignals() != 0) { // KeyboardInterrupt (or another handler raised)
-                PyErr_Clear();
-                request_interrupt();
-            }
-        }
-        lock.lock();
-    }
-    lock.unlock();
-    worker.join();
-    if (error) std::rethrow_exception(error);
-    return stats;
-}
-
 py::dict render_scene(const std::string& scene, const py::kwargs& kwargs) {
     RenderSetup s;
     s.scene = scene_name(scene);
@@ -203,7 +151,8 @@ py::dict render_scene(const std::string& scene, const py::kwargs& kwargs) {
     sampler->prepare(options.spp, loaded->camera().width(), loaded->camera().height());
     Film film(loaded->camera().width(), loaded->camera().height(),
               technique_layers ? integrator->technique_names() : std::vector<std::string>{}, aovs);
-    const RenderStats stats = render_interruptibly(*loaded, *integrator, *sampler, film, options);
+    RenderStats stats;
+    run_interruptibly([&] { stats = render(*loaded, *integrator, *sampler, film, options); });
 
     cli::FilmImages images = cli::film_images(film, options.crop);
     py::dict out, layers;

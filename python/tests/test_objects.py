@@ -58,6 +58,8 @@ LIGHTS = [
     lambda s: lumis.disk_light((0, 0, 3), (0, 0, -1), (1, 0, 0), 0.7, sampling=s),
     lambda s: lumis.rectangle_light((-0.5, -0.5, 2), (1, 0, 0), (0, 1, 0), sampling=s,
                                     two_sided=True),
+    lambda s: lumis.triangle_light((-0.5, -0.5, 2), (0.7, -0.4, 2.2), (0, 0.6, 1.9),
+                                   radiance=(1, 2, 3), sampling=s, two_sided=True),
 ]
 
 
@@ -80,6 +82,63 @@ def test_light(make, sampling, rng):
     assert same_bits(light.pdf_li(p, n, wi),
                      [ref.light_pdf_li(light, tuple(a), tuple(b), tuple(c))
                       for a, b, c in zip(p, n, wi)])
+
+
+# A bent strip of four triangles of unequal areas above the receivers, facing down (-z).
+MESH_P = np.array([[-1, -0.5, 2], [-0.2, -0.6, 2.3], [0.3, -0.4, 2.1], [1.2, -0.5, 2.6],
+                   [-1, 0.5, 2], [-0.2, 0.7, 2.3], [0.3, 0.4, 2.1], [1.2, 0.9, 2.6]], np.float32)
+MESH_I = np.array([[0, 4, 1], [1, 4, 5], [1, 5, 2], [2, 6, 3]], np.int32)
+
+
+@pytest.mark.parametrize("sampling", ["area", "solid-angle", "projected"])
+@pytest.mark.parametrize("two_sided", [False, True])
+def test_mesh_light(sampling, two_sided, rng):
+    light = lumis.mesh_light(MESH_P, MESH_I, radiance=(3, 2, 1), sampling=sampling,
+                             two_sided=two_sided)
+    assert light.triangles == 4
+    p = (rng.random((N, 3)) * [2, 2, 1] - [1, 1, 0.5]).astype(np.float32)
+    n = unit_rows(rng, N, upper=True)
+    n[:5] = 0  # points in space
+    u = rng.random((N, 3), dtype=np.float32)
+    s = light.sample_li(p, n, u)
+    want = [ref.mesh_light_sample_li(light, tuple(a), tuple(b), tuple(c))
+            for a, b, c in zip(p, n, u)]
+    assert np.array_equal(s["valid"], [r is not None for r in want])
+    assert s["valid"].sum() > N // 2
+    for key, rows in zip(["wi", "li", "pdf", "point", "normal", "pmf"],
+                         sample_rows(want, [0, 1, 2, 3, 4, 6], [3, 3, 1, 3, 3, 1])):
+        assert same_bits(s[key], rows), key
+    valid = s["valid"]
+    assert np.array_equal(s["triangle"][valid], [r[5] for r in want if r is not None])
+    assert len(set(s["triangle"][valid])) == 4  # every triangle is drawn
+    wi = unit_rows(rng, N)
+    wi[: N // 2] = s["wi"][: N // 2]  # half toward the light
+    pdf = light.pdf_li(p, n, wi)
+    assert same_bits(pdf, [ref.mesh_light_pdf_li(light, tuple(a), tuple(b), tuple(c))
+                           for a, b, c in zip(p, n, wi)])
+    # Toward a sample, the density is the sample's own where one triangle lies that way.
+    assert np.allclose(pdf[: N // 2][valid[: N // 2]], s["pdf"][: N // 2][valid[: N // 2]],
+                       rtol=2e-3)
+
+
+def test_mesh_light_estimates_its_irradiance(rng):
+    # A unit square of radiance 1 at height h = 1, facing down, split into two triangles; at the
+    # receiver below its centre E = π F = 4 s atan(s), s = a / sqrt(a² + h²), a = 1/2 (F the
+    # point-to-rectangle form factor, summed over the four a × a rectangles with a corner above
+    # the receiver). The estimate is within 4 standard errors (a false failure about once in
+    # 16 000 seeds; the seed is fixed).
+    square = np.array([[-0.5, -0.5, 1], [0.5, -0.5, 1], [0.5, 0.5, 1], [-0.5, 0.5, 1]],
+                      np.float32)
+    for sampling in ["area", "solid-angle"]:
+        mesh = lumis.mesh_light(square, np.array([[0, 2, 1], [0, 3, 2]], np.int32),
+                                sampling=sampling)
+        m = 100000
+        p = np.zeros((m, 3), np.float32)
+        n = np.tile(np.array([0, 0, 1], np.float32), (m, 1))
+        s = mesh.sample_li(p, n, rng.random((m, 3), dtype=np.float32))
+        f = np.where(s["valid"], s["li"][:, 0] * s["wi"][:, 2] / np.maximum(s["pdf"], 1e-30), 0)
+        a = np.sqrt(0.5**2 / (0.5**2 + 1))
+        assert abs(f.mean() - 4 * a * np.arctan(a)) < 4 * f.std() / np.sqrt(m) + 1e-6, sampling
 
 
 @pytest.mark.parametrize("name,randomize", [("independent", ""), ("stratified", ""),
