@@ -217,7 +217,7 @@ TEST(Furnace, WhiteSphereUnderAConstantEnvironmentIsInvisible) {
     uint64_t seed = 4000;
     for (const Config& c : configs()) {
         const PathIntegrator integrator(PathOptions{c.strategy, c.heuristic, c.nl, c.nb, -1, 1});
-        const PerspectiveCamera& cam = scene->camera();
+        const Camera& cam = scene->camera();
         int hits = 0;
         auto rng = std::make_shared<Pcg32>(++seed, 3);
         const auto ray = [&](int) {

@@ -239,7 +239,7 @@ TEST(PathIntegrator, BatchedRenderIsTheScalarRecipeBitForBit) {
 
 TEST(PathIntegrator, TechniqueChannelsSumToTheValueAtDepthAboveOne) {
     auto scene = make_cornell_box_scene({});
-    const PerspectiveCamera& cam = scene->camera();
+    const Camera& cam = scene->camera();
     for (Strategy s : {Strategy::mis, Strategy::light, Strategy::bsdf}) {
         const PathIntegrator integrator(PathOptions{s, mis::Heuristic::power, 2, 2, 6, 1});
         IndependentSampler sampler(77);

@@ -226,7 +226,7 @@ TEST(Robustness, NoAcneOnAPlaneFarFromTheCamera) {
     // Camera rays spread over the 4 × 4 pixels (a view 0.5 units wide at this distance, where
     // the closed form changes by < 1e-4): each sample shades another hit point, so the test sees
     // the rounding of many points, not of one.
-    const PerspectiveCamera& cam = scene->camera();
+    const Camera& cam = scene->camera();
     const auto hit = scene->intersect(cam.generate_ray({2, 2}));
     ASSERT_TRUE(hit.has_value());
     // The hit is near the shaded point and its float coordinates are coarse.

@@ -14,7 +14,7 @@ namespace lumis {
 
 inline Film replay_sample_recipe(const Scene& scene, const Integrator& integrator, uint64_t seed,
                                  int spp, TraceContext& ctx) {
-    const PerspectiveCamera& cam = scene.camera();
+    const Camera& cam = scene.camera();
     Film film(cam.width(), cam.height(), integrator.technique_names());
     IndependentSampler sampler(seed);
     for (int y = 0; y < cam.height(); ++y)

@@ -142,7 +142,8 @@ TEST(BuiltinScenes, VeachPlatesGoFromSharpAtTheBackToRoughAtTheFront) {
 TEST(BuiltinScenes, VeachCameraHasTwentyEightDegreesAcrossTheHeight) {
     const auto scene = make_veach_mis_scene({});
     const auto& cam = scene->camera();
-    EXPECT_FLOAT_EQ(cam.fov_degrees(), 28.0f);
+    ASSERT_NE(cam.perspective(), nullptr);
+    EXPECT_FLOAT_EQ(cam.perspective()->fov_degrees(), 28.0f);
     const Vec3 view = normalize(Vec3(0, -4, -12.5f));
     const Ray centre = cam.generate_ray({384, 256});
     EXPECT_NEAR(distance(centre.o, scene->to_render(Vec3(0, 2, 15))), 0, 1e-5f);
@@ -194,7 +195,7 @@ TEST(BuiltinScenes, MaterialsSceneShowsEveryModelLeftToRight) {
     const char* const models[] = {
         "lambert",    "phong", "blinn-phong",          "conductor", "conductor", "dielectric",
         "dielectric", "thin",  "diffuse transmission", "layered",   "layered"};
-    const PerspectiveCamera& camera = scene->camera();
+    const Camera& camera = scene->camera();
     const int n = int(std::size(models));
     int found = 0;
     for (int x = 0, k = 0; x < camera.width() && k < n; ++x) {

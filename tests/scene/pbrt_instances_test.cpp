@@ -134,7 +134,7 @@ TEST_F(PbrtInstances, AnswerEveryRayAsTheCopiesWrittenOutDo) {
     EXPECT_EQ(instanced->embree().triangle_count(), 34u + 32u);
     EXPECT_EQ(copies->embree().triangle_count(),
               kThingPlacements.size() * 34 + kSaddlePlacements.size() * 32);
-    const PerspectiveCamera& camera = instanced->camera();
+    const Camera& camera = instanced->camera();
     int rays = 0, hits = 0, different = 0, cut = 0;
     for (int y = 0; y < 60; ++y)
         for (int x = 0; x < 80; ++x) {

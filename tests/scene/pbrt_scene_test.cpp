@@ -98,7 +98,7 @@ Camera "perspective" "float fov" [ 90 ]
 Film "rgb" "integer xresolution" [ 200 ] "integer yresolution" [ 100 ]
 WorldBegin
 )");
-    const PerspectiveCamera& c = scene->camera();
+    const Camera& c = scene->camera();
     const Vec3 left = c.generate_ray({0, 50}).d, top = c.generate_ray({100, 0}).d;
     EXPECT_NEAR(left.x, -2 / std::sqrt(5.0f), 1e-5f);
     EXPECT_NEAR(left.z, 1 / std::sqrt(5.0f), 1e-5f);
@@ -113,13 +113,53 @@ WorldBegin
     EXPECT_NEAR(mirrored->camera().generate_ray({0, 50}).d.x, 2 / std::sqrt(5.0f), 1e-5f);
 }
 
+// pbrt-v4's orthographic camera: the screen window in camera-space units (by default
+// [-a, a] x [-1, 1] for aspect a), rays along the view direction; the scene is in render space
+// (the camera at the origin). Here camera space is world space moved by (0, 0, -5).
+TEST_F(PbrtScene, AnOrthographicCameraFramesAsPbrtV4) {
+    const auto scene = load(R"(LookAt 0 0 -5  0 0 0  0 1 0
+Camera "orthographic"
+Film "rgb" "integer xresolution" [ 200 ] "integer yresolution" [ 100 ]
+WorldBegin
+)");
+    const Camera& c = scene->camera();
+    ASSERT_NE(c.orthographic(), nullptr);
+    EXPECT_EQ(c.sample_dimensions(), 2u);
+    const Vec3 o = scene->to_render(Vec3(0, 0, -5));
+    const auto expect_ray = [&](Vec2 raster, Vec3 origin) {
+        const Ray r = c.generate_ray(raster);
+        EXPECT_NEAR(distance(r.o, o + origin), 0, 1e-5f) << raster.x << " " << raster.y;
+        EXPECT_NEAR(distance(r.d, {0, 0, 1}), 0, 1e-6f);
+    };
+    expect_ray({0, 0}, {-2, 1, 0}); // the top-left corner: x0 = -2, y1 = 1
+    expect_ray({200, 100}, {2, -1, 0});
+    expect_ray({50.5f, 25.25f}, {-0.99f, 0.495f, 0});
+    // A screen window and a lens: every lens point sees the lensless ray's point on the plane
+    // of focus, and the lens is centred on the camera's axis (pbrt-v4).
+    const auto lens = load(R"(Camera "orthographic" "float screenwindow" [ -1 3 0 2 ]
+  "float lensradius" 0.5 "float focaldistance" 4
+Film "rgb" "integer xresolution" [ 100 ] "integer yresolution" [ 50 ]
+WorldBegin
+)");
+    const Camera& l = lens->camera();
+    EXPECT_EQ(l.sample_dimensions(), 4u);
+    const Vec3 focus(0, 1.6f, 4); // raster (25, 10): x = -1 + 25 * 4/100, y = 2 - 10 * 2/50
+    for (const Vec2 u : {Vec2(0.5f, 0.5f), Vec2(1, 0.5f), Vec2(0.1f, 0.8f)}) {
+        const Ray r = l.generate_ray({25, 10}, u);
+        EXPECT_NEAR(distance(r.o + r.d * ((focus.z - r.o.z) / r.d.z), focus), 0, 1e-5f);
+    }
+    EXPECT_NEAR(length(l.generate_ray({25, 10}, {0.5f, 0.5f}).o), 0, 1e-6f);
+    // The concentric map takes (1, 1/2) to (1, 0): the lens point (r, 0, 0).
+    EXPECT_NEAR(distance(l.generate_ray({25, 10}, {1, 0.5f}).o, {0.5f, 0, 0}), 0, 1e-6f);
+}
+
 TEST_F(PbrtScene, AScreenWindowAndALensReachTheCamera) {
     const auto scene = load(R"(Camera "perspective" "float fov" [ 90 ] "float lensradius" 0.5
   "float focaldistance" 3 "float screenwindow" [ 0 1 0 1 ]
 Film "rgb" "integer xresolution" [ 10 ] "integer yresolution" [ 10 ]
 WorldBegin
 )");
-    const PerspectiveCamera& c = scene->camera();
+    const Camera& c = scene->camera();
     EXPECT_EQ(c.sample_dimensions(), 4u);
     // The screen window [0,1]²: the top-left raster corner looks along (0, 1, 1) (camera space
     // is world space here); every lens point sees the same point of the plane of focus.
@@ -378,8 +418,14 @@ TEST_F(PbrtScene, ErrorsNameTheFileLineAndColumn) {
         {kCamera + "Texture \"c\" \"float\" \"checkerboard\"\n"
                    "Material \"dielectric\" \"texture eta\" \"c\"\n",
          "scene.pbrt:6:23: \"eta\" takes a constant here, not the varying texture 'c'"},
-        {"Camera \"orthographic\"\nWorldBegin\n",
-         "scene.pbrt:1:1: Camera \"orthographic\" is not supported"},
+        {"Camera \"realistic\"\nWorldBegin\n",
+         "scene.pbrt:1:1: Camera \"realistic\" is not supported"},
+        {"Camera \"orthographic\" \"float screenwindow\" [ 0 1 0 ]\nWorldBegin\n",
+         "scene.pbrt:1:23: screenwindow expects 4 values"},
+        {"\nCamera \"orthographic\" \"float lensradius\" -1\nWorldBegin\n",
+         "scene.pbrt:2:1: camera lens radius must be >= 0"},
+        {"Camera \"orthographic\" \"float screenwindow\" [ 1 0 0 1 ]\nWorldBegin\n",
+         "scene.pbrt:1:1: camera screen window must have x0 < x1"},
         {kCamera + "ObjectInstance \"nope\"\n", "scene.pbrt:5:1: object 'nope' is not defined"},
     };
     for (const Case& c : cases) {

@@ -91,7 +91,7 @@ void render_tile_sample(const Scene& scene, const Integrator& integrator, const 
 
 } // namespace
 
-float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, Sampler& sampler,
+float make_camera_sample(const Camera& camera, const Filter& filter, Sampler& sampler,
                          PixelCoord pixel, uint32_t index, CameraSample& out, bool spectral) {
     sampler.start_pixel_sample(pixel, index);
     const FilterSample fs = filter.sample(sampler.get_pixel2d());
@@ -106,7 +106,7 @@ float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, 
     return fs.weight;
 }
 
-uint32_t first_integrator_dimension(const PerspectiveCamera& camera, bool spectral) {
+uint32_t first_integrator_dimension(const Camera& camera, bool spectral) {
     return uint32_t(camera.sample_dimensions()) + (spectral ? 1 : 0);
 }
 

@@ -61,10 +61,10 @@ inline constexpr int kTileSize = 16;
 // get1d() (dimension camera.sample_dimensions()) draws the sample's four wavelengths
 // (SampledWavelengths::sample_visible), and the integrator starts one dimension later
 // (first_integrator_dimension). Returns the weight.
-float make_camera_sample(const PerspectiveCamera& camera, const Filter& filter, Sampler& sampler,
+float make_camera_sample(const Camera& camera, const Filter& filter, Sampler& sampler,
                          PixelCoord pixel, uint32_t index, CameraSample& out,
                          bool spectral = false);
-uint32_t first_integrator_dimension(const PerspectiveCamera& camera, bool spectral);
+uint32_t first_integrator_dimension(const Camera& camera, bool spectral);
 
 RenderStats render(const Scene& scene, const Integrator& integrator, const Sampler& sampler,
                    Film& film, const RenderOptions& options);

@@ -76,7 +76,7 @@ class Sampler {
     // structure (stratified, Sobol', …) can give the pixel its best-distributed dimensions.
     virtual Vec2 get_pixel2d() = 0;
     // The number of dimensions get_pixel2d() takes. The camera counts them among its own
-    // (PerspectiveCamera::sample_dimensions), after which the integrator's start.
+    // (Camera::sample_dimensions), after which the integrator's start.
     static constexpr uint32_t kPixelDimensions = 2;
 
     virtual std::unique_ptr<Sampler> clone() const = 0;

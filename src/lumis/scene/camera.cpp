@@ -11,11 +11,31 @@
 namespace lumis {
 
 namespace {
+
 std::array<float, 4> default_screen_window(int width, int height) {
     const float aspect = float(width) / float(height);
     if (aspect > 1) return {-aspect, aspect, -1, 1};
     return {-1, 1, -1 / aspect, 1 / aspect};
 }
+
+// The screen window of a camera (the given one or the default), after checking what both
+// projections share: the resolution, the lens and the window itself.
+std::array<float, 4> checked_screen_window(int width, int height, const CameraOptions& options) {
+    if (width <= 0 || height <= 0)
+        throw Error(fmt::format("image resolution must be positive, got {}x{}", width, height));
+    if (!(options.lens_radius >= 0) || !(options.focal_distance > 0))
+        throw Error(fmt::format("camera lens radius must be >= 0 and focal distance > 0, got {} "
+                                "and {}",
+                                options.lens_radius, options.focal_distance));
+    const std::array<float, 4> w =
+        options.screen_window ? *options.screen_window : default_screen_window(width, height);
+    if (!(w[1] > w[0]) || !(w[3] > w[2]))
+        throw Error(fmt::format("camera screen window must have x0 < x1 and y0 < y1, got {} {} "
+                                "{} {}",
+                                w[0], w[1], w[2], w[3]));
+    return w;
+}
+
 } // namespace
 
 namespace {
@@ -55,6 +75,40 @@ Rotation rotate_from_to(Vec3 from, Vec3 to) {
     return r;
 }
 
+// pbrt-v4's Camera::Approximate_dp_dxy (PBRT 4th ed., sec. 10.1.1): p (camera space) turned
+// onto the +z axis, the ray from the origin straight at it moved by the camera's smallest
+// differentials of origin (pos_dx, in camera space as pbrt-v4 applies them) and direction
+// (dir_dx, in the frame of the ray), and met with p's tangent plane; the offsets from p, in
+// world space, times `scale`.
+void approximate_footprint(const Transform& camera_to_world, Vec3 p, Vec3 n, float scale,
+                           Vec3 pos_dx, Vec3 dir_dx, Vec3 pos_dy, Vec3 dir_dy, Vec3& dpdx,
+                           Vec3& dpdy) {
+    const Transform camera_from_world = camera_to_world.inverse();
+    const Vec3 pc = camera_from_world.point(p);
+    const Vec3 nc = normalize(camera_from_world.normal(n));
+    dpdx = dpdy = Vec3{};
+    if (!(length_squared(pc) > 0)) return;
+    const Rotation down_z = rotate_from_to(normalize(pc), {0, 0, 1});
+    const Vec3 pz = down_z.apply(pc), nz = down_z.apply(nc);
+    const float plane = nz.z * pz.z; // the tangent plane: dot(nz, x) = plane
+    const auto offset = [&](Vec3 o, Vec3 dir_differential) {
+        const Vec3 d = Vec3(0, 0, 1) + dir_differential;
+        const float t = (plane - dot(nz, o)) / dot(nz, d);
+        if (!std::isfinite(t)) return Vec3{};
+        return camera_to_world.vector(down_z.apply_inverse(o + d * t - pz)) * scale;
+    };
+    dpdx = offset(pos_dx, dir_dx);
+    dpdy = offset(pos_dy, dir_dy);
+}
+
+// Where the ray from o along dir meets the plane through p with normal n, as an offset from p
+// (world space); zero where the plane is edge-on to the ray.
+Vec3 tangent_plane_offset(const Transform& camera_to_world, Vec3 o, Vec3 dir, Vec3 p, Vec3 n) {
+    const float t = dot(n, p - o) / dot(n, dir);
+    if (!std::isfinite(t)) return Vec3{};
+    return camera_to_world.vector(o + dir * t - p);
+}
+
 } // namespace
 
 PerspectiveCamera::PerspectiveCamera(const Transform& camera_to_world, float fov_degrees, int width,
@@ -64,18 +118,7 @@ PerspectiveCamera::PerspectiveCamera(const Transform& camera_to_world, float fov
     if (!(fov_degrees > 0 && fov_degrees < 180))
         throw Error(
             fmt::format("camera field of view must be in (0, 180) degrees, got {}", fov_degrees));
-    if (width <= 0 || height <= 0)
-        throw Error(fmt::format("image resolution must be positive, got {}x{}", width, height));
-    if (!(options.lens_radius >= 0) || !(options.focal_distance > 0))
-        throw Error(fmt::format("camera lens radius must be >= 0 and focal distance > 0, got {} "
-                                "and {}",
-                                options.lens_radius, options.focal_distance));
-    const auto [x0, x1, y0, y1] =
-        options.screen_window ? *options.screen_window : default_screen_window(width, height);
-    if (!(x1 > x0) || !(y1 > y0))
-        throw Error(fmt::format("camera screen window must have x0 < x1 and y0 < y1, got {} {} "
-                                "{} {}",
-                                x0, x1, y0, y1));
+    const auto [x0, x1, y0, y1] = checked_screen_window(width, height, options);
     const float t = std::tan(0.5f * fov_degrees * kPi / 180.0f);
     origin_ = camera_to_world_.point(Vec3(0, 0, 0));
     step_x_ = camera_to_world_.vector(Vec3((x1 - x0) * t / float(width), 0, 0));
@@ -108,23 +151,8 @@ void PerspectiveCamera::find_minimum_differentials(float x0, float y1, float sx,
 
 void PerspectiveCamera::approximate_dp_dxy(Vec3 p, Vec3 n, float scale, Vec3& dpdx,
                                            Vec3& dpdy) const {
-    const Transform camera_from_world = camera_to_world_.inverse();
-    const Vec3 pc = camera_from_world.point(p);
-    const Vec3 nc = normalize(camera_from_world.normal(n));
-    dpdx = dpdy = Vec3{};
-    if (!(length_squared(pc) > 0)) return;
-    // Turn p onto the +z axis: the footprint's ray runs straight at it.
-    const Rotation down_z = rotate_from_to(normalize(pc), {0, 0, 1});
-    const Vec3 pz = down_z.apply(pc), nz = down_z.apply(nc);
-    const float plane = nz.z * pz.z; // the tangent plane: dot(nz, x) = plane
-    const auto offset = [&](Vec3 dir_differential) {
-        const Vec3 d = Vec3(0, 0, 1) + dir_differential;
-        const float t = plane / dot(nz, d);
-        if (!std::isfinite(t)) return Vec3{};
-        return camera_to_world_.vector(down_z.apply_inverse(d * t - pz)) * scale;
-    };
-    dpdx = offset(min_dir_dx_);
-    dpdy = offset(min_dir_dy_);
+    approximate_footprint(camera_to_world_, p, n, scale, {}, min_dir_dx_, {}, min_dir_dy_, dpdx,
+                          dpdy);
 }
 
 Ray PerspectiveCamera::generate_ray(Vec2 raster, Vec2 u_lens) const {
@@ -152,10 +180,7 @@ void PerspectiveCamera::ray_dp_dxy(Vec3 origin, Vec3 p, Vec3 n, float scale, Vec
     const Vec3 v = has_lens() ? (oc + d * ((f - oc.z) / d.z)) / f : d / d.z;
     const auto offset = [&](Vec3 step) {
         const Vec3 target = has_lens() ? (v + step * scale) * f : v + step * scale;
-        const Vec3 dir = target - oc;
-        const float t = dot(nc, d) / dot(nc, dir);
-        if (!std::isfinite(t)) return Vec3{};
-        return camera_to_world_.vector(oc + dir * t - pc);
+        return tangent_plane_offset(camera_to_world_, oc, target - oc, pc, nc);
     };
     dpdx = offset({raster_step_x_, 0, 0});
     dpdy = offset({0, raster_step_y_, 0});
@@ -167,6 +192,78 @@ PerspectiveCamera PerspectiveCamera::transformed(const Transform& t) const {
 
 PerspectiveCamera PerspectiveCamera::with_resolution(int width, int height) const {
     return PerspectiveCamera(camera_to_world_, fov_, width, height, options_);
+}
+
+OrthographicCamera::OrthographicCamera(const Transform& camera_to_world, int width, int height,
+                                       const CameraOptions& options)
+    : camera_to_world_(camera_to_world), width_(width), height_(height), options_(options) {
+    const auto [x0, x1, y0, y1] = checked_screen_window(width, height, options);
+    raster_step_x_ = (x1 - x0) / float(width);
+    raster_step_y_ = -(y1 - y0) / float(height);
+    origin_ = camera_to_world_.point(Vec3(0, 0, 0));
+    step_x_ = camera_to_world_.vector(Vec3(raster_step_x_, 0, 0));
+    step_y_ = camera_to_world_.vector(Vec3(0, raster_step_y_, 0));
+    corner_ = camera_to_world_.point(Vec3(x0, y1, 0));
+    forward_ = normalize(camera_to_world_.vector(Vec3(0, 0, 1)));
+    lens_x_ = camera_to_world_.vector(Vec3(options.lens_radius, 0, 0));
+    lens_y_ = camera_to_world_.vector(Vec3(0, options.lens_radius, 0));
+}
+
+Ray OrthographicCamera::generate_ray(Vec2 raster, Vec2 u_lens) const {
+    const Vec3 o = corner_ + step_x_ * raster.x + step_y_ * raster.y;
+    if (!has_lens()) return Ray{o, forward_};
+    // pbrt-v4: from the lens point around the camera's origin to the lensless ray's point on
+    // the plane of focus.
+    const Vec2 l = sample_concentric_disk(u_lens);
+    const Vec3 from = origin_ + lens_x_ * l.x + lens_y_ * l.y;
+    const Vec3 focus = o + camera_to_world_.vector(Vec3(0, 0, options_.focal_distance));
+    return Ray{from, normalize(focus - from)};
+}
+
+void OrthographicCamera::approximate_dp_dxy(Vec3 p, Vec3 n, float scale, Vec3& dpdx,
+                                            Vec3& dpdy) const {
+    approximate_footprint(camera_to_world_, p, n, scale, {raster_step_x_, 0, 0}, {},
+                          {0, raster_step_y_, 0}, {}, dpdx, dpdy);
+}
+
+void OrthographicCamera::ray_dp_dxy(Vec3 origin, Vec3 p, Vec3 n, float scale, Vec3& dpdx,
+                                    Vec3& dpdy) const {
+    const Transform camera_from_world = camera_to_world_.inverse();
+    const Vec3 pc = camera_from_world.point(p);
+    const Vec3 nc = normalize(camera_from_world.normal(n));
+    dpdx = dpdy = Vec3{};
+    if (!has_lens()) { // parallel rays from the neighbouring screen points
+        const Vec3 o(pc.x, pc.y, 0);
+        dpdx = tangent_plane_offset(camera_to_world_, o + Vec3(raster_step_x_ * scale, 0, 0),
+                                    {0, 0, 1}, pc, nc);
+        dpdy = tangent_plane_offset(camera_to_world_, o + Vec3(0, raster_step_y_ * scale, 0),
+                                    {0, 0, 1}, pc, nc);
+        return;
+    }
+    // From the same lens point toward the plane of focus one raster step away.
+    const Vec3 oc = camera_from_world.point(origin);
+    const Vec3 d = pc - oc;
+    if (!(d.z > 0)) return;
+    const Vec3 focus = oc + d * ((options_.focal_distance - oc.z) / d.z);
+    const auto offset = [&](Vec3 step) {
+        return tangent_plane_offset(camera_to_world_, oc, focus + step * scale - oc, pc, nc);
+    };
+    dpdx = offset({raster_step_x_, 0, 0});
+    dpdy = offset({0, raster_step_y_, 0});
+}
+
+OrthographicCamera OrthographicCamera::transformed(const Transform& t) const {
+    return OrthographicCamera(t * camera_to_world_, width_, height_, options_);
+}
+
+OrthographicCamera OrthographicCamera::with_resolution(int width, int height) const {
+    return OrthographicCamera(camera_to_world_, width, height, options_);
+}
+
+std::string Camera::describe() const {
+    if (const PerspectiveCamera* p = perspective())
+        return fmt::format("perspective, fov {}", p->fov_degrees());
+    return "orthographic";
 }
 
 } // namespace lumis

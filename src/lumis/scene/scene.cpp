@@ -20,7 +20,7 @@ std::shared_ptr<const Material> material_of(std::shared_ptr<const Bsdf> bsdf) {
 }
 } // namespace
 
-Scene::Scene(const PerspectiveCamera& camera)
+Scene::Scene(const Camera& camera)
     : render_from_world_(Transform::translate(-camera.position())),
       world_from_render_(render_from_world_.inverse()),
       camera_(camera.transformed(render_from_world_)) {}
@@ -327,10 +327,10 @@ std::string Scene::describe() const {
     ptrdiff_t object_shapes = 0;
     for (const Object& o : objects_) object_shapes += count(o.geometries);
     return fmt::format("{} shapes, {} instances of {} objects ({} shapes), {} triangles stored, "
-                       "{} lights, camera {}x{} fov {}",
+                       "{} lights, camera {}x{} {}",
                        shapes, instances_.size(), objects_.size(), object_shapes,
                        embree_.triangle_count(), lights_.size(), camera_.width(), camera_.height(),
-                       camera_.fov_degrees());
+                       camera_.describe());
 }
 
 } // namespace lumis

@@ -73,7 +73,7 @@ struct AreaEmission {
 class Scene {
   public:
     // `camera` is in world space; the scene moves it (and everything after it) to render space.
-    explicit Scene(const PerspectiveCamera& camera);
+    explicit Scene(const Camera& camera);
 
     // `alpha`, if given, cuts the shape out where it is below 1 (alpha_test.h).
     void add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> material,
@@ -118,7 +118,7 @@ class Scene {
     void parametrise(SurfaceInteraction& si) const;
     // Sets a parametrised interaction's pixel footprint, for texture filtering, at pbrt-v4's
     // scale max(1/8, 1/√spp): the camera ray's own differentials at the hit of a camera ray
-    // (PerspectiveCamera::ray_dp_dxy), the camera's estimate elsewhere (approximate_dp_dxy).
+    // (Camera::ray_dp_dxy), the camera's estimate elsewhere (approximate_dp_dxy).
     void set_footprint(SurfaceInteraction& si, bool camera_hit) const;
     // The samples per pixel that scale sets the footprint for (default 64: a scale of 1/8).
     void set_footprint_spp(int spp);
@@ -137,7 +137,7 @@ class Scene {
     }
 
     // The camera in render space.
-    const PerspectiveCamera& camera() const { return camera_; }
+    const Camera& camera() const { return camera_; }
     // Another resolution for the same camera (the field of view keeps its axis).
     void set_resolution(int width, int height) { camera_ = camera_.with_resolution(width, height); }
     Vec3 to_render(Vec3 p_world) const { return render_from_world_.point(p_world); }
@@ -194,7 +194,7 @@ class Scene {
                      std::optional<SurfaceHit>& out) const;
 
     Transform render_from_world_, world_from_render_;
-    PerspectiveCamera camera_;
+    Camera camera_;
     EmbreeScene embree_;
     std::vector<Geometry> geometries_; // indexed by Embree geometry id
     std::vector<Object> objects_;

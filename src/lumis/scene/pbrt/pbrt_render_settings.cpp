@@ -71,11 +71,13 @@ void SceneBuilder::build_camera(const FileLocation& loc) {
                                                     ignored));
     warnings_.report_unused(film_params_, "Film");
 
-    if (camera_type_ != "perspective")
+    const bool perspective = camera_type_ == "perspective";
+    if (!perspective && camera_type_ != "orthographic")
         throw error_at(camera_loc_, fmt::format("Camera \"{}\" is not supported (lumis has the "
-                                                "\"perspective\" camera)",
+                                                "\"perspective\" and \"orthographic\" cameras)",
                                                 camera_type_));
-    const double fov = camera_params_.get_float("fov", 90);
+    // The orthographic camera has no field of view: a "fov" given to it is reported unused.
+    const double fov = perspective ? camera_params_.get_float("fov", 90) : 0;
     CameraOptions options;
     options.lens_radius = float(camera_params_.get_float("lensradius", 0));
     options.focal_distance = float(camera_params_.get_float("focaldistance", 1e6));
@@ -93,10 +95,13 @@ void SceneBuilder::build_camera(const FileLocation& loc) {
         if (const Param* p = camera_params_.find(ignored))
             warnings_.warn(p->location,
                            fmt::format("Camera \"{}\" is ignored (no motion blur)", ignored));
-    warnings_.report_unused(camera_params_, "Camera \"perspective\"");
+    warnings_.report_unused(camera_params_, fmt::format("Camera \"{}\"", camera_type_));
+    const Transform camera_to_world = camera_from_world_.inverse();
     try {
-        scene_ = std::make_unique<Scene>(
-            PerspectiveCamera(camera_from_world_.inverse(), float(fov), w, h, options));
+        scene_ = perspective
+                     ? std::make_unique<Scene>(
+                           PerspectiveCamera(camera_to_world, float(fov), w, h, options))
+                     : std::make_unique<Scene>(OrthographicCamera(camera_to_world, w, h, options));
     } catch (const Error& e) {
         throw error_at(camera_loc_.line ? camera_loc_ : loc, e.what());
     }
