@@ -23,8 +23,8 @@ std::string shape_of(const py::array& a) {
 template <class T>
 py::array_t<T, py::array::c_style> checked_rows(py::handle obj, const char* name, int columns,
                                                 py::ssize_t n, const char* dtype) {
-    const std::string want =
-        fmt::format("a {} array of shape {}", dtype, expected_shape(n, columns));
+    const std::string want = fmt::format("{} {} array of shape {}", dtype[0] == 'i' ? "an" : "a",
+                                         dtype, expected_shape(n, columns));
     if (!py::isinstance<py::array>(obj))
         throw py::value_error(
             fmt::format("{}: expected {}, got {}", name, want,

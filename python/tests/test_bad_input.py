@@ -51,6 +51,24 @@ def test_bad_names_and_images():
         lumis.sphere_light((0, 0, 2), -1.0)
 
 
+def test_bad_meshes():
+    p = np.zeros((3, 3), np.float32)
+    p[1, 0] = p[2, 1] = 1
+    with pytest.raises(ValueError, match=r"index 3 out of range \(it has 3 vertices\)"):
+        lumis.mesh_light(p, np.array([[0, 1, 3]], np.int32))
+    with pytest.raises(ValueError, match="indices: expected indices >= 0"):
+        lumis.mesh_light(p, np.array([[0, 1, -1]], np.int32))
+    with pytest.raises(ValueError, match="indices: expected an int32 array"):
+        lumis.mesh_light(p, np.array([[0, 1, 2]], np.int64))
+    with pytest.raises(ValueError, match="positions: expected a float32 array"):
+        lumis.mesh_light(p.astype(np.float64), np.array([[0, 1, 2]], np.int32))
+    with pytest.raises(ValueError, match="no triangles"):
+        lumis.mesh_light(p, np.zeros((0, 3), np.int32))
+    light = lumis.mesh_light(p, np.array([[0, 1, 2]], np.int32))
+    with pytest.raises(ValueError, match=r"u: expected .*shape \(4, 3\), got shape \(4, 2\)"):
+        light.sample_li(W, W, U)
+
+
 def test_bad_render_options():
     with pytest.raises(TypeError, match="unknown option 'maxdepth'"):
         lumis.render("cornell-box", maxdepth=2)
