@@ -4,12 +4,11 @@
 // study() returns that file as a dict (python/tests/test_study.py compares it with the command
 // line's), with the reference and each estimator's picture as arrays under "arrays".
 //
-// The runner installs the command line's Ctrl-C handler (render/interrupt.h), so Ctrl-C
-// leaves a valid study.json marked partial, as `lumis study` does (a rerun renders only what is
-// missing); Python's handler is put back afterwards.
+// Ctrl-C (KeyboardInterrupt, seen while the study runs on a worker thread: interruptible.h)
+// stops the runner as it stops `lumis study`, leaving a valid study.json marked partial (a rerun
+// renders only what is missing); Python's own handler stays, so a second Ctrl-C is Python's.
 #include <pybind11/pybind11.h>
 
-#include <csignal>
 #include <filesystem>
 
 #include "arrays.h"
@@ -77,18 +76,6 @@ std::vector<std::string> vary_texts(py::handle v) {
     return out;
 }
 
-// Keeps the SIGINT handler of the moment and puts it back when it goes.
-class SigintHandlerKept {
-  public:
-    SigintHandlerKept() { sigaction(SIGINT, nullptr, &kept_); }
-    ~SigintHandlerKept() { sigaction(SIGINT, &kept_, nullptr); }
-    SigintHandlerKept(const SigintHandlerKept&) = delete;
-    SigintHandlerKept& operator=(const SigintHandlerKept&) = delete;
-
-  private:
-    struct sigaction kept_ {};
-};
-
 // The reference and each estimator's picture (its first seed at its largest count) as arrays.
 py::dict study_arrays(const fs::path& dir, const py::dict& study) {
     py::dict arrays;
@@ -121,10 +108,7 @@ py::dict run(const std::string& scene, py::object variants, py::object vary, py:
     spec.exposure = exposure;
     spec.quiet = quiet;
     const cli::StudyPlan plan = cli::make_study_plan(spec);
-    {
-        const SigintHandlerKept python_handler;
-        run_interruptibly([&] { cli::run_study(plan); });
-    }
+    run_interruptibly([&] { cli::run_study(plan); });
     py::dict study = py::module_::import("json").attr("loads")(py::module_::import("pathlib")
                                                                    .attr("Path")(spec.output)
                                                                    .attr("joinpath")("study.json")

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "lumis/render/interrupt.h"
 #include "study_file.h"
 #include "study_plan.h"
 #include "study_runner.h"
@@ -90,7 +91,9 @@ Run add_study_command(CLI::App& app) {
     cmd->add_flag("-q,--quiet", s.quiet, "no progress bar or summary");
     return [cmd, args]() -> int {
         if (!*cmd) return -1;
-        return run_study(make_study_plan(study_spec(*cmd, *args)));
+        const StudyPlan plan = make_study_plan(study_spec(*cmd, *args));
+        install_interrupt_handler();
+        return run_study(plan);
     };
 }
 

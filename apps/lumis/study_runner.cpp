@@ -177,7 +177,6 @@ void print_summary(const StudyPlan& plan, const std::vector<EstimatorResults>& r
 int run_study(const StudyPlan& plan) {
     const std::string& dir = plan.spec.output;
     fs::create_directories(dir);
-    install_interrupt_handler();
     std::vector<EstimatorResults> results(plan.estimators.size());
     const std::optional<StudyReference> ref = prepare_reference(plan, dir);
     if (!ref) {

@@ -13,7 +13,8 @@
 
 namespace lumis::cli {
 
-// Returns the exit status: 0, or kExitInterrupted after Ctrl-C.
+// Returns the exit status: 0, or kExitInterrupted after Ctrl-C (interrupt_requested(); the
+// caller installs the handler: the command line's, or Python's through request_interrupt).
 int run_study(const StudyPlan& plan);
 
 } // namespace lumis::cli
