@@ -25,6 +25,7 @@ build: configure
 
 demo: build
 	$(BUILD)/lumis demo --output-dir out
+	$(BUILD)/lumis figures --size small -o out/figures
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -19,6 +19,7 @@ Run add_points_command(CLI::App& app);
 Run add_check_bsdf_command(CLI::App& app);
 Run add_report_command(CLI::App& app);
 Run add_study_command(CLI::App& app);
+Run add_figures_command(CLI::App& app);
 
 // Exit statuses: 2 for bad input (pbrt's and most CLIs' convention), 130 after Ctrl-C.
 inline constexpr int kExitBadInput = 2;

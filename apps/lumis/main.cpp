@@ -16,11 +16,10 @@ int main(int argc, char** argv) {
         "lumis: Monte Carlo illumination renderer and estimator lab.\n"
         "Run with no arguments for the demo (Veach's MIS scene, every strategy, in out/)."};
     app.require_subcommand(0, 1);
-    std::vector<Run> commands = {add_render_command(app),  add_demo_command(app),
-                                 add_compare_command(app), add_bench_command(app),
-                                 add_points_command(app),  add_check_bsdf_command(app),
-                                 add_report_command(app),
-                                 add_study_command(app)};
+    std::vector<Run> commands = {
+        add_render_command(app), add_demo_command(app),   add_compare_command(app),
+        add_bench_command(app),  add_points_command(app), add_check_bsdf_command(app),
+        add_report_command(app), add_study_command(app),  add_figures_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -12,6 +12,7 @@
 #include "lumis/math/error.h"
 #include "lumis/samplers/samplers.h"
 #include "lumis/scene/scene.h"
+#include "study_reference.h"
 
 namespace lumis::cli {
 
@@ -308,6 +309,7 @@ StudyPlan make_study_plan(const StudySpec& spec) {
     plan.reference_options = common_scene_options(plan.estimators);
     plan.reference_options.insert(plan.reference_options.end(),
                                   {"--strategy", "mis", "--heuristic", "power"});
+    if (!spec.reference.empty()) read_given_reference(plan); // before DIR is created
     return plan;
 }
 

@@ -60,6 +60,12 @@ std::string reference_key(const StudyPlan& plan, const std::vector<std::string>&
                        kReferenceSeed);
 }
 
+std::string extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    return ext;
+}
+
 // The given image, copied into the study directory (with its variance layer, if it has one)
 // so that the directory holds everything its page shows.
 StudyReference given_reference(const StudyPlan& plan, const std::string& dir) {
@@ -67,16 +73,9 @@ StudyReference given_reference(const StudyPlan& plan, const std::string& dir) {
     ref.source = "given";
     const std::string& path = plan.spec.reference;
     ref.key = "given " + file_identity(path);
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    if (ext != ".exr" && ext != ".pfm")
-        throw Error(fmt::format("--reference {}: expected an .exr or .pfm file", path));
-    const Image image = read_image(path);
-    if (image.width() != plan.width || image.height() != plan.height)
-        throw Error(fmt::format("--reference {} is {}x{}, the study renders {}x{}", path,
-                                image.width(), image.height(), plan.width, plan.height));
+    const Image image = read_given_reference(plan);
     std::vector<NamedLayer> layers;
-    if (ext == ".exr")
+    if (extension(path) == ".exr")
         for (NamedLayer& l : read_exr_layers(path))
             if (l.name == "variance") layers.push_back(std::move(l));
     ref.exr = "reference.exr";
@@ -96,6 +95,18 @@ void read_back(const std::string& dir, StudyReference& ref) {
 }
 
 } // namespace
+
+Image read_given_reference(const StudyPlan& plan) {
+    const std::string& path = plan.spec.reference;
+    const std::string ext = extension(path);
+    if (ext != ".exr" && ext != ".pfm")
+        throw Error(fmt::format("--reference {}: expected an .exr or .pfm file", path));
+    Image image = read_image(path);
+    if (image.width() != plan.width || image.height() != plan.height)
+        throw Error(fmt::format("--reference {} is {}x{}, the study renders {}x{}", path,
+                                image.width(), image.height(), plan.width, plan.height));
+    return image;
+}
 
 int default_reference_spp(const std::vector<int>& spp) {
     return std::clamp(8 * spp.back(), 1024, 4096);

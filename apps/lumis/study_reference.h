@@ -36,6 +36,10 @@ struct StudyReference {
 // the benchmark study (256 spp) it costs 2048 spp, about an eighth of the study.
 int default_reference_spp(const std::vector<int>& spp);
 
+// The given reference (--reference): an .exr or .pfm of the study's size, else lumis::Error.
+// make_study_plan reads it too, so that a wrong file fails before the study directory exists.
+Image read_given_reference(const StudyPlan& plan);
+
 // Reads the given reference, or the cached one, or renders it (lumis::Error on a bad file or
 // size). Returns nullopt if Ctrl-C stopped its render.
 std::optional<StudyReference> prepare_reference(const StudyPlan& plan, const std::string& dir);

@@ -5,7 +5,8 @@
 // loads with no console error and no request but file://, that the table and the plots show
 // the numbers of study.json (read back from the DOM and from the Vega views' data), that a
 // click sets the same crop on every image, that the partial banner shows for a partial study,
-// and that a screenshot is not blank and has its regions where the page puts them.
+// and that a screenshot is not blank and has its regions where the page puts them; a study
+// stopped during its reference ("reference": null, no runs) loads without an error too.
 // Exit 0: passed; 1: failed (each failure printed); 77: Chromium cannot start (skipped).
 'use strict';
 const fs = require('fs');
@@ -256,6 +257,18 @@ async function open(browser, dir) {
         check(banner.includes('Partial study') && banner.includes(`${runs} of ${expected}`),
               `partial banner: "${banner}"`);
         check(await p.page.$('tr[data-id="late"]'), 'partial: the estimator with no runs is not listed');
+
+        // Ctrl-C during the reference's render: "reference": null and no run yet.
+        const early = buildPage('no-reference', (s) => {
+            s.partial = true;
+            s.reference = null;
+            s.estimators = s.estimators.map((e) => ({...e, runs: [], summary: [], slope: null,
+                                                     images: null}));
+        });
+        const q = await open(browser, early.dir);
+        failures.push(...q.problems.map((m) => `no reference: ${m}`));
+        const noRef = await q.page.$eval('.banner', (b) => b.textContent).catch(() => '');
+        check(noRef.includes('Partial study'), `no reference: partial banner: "${noRef}"`);
     } finally {
         await browser.close();
     }

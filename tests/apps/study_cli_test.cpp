@@ -278,6 +278,7 @@ TEST_F(StudyCliTest, GivenReferenceGivesTheSameNumbersAsTheRenderedOne) {
                                        "--reference", "a/reference.exr", "-o", "c", "--quiet"});
     EXPECT_EQ(wrong.exit_code, 2);
     EXPECT_NE(wrong.err.find("is 24x16, the study renders 20x16"), std::string::npos) << wrong.err;
+    EXPECT_FALSE(fs::exists(dir_ / "c")) << "a wrong reference fails before DIR is created";
 }
 
 TEST_F(StudyCliTest, BadStudyFilesAndOptionsExitWithTwoAndTheLocation) {
