@@ -386,6 +386,12 @@
                 ? s.rel_mse - s.rel_mse_stderr : s.rel_mse,
         hi: isNumber(s.rel_mse_stderr) ? s.rel_mse + s.rel_mse_stderr : s.rel_mse,
     })));
+    // Two points per fitted estimator (older study files have no intercept: no line).
+    const fitRows = estimators.flatMap((e) => (e.slope && isNumber(e.slope.intercept)
+        ? [e.slope.spp_min, e.slope.spp_max].map((spp) => ({
+            id: e.id, estimator: legendLabel(e), spp,
+            rel_mse: e.slope.intercept * Math.pow(spp, e.slope.value)}))
+        : []));
     const refError = study.reference && isNumber(study.reference.rel_mse_estimate)
         ? study.reference.rel_mse_estimate : null;
 
@@ -412,6 +418,11 @@
                                   {field: 'time_s', title: 'time (s)', format: '.3g'},
                                   {field: 'rel_mse', title: 'relMSE', format: '.3g'}]}},
         ];
+        // The fitted line relMSE = C · spp^slope over the counts it was fitted on, dashed.
+        if (xField === 'spp')
+            layers.push({data: {name: 'fit'}, mark: {type: 'line', strokeDash: [4, 3],
+                                                      strokeWidth: 1.2, opacity: 0.8},
+                         encoding: {x, y, color: colour, detail: {field: 'id'}}});
         if (refError !== null)
             layers.push({data: {name: 'reference'},
                          layer: [{mark: {type: 'rule', strokeDash: [6, 4], color: '#555'},
@@ -423,7 +434,7 @@
         return {
             $schema: 'https://vega.github.io/schema/vega-lite/v6.json',
             width: 440, height: 300, data: {name: 'summary'},
-            datasets: {summary: summaryRows,
+            datasets: {summary: summaryRows, fit: fitRows,
                        reference: refError === null ? [] : [{
                            rel_mse: refError,
                            label: `reference's own error ${num(refError)}`}]},

@@ -91,7 +91,9 @@ std::vector<Figure> make_figures() {
          {},
          false,
          false,
-         {"64x48", "160x120", ""}});
+         {"64x48", "160x120", ""},
+         false,
+         2}); // the floor far from the light is dim
     f.push_back(
         {"veach-mis",
          "4. Veach's four panels: light, BRDF, balance, power",
@@ -188,6 +190,7 @@ StudySpec figure_study(const Figure& figure, FigureSize size, const std::string&
     s.output = dir;
     s.threads = threads;
     s.quiet = quiet;
+    s.exposure = figure.exposure;
     s.resolution = figure.resolution[int(size)];
     s.seeds = 4; // the slope's standard error needs several seeds at every size
     // The reference: 8 × the largest count, as the study's default, at least 512 (32 × for a

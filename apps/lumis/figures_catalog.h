@@ -40,6 +40,7 @@ struct Figure {
     // The figure's point is the fitted rate: its reference gets 4 × the samples, so that the
     // reference's own error bends the slope less.
     bool shows_rate = false;
+    float exposure = 0; // stops, of every PNG of the study and of the panel
 };
 
 // The six figures, in the lecture's order.

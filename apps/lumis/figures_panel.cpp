@@ -8,12 +8,14 @@
 #include <fstream>
 
 #include "figures_points.h"
+#include "lumis/image/false_colour.h"
 #include "lumis/image/image_io.h"
 #include "lumis/image/line_plot.h"
 #include "lumis/image/metrics.h"
 #include "lumis/image/montage.h"
 #include "lumis/image/png_io.h"
 #include "lumis/math/error.h"
+#include "study_images.h"
 
 namespace lumis::cli {
 
@@ -106,6 +108,24 @@ Image8 convergence_plot(const Json& study) {
     return draw_line_plot(series, axes);
 }
 
+// The relative-error maps of the renders on one colour scale, so that the row compares them:
+// 0 to the geometric mean of their 99th percentiles (one estimator's fireflies do not turn the
+// others' maps dark, nor theirs the best one's bright).
+void error_maps(const std::vector<std::pair<std::string, Image>>& renders, const Image& reference,
+                Cells& cells) {
+    std::vector<std::vector<float>> maps;
+    double log_sum = 0;
+    for (const auto& [name, im] : renders) {
+        maps.push_back(relative_error(im, reference));
+        log_sum += std::log(std::max(quantile(maps.back(), 0.99f), 1e-6f));
+    }
+    const float hi = float(std::exp(log_sum / double(std::max<size_t>(1, maps.size()))));
+    cells.row();
+    for (const std::vector<float>& m : maps)
+        cells.add(decode_srgb8(false_colour(m, reference.width(), reference.height(), 0, hi)),
+                  fmt::format("rel. error, 0-{} (viridis)", short_number(hi)));
+}
+
 } // namespace
 
 FigurePanel draw_figure_panel(const Figure& figure, const fs::path& dir) {
@@ -129,13 +149,7 @@ FigurePanel draw_figure_panel(const Figure& figure, const fs::path& dir) {
                   exposure);
         renders.emplace_back(name, im);
     }
-    cells.row();
-    for (const Json& e : study.at("estimators")) {
-        if (e.at("images").is_null()) continue;
-        const Json& img = e.at("images");
-        cells.add(decode_srgb8(read_png8(at(img.at("rel_error_png")))),
-                  fmt::format("rel. error 0-{}", short_number(img.at("rel_error_range")[1])));
-    }
+    error_maps(renders, reference, cells);
     for (const FigureRegion& r : figure.regions) {
         cells.row();
         const Image ref = crop(reference, r);

@@ -1,8 +1,8 @@
 // The panel of one figure (`lumis figures`): a PNG drawn from a finished study directory, so it
 // shows the study's own pictures and numbers. Rows, each image labelled (image/montage.h):
-// the renders (with their relMSE), the false-colour relative-error maps, then, as the figure
-// asks, crops of its regions (with each crop's relMSE), the technique layers of the MIS
-// estimators, the screen-space error spectra; under them the convergence plot (relMSE against
+// the renders (with their relMSE), the false-colour relative-error maps on one scale, then, as
+// the figure asks, crops of its regions (with each crop's relMSE), the technique layers of the
+// MIS estimators, the screen-space error spectra; under them the convergence plot (relMSE against
 // spp, log–log, with each fitted slope in the legend).
 #pragma once
 

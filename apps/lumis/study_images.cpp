@@ -19,21 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Per pixel, the relative error sqrt(mean over channels of (x − r)² / (r² + 0.01)): the square
-// root of the pixel's share of relMSE (image/metrics.h), so the map's mean square is relMSE.
-std::vector<float> relative_error(const Image& x, const Image& r) {
-    std::vector<float> out(x.pixels().size());
-    for (size_t i = 0; i < out.size(); ++i) {
-        double s = 0;
-        for (int c = 0; c < 3; ++c) {
-            const double d = double(x.pixels()[i][c]) - double(r.pixels()[i][c]);
-            s += d * d / (double(r.pixels()[i][c]) * r.pixels()[i][c] + 1e-2);
-        }
-        out[i] = float(std::sqrt(s / 3));
-    }
-    return out;
-}
-
 std::vector<float> channel_mean(const Image& v) {
     std::vector<float> out(v.pixels().size());
     for (size_t i = 0; i < out.size(); ++i) out[i] = v.pixels()[i].average();
@@ -75,6 +60,19 @@ nlohmann::ordered_json write_spectrum_files(const std::string& dir, const std::s
 }
 
 } // namespace
+
+std::vector<float> relative_error(const Image& x, const Image& r) {
+    std::vector<float> out(x.pixels().size());
+    for (size_t i = 0; i < out.size(); ++i) {
+        double s = 0;
+        for (int c = 0; c < 3; ++c) {
+            const double d = double(x.pixels()[i][c]) - double(r.pixels()[i][c]);
+            s += d * d / (double(r.pixels()[i][c]) * r.pixels()[i][c] + 1e-2);
+        }
+        out[i] = float(std::sqrt(s / 3));
+    }
+    return out;
+}
 
 nlohmann::ordered_json write_estimator_images(const std::string& dir, const std::string& id,
                                               int spp, const Film& film, const Image& reference,

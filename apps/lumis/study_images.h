@@ -16,6 +16,10 @@
 
 namespace lumis::cli {
 
+// Per pixel, the relative error sqrt(mean over channels of (x − r)² / (r² + 0.01)): the square
+// root of the pixel's share of relMSE (image/metrics.h), so the map's mean square is relMSE.
+std::vector<float> relative_error(const Image& x, const Image& r);
+
 // Writes the pictures and returns their "images" entry (paths relative to `dir`).
 nlohmann::ordered_json write_estimator_images(const std::string& dir, const std::string& id,
                                               int spp, const Film& film, const Image& reference,

@@ -79,11 +79,15 @@ std::optional<SlopeFit> fit_slope(const std::vector<RunRecord>& runs,
             by_seed[r.seed].first.push_back(std::log(double(r.spp)));
             by_seed[r.seed].second.push_back(std::log(r.rel_mse));
         }
-    std::vector<double> slopes;
+    std::vector<double> slopes, intercepts;
     for (const auto& [seed, xy] : by_seed)
-        if (xy.first.size() >= 3) slopes.push_back(least_squares_slope(xy.first, xy.second));
+        if (xy.first.size() >= 3) {
+            slopes.push_back(least_squares_slope(xy.first, xy.second));
+            intercepts.push_back(mean(xy.second) - slopes.back() * mean(xy.first));
+        }
     if (slopes.empty()) return std::nullopt;
     fit.value = mean(slopes);
+    fit.intercept = std::exp(mean(intercepts));
     fit.stderr_ = standard_error(slopes);
     return fit;
 }

@@ -38,6 +38,9 @@ std::vector<SppSummary> summarize(const std::vector<RunRecord>& runs);
 // one seed). No slope with fewer than 3 counts in that range.
 struct SlopeFit {
     double value = 0;
+    // C of relMSE ≈ C · spp^slope: exp of the mean of the seeds' intercepts (the fitted line
+    // the report draws from spp_min to spp_max).
+    double intercept = 0;
     std::optional<double> stderr_;
     int spp_min = 0, spp_max = 0;
 };

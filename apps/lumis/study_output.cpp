@@ -79,6 +79,7 @@ nlohmann::ordered_json estimator_json(const Estimator& e, const EstimatorResults
     if (slope)
         slope_j = {{"value", number(slope->value)},
                    {"stderr", number(slope->stderr_)},
+                   {"intercept", number(slope->intercept)},
                    {"spp_min", slope->spp_min},
                    {"spp_max", slope->spp_max}};
     return {{"id", e.id},

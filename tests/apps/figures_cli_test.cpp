@@ -47,13 +47,14 @@ class FiguresCli : public testing_support::TempDirTest {
     static double last_rel_mse(const json& e) { return e.at("summary").back().at("rel_mse"); }
 };
 
-// The fitted log–log slope of relMSE against spp is −1 for independent samples. Bound: 4
-// standard errors over the seeds (two-sided α ≈ 6e-5 for a normal slope estimate), plus 0.01
-// for the bias of the reference's own error (under 1 % of relMSE at 16 spp, figures_catalog.h).
+// The fitted log–log slope of relMSE against spp is −1 for independent samples. Bound: t = 5.84
+// standard errors over the 4 seeds (Student's t, 3 degrees of freedom, two-sided α = 0.01, as
+// StudyCliTest's), plus 0.01 for the bias of the reference's own error (under 1 % of relMSE at
+// 16 spp, figures_catalog.cpp).
 void expect_one_over_n(const json& e) {
     ASSERT_TRUE(e.at("slope").is_object()) << e.at("id");
     const double slope = e.at("slope").at("value"), se = e.at("slope").at("stderr");
-    EXPECT_NEAR(slope, -1.0, 4 * se + 0.01) << e.at("id") << " ± " << se;
+    EXPECT_NEAR(slope, -1.0, 5.84 * se + 0.01) << e.at("id") << " ± " << se;
 }
 
 // One run of the whole command, then every claim on its output: the run takes most of the

@@ -80,7 +80,7 @@ async function checkPlots(page, study) {
     const data = await page.evaluate(() => {
         const v = window.lumisReport.views;
         return {spp: v.convergence_spp.data('summary'), time: v.convergence_time.data('summary'),
-                reference: v.convergence_spp.data('reference'),
+                reference: v.convergence_spp.data('reference'), fit: v.convergence_spp.data('fit'),
                 efficiency: v.efficiency.data('summary'), spectra: v.spectra.data('spectra'),
                 legend: document.querySelector('#plot-convergence_spp svg').textContent};
     });
@@ -102,6 +102,18 @@ async function checkPlots(page, study) {
         if (e.slope)
             check(data.legend.includes(e.slope.value.toFixed(2).replace('-', '−')),
                   `convergence legend lacks ${e.id}'s slope ${e.slope.value}`);
+    }
+    // The fitted lines: C · spp^slope at both ends of each estimator's fitted range.
+    for (const e of study.estimators) {
+        const rows = data.fit.filter((r) => r.id === e.id);
+        if (!e.slope || typeof e.slope.intercept !== 'number') {
+            check(rows.length === 0, `fit: ${e.id} has a line without an intercept`);
+            continue;
+        }
+        const ends = [e.slope.spp_min, e.slope.spp_max];
+        check(rows.length === 2 && rows.every((r, k) => r.spp === ends[k] &&
+                  near(r.rel_mse, e.slope.intercept * Math.pow(ends[k], e.slope.value), 1e-12)),
+              `fit: ${e.id}'s line is not intercept · spp^slope`);
     }
     check(data.reference.length === 1 &&
               data.reference[0].rel_mse === study.reference.rel_mse_estimate,
@@ -230,7 +242,12 @@ async function open(browser, dir) {
         process.exit(77);
     }
     try {
-        const full = buildPage('full');
+        // The fixture's slopes with an intercept (the fitted line), but for the last estimator's
+        // (a study file of an older lumis: no line).
+        const full = buildPage('full', (s) => s.estimators.forEach((e, k) => {
+            if (e.slope && k + 1 < s.estimators.length)
+                e.slope.intercept = lastSummary(e).rel_mse / Math.pow(lastSummary(e).spp, e.slope.value);
+        }));
         const {page, problems} = await open(browser, full.dir);
         failures.push(...problems);
         check(!(await page.$('.banner')), 'a complete study shows a banner');

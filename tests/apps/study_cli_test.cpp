@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -147,6 +148,13 @@ TEST_F(StudyCliTest, IndependentSamplingConvergesAtOneOverN) {
     const double value = slope.at("value"), stderr_ = slope.at("stderr");
     EXPECT_GT(stderr_, 0);
     EXPECT_LE(std::abs(value + 1), 5.84 * stderr_) << value << " ± " << stderr_;
+    // The fitted line C · spp^slope passes through the mean relMSE at both ends (within the
+    // spread of 4 seeds' means of a smooth scene: 20 %).
+    const double c = slope.at("intercept");
+    for (const json& row : s.at("estimators").at(0).at("summary")) {
+        const double spp = row.at("spp"), fitted = c * std::pow(spp, value);
+        if (spp == 1 || spp == 16) EXPECT_NEAR(fitted / row.at("rel_mse").get<double>(), 1, 0.2);
+    }
 }
 
 // Veach's figure (direct lighting, so the reference takes --max-depth 1 too: the options all
