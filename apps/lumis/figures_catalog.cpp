@@ -67,7 +67,7 @@ std::vector<Figure> make_figures() {
          {},
          false,
          false,
-         {"96x48", "240x120", ""}});
+         {"96x48", "192x96", ""}});
     f.push_back(
         {"area-light",
          "3. An area light: by area, by solid angle, and the r^-2 figure",
@@ -116,7 +116,7 @@ std::vector<Figure> make_figures() {
          {"mis-balance", "mis-power"},
          false,
          false,
-         {"96x64", "240x160", "384x256"}});
+         {"96x64", "192x128", "384x256"}});
     f.push_back(
         {"mis-two-samples",
          "5. MIS with two samples: one environment, one BRDF",
@@ -139,7 +139,7 @@ std::vector<Figure> make_figures() {
          {"mis-1+1"},
          false,
          false,
-         {"96x48", "240x120", ""}});
+         {"96x48", "192x96", ""}});
     f.push_back(
         {"samplers",
          "6. Samplers: random, stratified, quasi-Monte Carlo, blue noise",

@@ -123,7 +123,7 @@ void error_maps(const std::vector<std::pair<std::string, Image>>& renders, const
     cells.row();
     for (const std::vector<float>& m : maps)
         cells.add(decode_srgb8(false_colour(m, reference.width(), reference.height(), 0, hi)),
-                  fmt::format("rel. error, 0-{} (viridis)", short_number(hi)));
+                  fmt::format("rel. error 0-{}", short_number(hi)));
 }
 
 } // namespace
