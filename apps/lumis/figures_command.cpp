@@ -68,8 +68,8 @@ Run add_figures_command(CLI::App& app) {
     cmd->footer(figure_list());
     cmd->add_option("-o,--output", args->output, "the figures' directory")->capture_default_str();
     cmd->add_option("--size", args->size,
-                    "small (the demo's: about a minute on 2 cores) or full (the lecture's: "
-                    "the scenes' resolutions, 1 to 256 spp)")
+                    "small (the demo's: about 80 s of CPU) or full (the lecture's: "
+                    "the scenes' resolutions, Veach's at half, 1 to 256 spp)")
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")
         ->capture_default_str();
