@@ -5,7 +5,8 @@
 // loads with no console error and no request but file://, that the table and the plots show
 // the numbers of study.json (read back from the DOM and from the Vega views' data), that a
 // click sets the same crop on every image, that the partial banner shows for a partial study,
-// and that a screenshot is not blank and has its regions where the page puts them.
+// and that a screenshot is not blank and has its regions where the page puts them; a study
+// stopped during its reference ("reference": null, no runs) loads without an error too.
 // Exit 0: passed; 1: failed (each failure printed); 77: Chromium cannot start (skipped).
 'use strict';
 const fs = require('fs');
@@ -79,7 +80,7 @@ async function checkPlots(page, study) {
     const data = await page.evaluate(() => {
         const v = window.lumisReport.views;
         return {spp: v.convergence_spp.data('summary'), time: v.convergence_time.data('summary'),
-                reference: v.convergence_spp.data('reference'),
+                reference: v.convergence_spp.data('reference'), fit: v.convergence_spp.data('fit'),
                 efficiency: v.efficiency.data('summary'), spectra: v.spectra.data('spectra'),
                 legend: document.querySelector('#plot-convergence_spp svg').textContent};
     });
@@ -101,6 +102,18 @@ async function checkPlots(page, study) {
         if (e.slope)
             check(data.legend.includes(e.slope.value.toFixed(2).replace('-', '−')),
                   `convergence legend lacks ${e.id}'s slope ${e.slope.value}`);
+    }
+    // The fitted lines: C · spp^slope at both ends of each estimator's fitted range.
+    for (const e of study.estimators) {
+        const rows = data.fit.filter((r) => r.id === e.id);
+        if (!e.slope || typeof e.slope.intercept !== 'number') {
+            check(rows.length === 0, `fit: ${e.id} has a line without an intercept`);
+            continue;
+        }
+        const ends = [e.slope.spp_min, e.slope.spp_max];
+        check(rows.length === 2 && rows.every((r, k) => r.spp === ends[k] &&
+                  near(r.rel_mse, e.slope.intercept * Math.pow(ends[k], e.slope.value), 1e-12)),
+              `fit: ${e.id}'s line is not intercept · spp^slope`);
     }
     check(data.reference.length === 1 &&
               data.reference[0].rel_mse === study.reference.rel_mse_estimate,
@@ -229,7 +242,12 @@ async function open(browser, dir) {
         process.exit(77);
     }
     try {
-        const full = buildPage('full');
+        // The fixture's slopes with an intercept (the fitted line), but for the last estimator's
+        // (a study file of an older lumis: no line).
+        const full = buildPage('full', (s) => s.estimators.forEach((e, k) => {
+            if (e.slope && k + 1 < s.estimators.length)
+                e.slope.intercept = lastSummary(e).rel_mse / Math.pow(lastSummary(e).spp, e.slope.value);
+        }));
         const {page, problems} = await open(browser, full.dir);
         failures.push(...problems);
         check(!(await page.$('.banner')), 'a complete study shows a banner');
@@ -256,6 +274,18 @@ async function open(browser, dir) {
         check(banner.includes('Partial study') && banner.includes(`${runs} of ${expected}`),
               `partial banner: "${banner}"`);
         check(await p.page.$('tr[data-id="late"]'), 'partial: the estimator with no runs is not listed');
+
+        // Ctrl-C during the reference's render: "reference": null and no run yet.
+        const early = buildPage('no-reference', (s) => {
+            s.partial = true;
+            s.reference = null;
+            s.estimators = s.estimators.map((e) => ({...e, runs: [], summary: [], slope: null,
+                                                     images: null}));
+        });
+        const q = await open(browser, early.dir);
+        failures.push(...q.problems.map((m) => `no reference: ${m}`));
+        const noRef = await q.page.$eval('.banner', (b) => b.textContent).catch(() => '');
+        check(noRef.includes('Partial study'), `no reference: partial banner: "${noRef}"`);
     } finally {
         await browser.close();
     }
