@@ -126,6 +126,8 @@ add_dependencies(test_apps lumis_cli)
 # run on the replaced operator new too, which only forwards to malloc and free.
 target_sources(test_apps PRIVATE ${CMAKE_SOURCE_DIR}/apps/lumis/allocation_counter.cpp)
 target_include_directories(test_apps PRIVATE ${CMAKE_SOURCE_DIR}/apps/lumis)
+# The study's numbers (study_metrics.h) are also tested in-process, on runs made up to order.
+target_link_libraries(test_apps PRIVATE lumis_study)
 
 # The layering rule itself: no #include up a layer or sideways, no Embree outside geometry/*.cpp.
 # It reads the sources, so it needs no build and runs in well under a second.

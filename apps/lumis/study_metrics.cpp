@@ -64,7 +64,7 @@ std::vector<SppSummary> summarize(const std::vector<RunRecord>& runs) {
 std::optional<SlopeFit> fit_slope(const std::vector<RunRecord>& runs,
                                   const std::vector<SppSummary>& summary,
                                   std::optional<double> reference_rel_mse) {
-    const double floor = 10 * reference_rel_mse.value_or(0);
+    const double own = reference_rel_mse.value_or(0), floor = 10 * own;
     SlopeFit fit;
     int counts = 0;
     for (const SppSummary& s : summary)
@@ -75,9 +75,9 @@ std::optional<SlopeFit> fit_slope(const std::vector<RunRecord>& runs,
     if (counts < 3) return std::nullopt;
     std::map<uint64_t, std::pair<std::vector<double>, std::vector<double>>> by_seed;
     for (const RunRecord& r : runs)
-        if (r.spp >= fit.spp_min && r.spp <= fit.spp_max && r.rel_mse > 0) {
+        if (r.spp >= fit.spp_min && r.spp <= fit.spp_max && r.rel_mse > own) {
             by_seed[r.seed].first.push_back(std::log(double(r.spp)));
-            by_seed[r.seed].second.push_back(std::log(r.rel_mse));
+            by_seed[r.seed].second.push_back(std::log(r.rel_mse - own));
         }
     std::vector<double> slopes, intercepts;
     for (const auto& [seed, xy] : by_seed)

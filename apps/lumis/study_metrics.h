@@ -30,10 +30,11 @@ struct SppSummary {
 
 std::vector<SppSummary> summarize(const std::vector<RunRecord>& runs);
 
-// relMSE ≈ C · spp^slope. Fitted where the reference's own error is negligible: the measured
-// relMSE is the estimator's plus (about) the reference's, so a count is used only where the
-// mean relMSE exceeds 10 × the reference's estimated relMSE (the reference then biases it by
-// under 10 %, under 0.05 in the slope). Least squares of log relMSE on log spp per seed; the
+// relMSE ≈ C · spp^slope. The measured relMSE is the estimator's plus (about: independent
+// errors add their variances) the reference's, so the reference's estimated relMSE (from its
+// variance layer) is subtracted from each run's before the fit, and a count is used only where
+// the mean relMSE exceeds 10 × the reference's (where an error in that estimate moves the
+// slope little). Least squares of log relMSE on log spp per seed; the
 // slope is the mean of the seeds' slopes and its standard error their spread, s/√S (absent for
 // one seed). No slope with fewer than 3 counts in that range.
 struct SlopeFit {
