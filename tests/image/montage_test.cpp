@@ -139,6 +139,18 @@ TEST(Montage, LongLabelsAreClippedToTheirCell) {
     EXPECT_EQ(white_box(m, p + 10, 0, m.width, m.height).count, 0);
 }
 
+// A label that does not fit at the usual scale but fits at half of it is drawn whole, smaller.
+TEST(Montage, LabelsTooLongForTheirCellAreDrawnSmaller) {
+    const std::string label = "MIS MIS MIS MIS MIS"; // no descenders: the box is the text's
+    const int w = text_width(label, 1) + 2 * montage_label_margin;
+    ASSERT_GT(text_width(label, montage_label_scale), w);
+    const Image a = flat(w, 4, 0);
+    const Image8 m = make_montage({{{&a, label}}}, 0);
+    const Box box = white_box(m, 0, 0, m.width, label_strip_height());
+    EXPECT_EQ(box.width(), text_width(label, 1));
+    EXPECT_EQ(box.height(), text_height(1));
+}
+
 TEST(Montage, MissingImagesAreErrors) {
     const Image a = flat(2, 2, 0);
     EXPECT_THROW(make_montage({}), Error);

@@ -21,12 +21,17 @@ void blit(Image8& dst, const Image8& src, int x0, int y0) {
 }
 
 // The label strip of one cell, drawn separately so a long label is clipped at the cell's edge
-// instead of running into its neighbour.
+// instead of running into its neighbour. A label too long for the cell at the usual scale is
+// drawn at half of it (vertically centred) before it is clipped.
 Image8 label_strip(const std::string& label, int width) {
     Image8 strip(width, label_strip_height());
     std::fill(strip.rgb.begin(), strip.rgb.end(), strip_grey);
-    draw_text(strip, montage_label_margin, montage_label_margin, label, montage_label_scale,
-              text_white, text_white, text_white);
+    const int room = width - 2 * montage_label_margin;
+    const int scale = text_width(label, montage_label_scale) <= room
+                          ? montage_label_scale
+                          : std::max(1, montage_label_scale / 2);
+    const int y = (label_strip_height() - text_height(scale)) / 2;
+    draw_text(strip, montage_label_margin, y, label, scale, text_white, text_white, text_white);
     return strip;
 }
 
