@@ -50,13 +50,14 @@ std::vector<Figure> make_figures() {
         {"bsdf-environment",
          "2. BRDF sampling vs environment sampling",
          "BRDF sampling vs environment (sky) sampling on glossy spheres and on a diffuse floor",
-         "Glossy spheres (Phong exponents 10 to 20 000 over a dark diffuse base) on a diffuse "
-         "floor under a sky with a small bright sun. BRDF sampling follows the lobe: the sky's "
-         "reflection in the sharp spheres is clean, but it finds the sun only by chance, so "
-         "the floor and the spheres' diffuse base are full of fireflies. Sampling the "
-         "environment by its radiance finds the sun: the floor is clean, and the error sits in "
-         "the sharp reflections (its error map lights up on the spheres). The crops measure the "
-         "two sharpest spheres and the floor alone.",
+         "Purely glossy spheres (Phong exponents 10 to 20 000) on a diffuse floor under a sky "
+         "with a small bright sun. BRDF sampling follows the lobe: the sky's reflection in the "
+         "sharp spheres is clean, but it finds the sun only by chance, so the floor is full of "
+         "fireflies (and so are the pixels where a sphere reflects the sun). Sampling the "
+         "environment by its radiance finds the sun: the floor is clean, but its directions "
+         "almost never fall in a sharp lobe, so the spheres lose the sky's reflection (black, "
+         "with speckles). The crops measure the two sharpest spheres and the floor alone; the "
+         "spheres' numbers are dominated by the sun's highlight.",
          fmt::format("{}, with p = p<sub>b</sub>(ω) ∝ f(ω) cos θ (BRDF) or "
                      "p = p<sub>e</sub>(ω) ∝ L<sub>e</sub>(ω) (environment map)",
                      kOneSample),

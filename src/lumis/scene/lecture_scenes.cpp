@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "lumis/bsdfs/lambert.h"
-#include "lumis/bsdfs/mixture.h"
 #include "lumis/bsdfs/phong.h"
 #include "lumis/lights/constant_environment.h"
 #include "lumis/lights/procedural_sky.h"
@@ -46,14 +45,13 @@ std::unique_ptr<Scene> make_env_spheres_scene(const SceneOptions& options) {
     const Transform view = Transform::look_at({0, 1.6f, 7.5f}, {0, 0.6f, 0}, {0, 1, 0});
     auto scene = std::make_unique<Scene>(PerspectiveCamera(view, 35.0f, 480, 240));
     scene->add_mesh(floor_quad(50), grey(0.4f));
-    // From rough to nearly a mirror: Phong exponents over two decades per step.
+    // From rough to nearly a mirror: Phong exponents over two decades per step. Purely glossy
+    // (no diffuse base), so that the spheres and the diffuse floor make the lecture's contrast:
+    // BSDF sampling wins on the sharp lobes, environment sampling (the sun) on the floor.
     const float exponents[5] = {10, 50, 300, 2000, 20000};
-    for (int i = 0; i < 5; ++i) {
-        auto bsdf =
-            std::make_shared<MixtureBsdf>(std::make_shared<Lambert>(Spectrum(0.1f, 0.12f, 0.16f)),
-                                          std::make_shared<Phong>(Spectrum(0.8f), exponents[i]));
-        scene->add_sphere(Sphere({-3.0f + 1.5f * i, 0.6f, 0}, 0.6f), bsdf);
-    }
+    for (int i = 0; i < 5; ++i)
+        scene->add_sphere(Sphere({-3.0f + 1.5f * i, 0.6f, 0}, 0.6f),
+                          std::make_shared<Phong>(Spectrum(0.8f), exponents[i]));
     // With no environment of the user's, the procedural sky, turned and sampled as --env-* say.
     if (!options.environment && options.environment_map.path.empty())
         scene->add_light(make_environment(options.environment_map, make_procedural_sky()));
