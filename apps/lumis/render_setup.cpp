@@ -100,16 +100,6 @@ std::unique_ptr<Scene> load_scene(RenderSetup& s) {
     }
     LoadedScene loaded = lumis::load_scene(s.scene, options);
     std::unique_ptr<Scene> scene = std::move(loaded.scene);
-    if (s.spectral) {
-        const std::string rgb_only = scene->rgb_only_material();
-        if (!rgb_only.empty())
-            throw Error("--spectral: " + s.scene +
-                        " has a material whose colours are fixed R, G, "
-                        "B values (" +
-                        rgb_only +
-                        "); the spectral mode lifts only diffuse, "
-                        "textured and emissive colours so far. Render it without --spectral");
-    }
     if (!s.resolution.empty()) {
         int w = 0, h = 0;
         parse_resolution(s.resolution, w, h);

@@ -1,6 +1,7 @@
 // `lumis render --spectral` as the user runs it (the real binary, LUMIS_CLI_PATH): a spectral
-// Cornell box is written, differs from the RGB one (a coloured light), and the first-hit views,
-// which are no radiance, are refused with a clear error.
+// Cornell box is written, differs from the RGB one (a coloured light), a scene of BSDFs built
+// from RGB parameters renders, and the first-hit views, which are no radiance, are refused with
+// a clear error.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -45,16 +46,16 @@ TEST_F(SpectralCliTest, FirstHitViewsAreRefused) {
     EXPECT_NE(r.err.find("--spectral renders radiance"), std::string::npos) << r.err;
 }
 
-// A material built once from RGB parameters (Veach's Phong plates) cannot follow the
-// wavelengths: the spectral mode must refuse the scene rather than render it wrong.
-TEST_F(SpectralCliTest, RgbOnlyMaterialsAreRefused) {
+// A scene of BSDFs built once from RGB parameters (Veach's Phong plates on a coloured base)
+// renders in spectral mode: each shading point lifts them to its wavelengths.
+TEST_F(SpectralCliTest, ScenesOfRgbBuiltBsdfsRender) {
     const ProcessResult r =
         run_process(LUMIS_CLI_PATH,
                     {"render", "builtin:veach-mis", "--resolution", "16x16", "--spp", "1", "-o",
                      file("v.exr"), "--quiet", "--spectral"},
                     {});
-    EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("fixed R, G, B"), std::string::npos) << r.err;
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(read_exr(file("v.exr")).width(), 16);
 }
 
 } // namespace

@@ -9,6 +9,14 @@
 //     1 % + 4σ of the render's own noise (σ_rel = √(Σ σ_p²) / Σ ref_p, required below 0.5 %),
 //     where the RGB render differs by 4 % in blue (shared/refs/README.md). At 128², 256 spp the
 //     ratios are 1.0003, 0.9989, 0.9943 (R, G, B).
+//   - scenes of BSDFs built once from RGB parameters (Bsdf::at_wavelengths): Veach's MIS scene
+//     (grey Phong lobes, grey floor and wall, white lights; only the plates' dark base is
+//     coloured) agrees with its RGB render in every channel's mean within 1 % + 4σ (direct light,
+//     40 × 22, 512 spp; its tiny bright lights leave σ ≈ 4 %, so this checks that the scene
+//     renders the same picture, not the last percent; measured ratios 1.007, 1.001, 1.001); a
+//     sphere of gold (η, k given as R, G, B) under a white sky within 3 % + 4σ (4σ < 1.5 %), the
+//     size of the difference between the Fresnel term of lifted η, k and that of the RGB numbers
+//     (measured 1.021, 0.993, 1.000).
 // Significance: the furnace checks are z-tests at α = 0.01, Šidák-corrected over the 3 channels;
 // the Cornell box's bound is 4σ beyond the 1 % allowed (p < 1e-4 by noise). Fixed seeds.
 #include <gtest/gtest.h>
@@ -17,8 +25,10 @@
 #include <memory>
 #include <string>
 
+#include "lumis/bsdfs/conductor.h"
 #include "lumis/image/image_io.h"
 #include "lumis/image/metrics.h"
+#include "lumis/lights/constant_environment.h"
 #include "lumis/materials/diffuse_material.h"
 #include "lumis/render/path_integrator.h"
 #include "lumis/render/renderer.h"
@@ -48,9 +58,9 @@ struct Mean {
 };
 
 // The image's channel means and their standard errors (from the film's variance of each mean).
-Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed) {
+Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed, int depth = kDepth) {
     const PathIntegrator integrator(
-        PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, kDepth, kDepth + 1});
+        PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, depth, depth + 1});
     Film film(scene.camera().width(), scene.camera().height());
     RenderOptions ro;
     ro.spp = spp;
@@ -93,6 +103,41 @@ TEST(SpectralRender, GreySceneAgreesWithRgbWithinNoise) {
         EXPECT_LT(std::abs(rgb.value[c] - spectral.value[c]), z * se + 2e-4 * rgb.value[c])
             << "channel " << c << ": RGB " << rgb.value[c] << ", spectral " << spectral.value[c];
     }
+}
+
+// Every channel's mean of the two renders agrees within `tolerance` (relative) + 4σ of the two.
+// `max_noise` bounds 4σ relative to the mean, so that the test can see the difference it allows.
+void expect_means_agree(const Mean& rgb, const Mean& spectral, double tolerance, double max_noise) {
+    for (int c = 0; c < 3; ++c) {
+        const double se = std::hypot(rgb.standard_error[c], spectral.standard_error[c]);
+        EXPECT_LT(4 * se, max_noise * rgb.value[c]) << "channel " << c << ": too noisy";
+        EXPECT_NEAR(spectral.value[c], rgb.value[c], tolerance * rgb.value[c] + 4 * se)
+            << "channel " << c;
+        std::printf("channel %d: RGB %.5f, spectral %.5f (ratio %.4f, σ %.5f)\n", c, rgb.value[c],
+                    spectral.value[c], spectral.value[c] / rgb.value[c], se);
+    }
+}
+
+TEST(SpectralRender, VeachMisAgreesWithRgbWhereItIsGrey) {
+    const auto scene = make_builtin_scene("veach-mis", {});
+    scene->set_resolution(40, 22);
+    const Mean rgb = render_mean(*scene, false, 512, 21, 1),
+               spectral = render_mean(*scene, true, 512, 22, 1);
+    expect_means_agree(rgb, spectral, 0.01, 0.2);
+}
+
+TEST(SpectralRender, ColouredConductorIsCloseToItsRgbRender) {
+    auto scene = std::make_unique<Scene>(
+        PerspectiveCamera(Transform::look_at({0, 0, -3}, {0, 0, 0}, {0, 1, 0}), 40.0f, 16, 16));
+    const MicrofacetDistribution d(MicrofacetType::ggx, 0.2f, 0.2f, VndfMethod::heitz);
+    scene->add_sphere(Sphere({0, 0, 0}, 1.0f),
+                      std::make_shared<ConductorBsdf>(d, Spectrum(0.16f, 0.42f, 1.37f),
+                                                      Spectrum(3.47f, 2.40f, 1.82f)));
+    scene->add_light(std::make_shared<ConstantEnvironment>(Rgb(1)));
+    scene->commit();
+    const Mean rgb = render_mean(*scene, false, 256, 31, 2),
+               spectral = render_mean(*scene, true, 256, 32, 2);
+    expect_means_agree(rgb, spectral, 0.03, 0.015);
 }
 
 TEST(CornellBox, SpectralMatchesPbrtV4sSpectralRender) {

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/error.h"
 #include "lumis/math/frame.h"
+#include "lumis/math/wavelengths.h"
 #include "lumis/sampling/warp.h"
 
 namespace lumis {
@@ -51,6 +53,11 @@ std::optional<BsdfSample> BlinnPhong::sample(Vec3 wo, float, Vec2 u) const {
 std::string BlinnPhong::describe() const {
     return fmt::format("blinn-phong(specular {} {} {}, exponent {})", specular_.r, specular_.g,
                        specular_.b, n_);
+}
+
+const Bsdf* BlinnPhong::at_wavelengths(const SampledWavelengths& lambda,
+                                       ScratchBuffer& scratch) const {
+    return scratch.make<BlinnPhong>(lift_rgb_lanes(specular_, lambda, ColorRole::reflectance), n_);
 }
 
 } // namespace lumis

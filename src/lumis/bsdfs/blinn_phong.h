@@ -29,6 +29,8 @@ class BlinnPhong final : public Bsdf {
     float pdf(Vec3 wo, Vec3 wi) const override { return eval_pdf(wo, wi).pdf; }
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override { return kBsdfReflection | kBsdfGlossy; }
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     float albedo_estimate() const override { return specular_.max_component(); }
     std::string describe() const override;
     float exponent() const { return n_; }

@@ -15,6 +15,8 @@
 //   eval_pdf(wo, wi)           {eval, pdf} together, for MIS, which needs both at a light sample;
 //                              a lobe whose two share their costly part (Phong's cosⁿα)
 //                              computes it once (Mitsuba 3's BSDF::eval_pdf).
+//   at_wavelengths(λ, scratch) the BSDF with its colour parameters as spectra at the camera
+//                              sample's wavelengths (spectral mode), built in `scratch`.
 //   flags()                    the lobes the BSDF has (BsdfFlags), e.g. to skip light sampling at
 //                              a purely specular surface.
 //
@@ -37,6 +39,9 @@
 #include "lumis/math/vec.h"
 
 namespace lumis {
+
+class SampledWavelengths;
+class ScratchBuffer;
 
 // Lobe kinds, as pbrt-v4's BxDFFlags: a side (reflection, transmission) and a kind (diffuse,
 // glossy, specular); a sample's flags have one of each.
@@ -77,6 +82,14 @@ class Bsdf {
     virtual float pdf(Vec3 wo, Vec3 wi) const = 0;
     virtual BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const { return {eval(wo, wi), pdf(wo, wi)}; }
     virtual uint8_t flags() const = 0;
+    // A BSDF built once from RGB parameters holds R, G, B in its Spectrum lanes; in spectral mode
+    // (lambda.spectral()) the material asks for this copy, where each parameter is lifted to the
+    // wavelengths through its role (reflectances bounded, η and k unbounded: pbrt-v4's
+    // RGBAlbedoSpectrum and RGBUnboundedSpectrum, math/rgb_spectra.h), built in `scratch`. A BSDF
+    // with no colour parameter (a dielectric of one η) returns itself.
+    virtual const Bsdf* at_wavelengths(const SampledWavelengths&, ScratchBuffer&) const {
+        return this;
+    }
     // An upper bound of the directional albedo, for choosing among lobes.
     virtual float albedo_estimate() const = 0;
     virtual std::string describe() const = 0;

@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 
 #include "lumis/bsdfs/fresnel.h"
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/error.h"
 #include "lumis/math/frame.h"
+#include "lumis/math/wavelengths.h"
 
 namespace lumis {
 
@@ -39,7 +41,19 @@ ConductorBsdf ConductorBsdf::from_reflectance(const MicrofacetDistribution& dist
         r = std::clamp(r, 0.0f, 0.9999f);
         return 2.0f * std::sqrt(r) / std::sqrt(1.0f - r);
     });
-    return ConductorBsdf(distribution, Spectrum(1.0f), k);
+    ConductorBsdf c(distribution, Spectrum(1.0f), k);
+    c.reflectance_ = reflectance;
+    return c;
+}
+
+const Bsdf* ConductorBsdf::at_wavelengths(const SampledWavelengths& lambda,
+                                          ScratchBuffer& scratch) const {
+    if (reflectance_)
+        return scratch.make<ConductorBsdf>(from_reflectance(
+            distribution_, lift_rgb_lanes(*reflectance_, lambda, ColorRole::reflectance)));
+    return scratch.make<ConductorBsdf>(distribution_,
+                                       lift_rgb_lanes(eta_, lambda, ColorRole::unbounded),
+                                       lift_rgb_lanes(k_, lambda, ColorRole::unbounded));
 }
 
 Spectrum ConductorBsdf::fresnel(float cos_i) const { return fresnel_conductor(cos_i, eta_, k_); }

@@ -38,6 +38,10 @@ class ConductorBsdf final : public Bsdf {
     float pdf(Vec3 wo, Vec3 wi) const override;
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override;
+    // η and k lifted as unbounded colours; one made from a reflectance lifts that reflectance
+    // (bounded) and converts it at each wavelength, as pbrt-v4's ConductorMaterial does.
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     // F → 1 at grazing incidence for every metal, so 1 is the only bound valid at every wo.
     float albedo_estimate() const override { return 1.0f; }
     std::string describe() const override;
@@ -51,6 +55,7 @@ class ConductorBsdf final : public Bsdf {
   private:
     MicrofacetDistribution distribution_;
     Spectrum eta_, k_;
+    std::optional<Spectrum> reflectance_; // what from_reflectance() was given
 };
 
 } // namespace lumis

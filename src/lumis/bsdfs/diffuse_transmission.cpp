@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/frame.h"
+#include "lumis/math/wavelengths.h"
 #include "lumis/sampling/warp.h"
 
 namespace lumis {
@@ -45,6 +47,13 @@ float DiffuseTransmissionBsdf::pdf(Vec3 wo, Vec3 wi) const {
 std::string DiffuseTransmissionBsdf::describe() const {
     return fmt::format("diffuse transmission (R {} {} {}, T {} {} {})", r_.r, r_.g, r_.b, t_.r,
                        t_.g, t_.b);
+}
+
+const Bsdf* DiffuseTransmissionBsdf::at_wavelengths(const SampledWavelengths& lambda,
+                                                    ScratchBuffer& scratch) const {
+    return scratch.make<DiffuseTransmissionBsdf>(
+        lift_rgb_lanes(r_, lambda, ColorRole::reflectance),
+        lift_rgb_lanes(t_, lambda, ColorRole::reflectance));
 }
 
 } // namespace lumis

@@ -16,6 +16,8 @@ class DiffuseTransmissionBsdf final : public Bsdf {
     std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
     float pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override;
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     float albedo_estimate() const override { return std::min(1.0f, (r_ + t_).max_component()); }
     std::string describe() const override;
 

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/frame.h"
+#include "lumis/math/wavelengths.h"
 #include "lumis/sampling/warp.h"
 
 namespace lumis {
@@ -35,6 +37,11 @@ BsdfEval Lambert::eval_pdf(Vec3 wo, Vec3 wi) const {
 
 std::string Lambert::describe() const {
     return fmt::format("lambert(albedo {} {} {})", albedo_.r, albedo_.g, albedo_.b);
+}
+
+const Bsdf* Lambert::at_wavelengths(const SampledWavelengths& lambda,
+                                    ScratchBuffer& scratch) const {
+    return scratch.make<Lambert>(lift_rgb_lanes(albedo_, lambda, ColorRole::reflectance));
 }
 
 } // namespace lumis

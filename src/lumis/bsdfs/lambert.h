@@ -15,6 +15,8 @@ class Lambert final : public Bsdf {
     float pdf(Vec3 wo, Vec3 wi) const override;
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override { return kBsdfReflection | kBsdfDiffuse; }
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     float albedo_estimate() const override { return albedo_.max_component(); }
     std::string describe() const override;
 

@@ -10,7 +10,9 @@
 #include "lumis/bsdfs/fresnel.h"
 #include "lumis/bsdfs/henyey_greenstein.h"
 #include "lumis/bsdfs/lambert.h"
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/error.h"
+#include "lumis/math/wavelengths.h"
 #include "lumis/sampling/mis.h"
 #include "lumis/sampling/rng.h"
 
@@ -353,6 +355,16 @@ std::string LayeredBsdf<Bottom>::describe() const {
                        top_.describe(), bottom_.describe(), p.thickness, p.albedo.r, p.albedo.g,
                        p.albedo.b, p.g, p.max_depth, p.n_samples,
                        p.exit_weight == LayeredExitWeight::consistent ? "consistent" : "pbrt-v4");
+}
+
+template <typename Bottom>
+const Bsdf* LayeredBsdf<Bottom>::at_wavelengths(const SampledWavelengths& lambda,
+                                                ScratchBuffer& scratch) const {
+    // The coat is a dielectric of one η; the base and the slab's albedo carry colours.
+    LayerParams p = params_;
+    p.albedo = lift_rgb_lanes(p.albedo, lambda, ColorRole::reflectance);
+    const auto* bottom = static_cast<const Bottom*>(bottom_.at_wavelengths(lambda, scratch));
+    return scratch.make<LayeredBsdf>(top_, *bottom, p);
 }
 
 template class LayeredBsdf<Lambert>;

@@ -96,6 +96,8 @@ class LayeredBsdf final : public Bsdf {
     std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
     float pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override;
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     // The slab absorbs and the coat reflects, but no bound tighter than 1 holds for every wo
     // (a conductor base reflects everything at grazing angles).
     float albedo_estimate() const override { return 1.0f; }

@@ -1,6 +1,8 @@
 #include "lumis/bsdfs/mixture.h"
 
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/error.h"
+#include "lumis/math/wavelengths.h"
 
 namespace lumis {
 
@@ -47,5 +49,19 @@ BsdfEval MixtureBsdf::eval_pdf(Vec3 wo, Vec3 wi) const {
 float MixtureBsdf::albedo_estimate() const { return a_->albedo_estimate() + b_->albedo_estimate(); }
 
 std::string MixtureBsdf::describe() const { return a_->describe() + " + " + b_->describe(); }
+
+namespace {
+// A lobe that lives in the scratch buffer: the aliasing constructor with an empty owner points at
+// it without taking ownership or touching a reference count.
+std::shared_ptr<const Bsdf> borrowed(const Bsdf* b) { return {std::shared_ptr<const Bsdf>(), b}; }
+} // namespace
+
+const Bsdf* MixtureBsdf::at_wavelengths(const SampledWavelengths& lambda,
+                                        ScratchBuffer& scratch) const {
+    const Bsdf* a = a_->at_wavelengths(lambda, scratch);
+    const Bsdf* b = b_->at_wavelengths(lambda, scratch);
+    if (a == a_.get() && b == b_.get()) return this;
+    return scratch.make<MixtureBsdf>(borrowed(a), borrowed(b));
+}
 
 } // namespace lumis

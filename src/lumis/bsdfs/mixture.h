@@ -18,6 +18,8 @@ class MixtureBsdf final : public Bsdf {
     float pdf(Vec3 wo, Vec3 wi) const override;
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override { return a_->flags() | b_->flags(); }
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     float albedo_estimate() const override;
     std::string describe() const override;
     float probability_a() const { return q_; }

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/error.h"
 #include "lumis/math/frame.h"
+#include "lumis/math/wavelengths.h"
 #include "lumis/sampling/warp.h"
 
 namespace lumis {
@@ -51,6 +53,10 @@ float Phong::pdf(Vec3 wo, Vec3 wi) const {
 std::string Phong::describe() const {
     return fmt::format("phong(specular {} {} {}, exponent {})", specular_.r, specular_.g,
                        specular_.b, n_);
+}
+
+const Bsdf* Phong::at_wavelengths(const SampledWavelengths& lambda, ScratchBuffer& scratch) const {
+    return scratch.make<Phong>(lift_rgb_lanes(specular_, lambda, ColorRole::reflectance), n_);
 }
 
 } // namespace lumis

@@ -31,6 +31,8 @@ class Phong final : public Bsdf {
     float pdf(Vec3 wo, Vec3 wi) const override;
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override { return kBsdfReflection | kBsdfGlossy; }
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     float albedo_estimate() const override { return specular_.max_component(); }
     std::string describe() const override;
     float exponent() const { return n_; }

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/error.h"
+#include "lumis/math/wavelengths.h"
 
 namespace lumis {
 
@@ -27,6 +29,15 @@ BsdfEval ScaledBsdf::eval_pdf(Vec3 wo, Vec3 wi) const {
 
 std::string ScaledBsdf::describe() const {
     return fmt::format("{} × ({})", w_, inner_->describe());
+}
+
+const Bsdf* ScaledBsdf::at_wavelengths(const SampledWavelengths& lambda,
+                                       ScratchBuffer& scratch) const {
+    const Bsdf* inner = inner_->at_wavelengths(lambda, scratch);
+    if (inner == inner_.get()) return this;
+    // The lifted lobe lives in the scratch buffer: an aliasing pointer with no owner.
+    return scratch.make<ScaledBsdf>(
+        std::shared_ptr<const Bsdf>(std::shared_ptr<const Bsdf>(), inner), w_);
 }
 
 } // namespace lumis

@@ -18,6 +18,8 @@ class ScaledBsdf final : public Bsdf {
     float pdf(Vec3 wo, Vec3 wi) const override { return inner_->pdf(wo, wi); }
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override { return inner_->flags(); }
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     float albedo_estimate() const override { return w_ * inner_->albedo_estimate(); }
     std::string describe() const override;
 

@@ -1,6 +1,8 @@
 // A material whose BSDF is the same at every point: one BSDF built once and shared. For scenes
 // written in code (the built-in scenes, the tests) whose BSDFs have no material of their own yet,
-// such as Veach's plates (Lambert + Phong).
+// such as Veach's plates (Lambert + Phong), and pbrt-v4 materials of constant parameters. The
+// BSDF is built with its colours as R, G, B; in spectral mode each shading point gets its copy
+// at the sample's wavelengths (Bsdf::at_wavelengths), which RGB mode never calls.
 #pragma once
 
 #include <memory>
@@ -11,25 +13,23 @@ namespace lumis {
 
 class BsdfMaterial final : public Material {
   public:
-    // A null BSDF makes a surface that reflects nothing. `grey`: the BSDF's parameters are the
-    // same at every wavelength (a dielectric of one η, a grey reflectance), so the one BSDF
-    // serves the spectral mode too.
-    explicit BsdfMaterial(std::shared_ptr<const Bsdf> bsdf, bool grey = false)
-        : bsdf_(std::move(bsdf)), grey_(grey || !bsdf_) {}
-    const Bsdf* bsdf(const SurfaceInteraction&, const SampledWavelengths&,
-                     ScratchBuffer&) const override {
+    // A null BSDF makes a surface that reflects nothing.
+    explicit BsdfMaterial(std::shared_ptr<const Bsdf> bsdf) : bsdf_(std::move(bsdf)) {}
+    const Bsdf* bsdf(const SurfaceInteraction&, const SampledWavelengths& lambda,
+                     ScratchBuffer& scratch) const override {
+        if (lambda.spectral() && bsdf_) [[unlikely]]
+            return bsdf_->at_wavelengths(lambda, scratch);
         return bsdf_.get();
     }
-    ShadingPoint shade(const SurfaceInteraction& si, const SampledWavelengths&,
-                       ScratchBuffer&) const override {
-        return {bsdf_.get(), si.ns}; // one virtual call per shading point instead of two
+    ShadingPoint shade(const SurfaceInteraction& si, const SampledWavelengths& lambda,
+                       ScratchBuffer& scratch) const override {
+        // One virtual call per shading point instead of two.
+        return {bsdf(si, lambda, scratch), si.ns};
     }
-    bool follows_wavelengths() const override { return grey_; }
     std::string describe() const override { return bsdf_ ? bsdf_->describe() : "black"; }
 
   private:
     std::shared_ptr<const Bsdf> bsdf_;
-    bool grey_;
 };
 
 } // namespace lumis

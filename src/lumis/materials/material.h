@@ -36,10 +36,6 @@ class Material {
     // True for a material that reads the hit's uv or derivatives (textures, bump maps): the
     // integrator then has the scene fill them in before calling bsdf() (interaction.h).
     virtual bool needs_parametrisation() const { return false; }
-    // False for a material whose colours were fixed as R, G, B when it was built (a
-    // BsdfMaterial of coloured parameters): the spectral mode cannot read them as wavelengths,
-    // so `--spectral` refuses such a scene rather than render it wrong (wavelengths.h).
-    virtual bool follows_wavelengths() const { return true; }
     virtual std::string describe() const = 0;
 };
 

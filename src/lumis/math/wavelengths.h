@@ -80,6 +80,15 @@ inline Spectrum to_spectrum(Rgb c, const SampledWavelengths& lambda,
     return {c.r, c.g, c.b};
 }
 
+// A BSDF parameter built in RGB mode (its lanes R, G, B) at these wavelengths, through its role
+// (Bsdf::at_wavelengths). A grey stays the constant it is: Jakob–Hanika's spectrum of a grey
+// reflectance v is flat at v, and the unbounded 2m · S(c / 2m) of a grey m is flat at m, so the
+// look-up is skipped and grey scenes render the same numbers in both modes.
+inline Spectrum lift_rgb_lanes(Spectrum rgb, const SampledWavelengths& lambda, ColorRole role) {
+    if (rgb.r == rgb.g && rgb.g == rgb.b) return Spectrum(rgb.r);
+    return to_spectrum({rgb.r, rgb.g, rgb.b}, lambda, role);
+}
+
 // What a camera sample's radiance adds to the image (in RGB mode: the same three numbers).
 inline Rgb to_rgb(Spectrum s, const SampledWavelengths& lambda) {
     if (lambda.spectral()) [[unlikely]]

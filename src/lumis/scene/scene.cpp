@@ -312,12 +312,6 @@ void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<S
     }
 }
 
-std::string Scene::rgb_only_material() const {
-    for (const Geometry& g : geometries_)
-        if (g.material && !g.material->follows_wavelengths()) return g.material->describe();
-    return {};
-}
-
 std::string Scene::describe() const {
     const auto count = [](const std::vector<Geometry>& gs) {
         return std::count_if(gs.begin(), gs.end(),

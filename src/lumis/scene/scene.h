@@ -153,9 +153,6 @@ class Scene {
     const Bounds3& bounds() const { return bounds_; }
     const EmbreeScene& embree() const { return embree_; }
     std::string describe() const;
-    // The first material whose colours are fixed RGB (Material::follows_wavelengths), described;
-    // empty when every material follows the sampled wavelengths.
-    std::string rgb_only_material() const;
 
   private:
     // One Embree geometry: its shape, material and lights.

@@ -358,11 +358,10 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                     std::make_shared<DielectricMaterial>(eta, roughness_textures(params, "", loc));
             } else if (type == "thindielectric") {
                 result.material =
-                    std::make_shared<BsdfMaterial>(std::make_shared<ThinDielectricBsdf>(eta), true);
+                    std::make_shared<BsdfMaterial>(std::make_shared<ThinDielectricBsdf>(eta));
             } else {
                 result.material = std::make_shared<BsdfMaterial>(
-                    std::make_shared<DielectricBsdf>(eta, constant_roughness(params, "", loc)),
-                    true);
+                    std::make_shared<DielectricBsdf>(eta, constant_roughness(params, "", loc)));
             }
         } else if (type == "diffusetransmission") {
             // pbrt-v4's defaults: reflectance and transmittance 0.25, scale 1.
