@@ -6,7 +6,11 @@
 //   (c) a conductor's Fresnel is that of the lifted η and k; one made from a reflectance r lifts
 //       r and reflects exactly the lifted r at normal incidence (pbrt-v4's k = 2√r / √(1 − r));
 //   (d) a mixture and a coated conductor lift their parts (values against the parts built from
-//       the lifted colours directly); a dielectric of one η returns itself.
+//       the lifted colours directly); a dielectric of one η returns itself;
+//   (e) a conductor of a named metal (with_spectra) has the Fresnel term of the table sampled at
+//       each λ, not of its RGB;
+//   (f) a dielectric of η(λ) (glass-BK7) becomes the dielectric of η(λ_0), flagged dispersive,
+//       and its refracted directions at two λ_0 obey Snell's law with the table's η.
 // Deterministic: no statistics.
 #include <gtest/gtest.h>
 
@@ -21,6 +25,7 @@
 #include "lumis/bsdfs/mixture.h"
 #include "lumis/bsdfs/phong.h"
 #include "lumis/materials/scratch_buffer.h"
+#include "lumis/math/named_spectra.h"
 #include "lumis/math/vec.h"
 #include "lumis/math/wavelengths.h"
 
@@ -103,6 +108,55 @@ TEST(AtWavelengths, CompositesLiftTheirParts) {
     expect_lanes_eq(lc->bottom().eta(), unbounded(eta));
     expect_lanes_eq(lc->bottom().k(), unbounded(k));
     EXPECT_EQ(coat.at_wavelengths(kLambda, scratch), &coat);
+}
+
+TEST(AtWavelengths, NamedMetalSamplesItsTables) {
+    ScratchBuffer scratch;
+    const PiecewiseLinearSpectrum &eta = *named_spectrum("metal-Au-eta"),
+                                  &k = *named_spectrum("metal-Au-k");
+    const MicrofacetDistribution smooth(MicrofacetType::ggx, 0, 0);
+    const ConductorBsdf gold =
+        ConductorBsdf(smooth, Spectrum(0.16f, 0.42f, 1.37f), Spectrum(3.47f, 2.40f, 1.82f))
+            .with_spectra(SceneSpectrum::named(eta), SceneSpectrum::named(k));
+    const auto* lifted = static_cast<const ConductorBsdf*>(gold.at_wavelengths(kLambda, scratch));
+    for (float cos_i : {1.0f, 0.6f, 0.05f})
+        for (int i = 0; i < kSpectrumSamples; ++i) {
+            const float l = kLambda.lambda(i);
+            EXPECT_FLOAT_EQ(lifted->fresnel(cos_i)[i],
+                            fresnel_conductor(cos_i, float(eta(l)), float(k(l))))
+                << "λ " << l << ", cos " << cos_i;
+        }
+    // RGB mode keeps the RGB numbers it was built with.
+    EXPECT_EQ(gold.eta(), Spectrum(0.16f, 0.42f, 1.37f));
+}
+
+TEST(AtWavelengths, DispersiveDielectricRefractsEachWavelengthByItsEta) {
+    ScratchBuffer scratch;
+    const PiecewiseLinearSpectrum& bk7 = *named_spectrum("glass-BK7");
+    const DielectricBsdf glass =
+        DielectricBsdf(1.5168f, MicrofacetDistribution(MicrofacetType::ggx, 0, 0))
+            .with_dispersion(SceneSpectrum::named(bk7));
+    EXPECT_FALSE(glass.flags() & kBsdfDispersive);
+    const Vec3 wo = normalize(Vec3(0.6f, 0.2f, 0.7f));
+    const float sin_o = std::sqrt(wo.x * wo.x + wo.y * wo.y);
+    float sin_t[2];
+    int n = 0;
+    for (float u : {0.05f, 0.55f}) { // λ_0 ≈ 400 and 560 nm
+        const SampledWavelengths lambda = SampledWavelengths::sample_visible(u);
+        const auto* d = static_cast<const DielectricBsdf*>(glass.at_wavelengths(lambda, scratch));
+        EXPECT_FLOAT_EQ(d->eta(), float(bk7(lambda.lambda(0))));
+        EXPECT_TRUE(d->flags() & kBsdfDispersive);
+        const auto s = d->sample(wo, 0.9999f, {0.5f, 0.5f}); // past F: the refraction
+        ASSERT_TRUE(s);
+        ASSERT_LT(s->wi.z, 0);
+        sin_t[n] = std::sqrt(s->wi.x * s->wi.x + s->wi.y * s->wi.y);
+        // Snell: sin θ_o = η sin θ_t, and the plane of incidence is kept.
+        EXPECT_NEAR(sin_o, d->eta() * sin_t[n], 1e-5f);
+        EXPECT_NEAR(s->wi.x * wo.y, s->wi.y * wo.x, 1e-6f);
+        ++n;
+    }
+    // Blue bends more than green: BK7's η falls with λ.
+    EXPECT_LT(sin_t[0], sin_t[1]);
 }
 
 } // namespace

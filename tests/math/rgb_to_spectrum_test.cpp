@@ -157,6 +157,14 @@ TEST(RgbToSpectrum, PerEvaluationLiftIsTheInterpolatedSpectrumCachedOrNot) {
     for (int pass = 0; pass < 2; ++pass)
         for (Rgb c : gamut_grid(6)) {
             const Rgb e = c * 3.0f;
+            if (c.r == c.g && c.g == c.b) { // a grey skips the table: its spectrum is flat
+                EXPECT_EQ(lift_interpolated(c, ColorRole::reflectance, w), Spectrum(c.r));
+                EXPECT_EQ(lift_interpolated(e, ColorRole::unbounded, w), Spectrum(e.r));
+                const Spectrum white = lift_interpolated(Rgb(1), ColorRole::illuminant, w);
+                const Spectrum grey = lift_interpolated(e, ColorRole::illuminant, w);
+                for (int i = 0; i < kSpectrumSamples; ++i) EXPECT_FLOAT_EQ(grey[i], e.r * white[i]);
+                continue;
+            }
             EXPECT_EQ(lift_interpolated(c, ColorRole::reflectance, w),
                       RgbAlbedoSpectrum(c, kInterpolated).sample(w));
             EXPECT_EQ(lift_interpolated(e, ColorRole::unbounded, w),

@@ -78,24 +78,17 @@ TEST(SampledWavelengths, FourWavelengthsOneInEachQuarterOfTheCdf) {
 }
 
 TEST(SampledWavelengths, TerminatingTheSecondaryKeepsTheEstimateUnbiased) {
-    SampledWavelengths w = SampledWavelengths::sample_visible(0.3f);
-    const float p0 = w.pdf(0);
-    EXPECT_FALSE(w.secondary_terminated());
-    w.terminate_secondary();
-    EXPECT_TRUE(w.secondary_terminated());
-    EXPECT_FLOAT_EQ(w.pdf(0), p0 / 4);
-    for (int i = 1; i < 4; ++i) EXPECT_EQ(w.pdf(i), 0);
-    w.terminate_secondary(); // once only
-    EXPECT_FLOAT_EQ(w.pdf(0), p0 / 4);
-    // The film estimate of a white light from λ_0 alone, averaged over u, is the same Y = 1.
+    const Spectrum w = SampledWavelengths::secondary_terminated_weights();
+    EXPECT_EQ(w, Spectrum(4, 0, 0, 0));
+    // The film estimate of a white light from λ_0 alone (weighted ×4, the others 0), averaged
+    // over u, is the same Y = 1 as from all four wavelengths.
     const RgbIlluminantSpectrum white(Rgb(1));
     double y_all = 0, y_one = 0;
     const int n = 20000;
     for (int i = 0; i < n; ++i) {
-        SampledWavelengths s = SampledWavelengths::sample_visible((i + 0.5f) / n);
+        const SampledWavelengths s = SampledWavelengths::sample_visible((i + 0.5f) / n);
         y_all += to_xyz(white.sample(s), s)[1];
-        s.terminate_secondary();
-        y_one += to_xyz(white.sample(s), s)[1];
+        y_one += to_xyz(white.sample(s) * w, s)[1];
     }
     EXPECT_NEAR(y_all / n, 1, 1e-3);
     EXPECT_NEAR(y_one / n, 1, 1e-3);

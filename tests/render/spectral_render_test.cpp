@@ -17,26 +17,42 @@
 //     sphere of gold (η, k given as R, G, B) under a white sky within 3 % + 4σ (4σ < 1.5 %), the
 //     size of the difference between the Fresnel term of lifted η, k and that of the RGB numbers
 //     (measured 1.021, 0.993, 1.000).
+//   - dispersion: a sphere of BK7 (η(λ) the glass-BK7 table) under a uniform white sky is a
+//     white furnace (a lossless dielectric), so its image is the sky's (1, 1, 1) in every channel
+//     although each path follows λ_0 alone past the glass (SampledWavelengths::
+//     secondary_terminated_weights); z-test against 1 (+ 1e-3 for paths cut at depth 32);
+//   - builtin:prism spreads the white strip into a spectrum: red's centroid lies on the other
+//     side of green's from blue's, by pixels, in the order Snell's law with BK7 gives (red
+//     deviated least); in RGB mode the three channels are the same image;
+//   - a blackbody area light (pbrt-v4 "blackbody L" [T]) films as the numerical integral of
+//     Planck's law against the CIE functions, at luminance 1: within 4σ + 5e-3.
 // Significance: the furnace checks are z-tests at α = 0.01, Šidák-corrected over the 3 channels;
 // the Cornell box's bound is 4σ beyond the 1 % allowed (p < 1e-4 by noise). Fixed seeds.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <string>
 
 #include "lumis/bsdfs/conductor.h"
+#include "lumis/bsdfs/dielectric.h"
 #include "lumis/image/image_io.h"
 #include "lumis/image/metrics.h"
 #include "lumis/lights/constant_environment.h"
 #include "lumis/materials/diffuse_material.h"
+#include "lumis/math/blackbody.h"
+#include "lumis/math/cie.h"
+#include "lumis/math/named_spectra.h"
 #include "lumis/render/path_integrator.h"
 #include "lumis/render/renderer.h"
 #include "lumis/samplers/independent.h"
 #include "lumis/scene/builtin_scenes.h"
+#include "lumis/scene/pbrt/pbrt_scene.h"
 #include "lumis/scene/scene.h"
 #include "render/cornell_render.h"
 #include "render/render_stats.h"
+#include "support/temp_dir.h"
 
 namespace lumis {
 namespace {
@@ -58,7 +74,7 @@ struct Mean {
 };
 
 // The image's channel means and their standard errors (from the film's variance of each mean).
-Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed, int depth = kDepth) {
+Film render_film(const Scene& scene, bool spectral, int spp, uint64_t seed, int depth) {
     const PathIntegrator integrator(
         PathOptions{Strategy::mis, mis::Heuristic::power, 1, 1, depth, depth + 1});
     Film film(scene.camera().width(), scene.camera().height());
@@ -67,6 +83,11 @@ Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed, int 
     ro.threads = 2;
     ro.spectral = spectral;
     render(scene, integrator, IndependentSampler(seed), film, ro);
+    return film;
+}
+
+Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed, int depth = kDepth) {
+    const Film film = render_film(scene, spectral, spp, seed, depth);
     const Image m = film.mean(), v = film.variance_of_mean();
     const int n = m.width() * m.height();
     Mean out{};
@@ -138,6 +159,91 @@ TEST(SpectralRender, ColouredConductorIsCloseToItsRgbRender) {
     const Mean rgb = render_mean(*scene, false, 256, 31, 2),
                spectral = render_mean(*scene, true, 256, 32, 2);
     expect_means_agree(rgb, spectral, 0.03, 0.015);
+}
+
+TEST(SpectralRender, DispersiveFurnaceStaysUnbiased) {
+    auto scene = std::make_unique<Scene>(
+        PerspectiveCamera(Transform::look_at({0, 0, -3}, {0, 0, 0}, {0, 1, 0}), 30.0f, 8, 8));
+    const PiecewiseLinearSpectrum& bk7 = *named_spectrum("glass-BK7");
+    scene->add_sphere(Sphere({0, 0, 0}, 1.0f),
+                      std::make_shared<DielectricBsdf>(
+                          DielectricBsdf(1.5168f, MicrofacetDistribution(MicrofacetType::ggx, 0, 0))
+                              .with_dispersion(SceneSpectrum::named(bk7))));
+    scene->add_light(std::make_shared<ConstantEnvironment>(Rgb(1)));
+    scene->commit();
+    const Mean m = render_mean(*scene, true, 4096, 41, 32);
+    const double z = test::sidak_z(0.01, 3);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(stats::within_z(m.value[c], m.standard_error[c], 1.0, z, 1e-3))
+            << "channel " << c << ": " << m.value[c] << " ± " << m.standard_error[c];
+        EXPECT_LT(z * m.standard_error[c], 0.02) << "too noisy to see 2 %";
+        std::printf("dispersive furnace, channel %d: %.5f ± %.5f\n", c, m.value[c],
+                    m.standard_error[c]);
+    }
+}
+
+// The x centroid (pixels) of channel c of the image, weighted by the channel's value.
+double centroid_x(const Image& image, int c) {
+    double sum = 0, sum_x = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const double v = std::max(0.0f, image.at(x, y)[c]);
+            sum += v, sum_x += v * (x + 0.5);
+        }
+    return sum_x / sum;
+}
+
+TEST(SpectralRender, PrismSpreadsTheLightIntoASpectrum) {
+    const auto scene = make_builtin_scene("prism", {});
+    const Image spectral = render_film(*scene, true, 16, 51, 8).mean();
+    const Image rgb = render_film(*scene, false, 4, 52, 8).mean();
+    const double r = centroid_x(spectral, 0), g = centroid_x(spectral, 1),
+                 b = centroid_x(spectral, 2);
+    std::printf("prism centroids (x, pixels): R %.2f, G %.2f, B %.2f\n", r, g, b);
+    // Red is deviated least, toward the base (+x in the prism's frame), which the camera sees on
+    // the image's side opposite to blue's; green lies between.
+    EXPECT_GT(std::abs(r - b), 4.0); // of the ≈ 15 pixels from 450 to 650 nm (prism_scene.cpp)
+    EXPECT_EQ(r < g, g < b);
+    for (int y = 0; y < rgb.height(); ++y)
+        for (int x = 0; x < rgb.width(); ++x) {
+            ASSERT_EQ(rgb.at(x, y)[0], rgb.at(x, y)[1]);
+            ASSERT_EQ(rgb.at(x, y)[1], rgb.at(x, y)[2]);
+        }
+}
+
+class SpectralSceneFile : public testing_support::TempDirTest {};
+
+TEST_F(SpectralSceneFile, BlackbodyLightFilmsAsPlancksIntegral) {
+    const double kelvin = 3000;
+    std::ofstream(file("bb.pbrt")) << R"(LookAt 0 0 0  0 0 1  0 1 0
+Camera "perspective" "float fov" [20]
+Film "rgb" "integer xresolution" [8] "integer yresolution" [8]
+WorldBegin
+AttributeBegin
+AreaLightSource "diffuse" "blackbody L" [3000] "bool twosided" true
+Shape "trianglemesh" "point3 P" [-10 -10 5  10 -10 5  10 10 5  -10 10 5]
+  "integer indices" [0 1 2  0 2 3]
+AttributeEnd
+)";
+    SceneFileSettings settings;
+    const auto scene = pbrt::load_pbrt_scene(file("bb.pbrt"), {}, settings);
+    // The integral at 1 nm of B(λ, T) against x̄, ȳ, z̄, normalised to Y = 1.
+    cie::Xyz xyz{};
+    const cie::Tables& t = cie::tables();
+    for (int l = cie::kLambdaMin; l <= cie::kLambdaMax; ++l) {
+        const double bl = planck(l, kelvin);
+        xyz[0] += bl * t.x_bar(l), xyz[1] += bl * t.y_bar(l), xyz[2] += bl * t.z_bar(l);
+    }
+    const double y = xyz[1];
+    for (double& v : xyz) v /= y;
+    const auto expected = cie::xyz_to_linear_srgb(xyz);
+    const Mean m = render_mean(*scene, true, 256, 61, 1);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(m.value[c], expected[c], 4 * m.standard_error[c] + 5e-3 * expected[c])
+            << "channel " << c;
+        std::printf("blackbody %g K, channel %d: %.5f ± %.5f, Planck %.5f\n", kelvin, c, m.value[c],
+                    m.standard_error[c], expected[c]);
+    }
 }
 
 TEST(CornellBox, SpectralMatchesPbrtV4sSpectralRender) {

@@ -51,6 +51,9 @@ enum BsdfFlags : uint8_t {
     kBsdfDiffuse = 4,
     kBsdfGlossy = 8,
     kBsdfSpecular = 16,
+    // Its directions depend on the wavelength (a refraction whose η varies with λ, at the
+    // spectral sample's λ_0): the path can follow λ_0 alone from there (wavelengths.h).
+    kBsdfDispersive = 32,
 };
 constexpr bool is_specular(uint8_t f) { return f & kBsdfSpecular; }
 constexpr bool is_transmission(uint8_t f) { return f & kBsdfTransmission; }

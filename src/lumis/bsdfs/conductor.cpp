@@ -51,9 +51,21 @@ const Bsdf* ConductorBsdf::at_wavelengths(const SampledWavelengths& lambda,
     if (reflectance_)
         return scratch.make<ConductorBsdf>(from_reflectance(
             distribution_, lift_rgb_lanes(*reflectance_, lambda, ColorRole::reflectance)));
-    return scratch.make<ConductorBsdf>(distribution_,
-                                       lift_rgb_lanes(eta_, lambda, ColorRole::unbounded),
-                                       lift_rgb_lanes(k_, lambda, ColorRole::unbounded));
+    const auto at = [&](const std::optional<SceneSpectrum>* s, Spectrum rgb) {
+        return s && *s ? (*s)->sample(lambda) : lift_rgb_lanes(rgb, lambda, ColorRole::unbounded);
+    };
+    // η must stay positive for the Fresnel term; a table reading 0 gets a tiny η.
+    const Spectrum eta = map_lanes(at(spectra_ ? &spectra_->eta : nullptr, eta_),
+                                   [](float x) { return std::max(x, 1e-4f); });
+    return scratch.make<ConductorBsdf>(distribution_, eta,
+                                       at(spectra_ ? &spectra_->k : nullptr, k_));
+}
+
+ConductorBsdf ConductorBsdf::with_spectra(std::optional<SceneSpectrum> eta,
+                                          std::optional<SceneSpectrum> k) const {
+    ConductorBsdf c = *this;
+    c.spectra_ = std::make_shared<const Spectra>(Spectra{std::move(eta), std::move(k)});
+    return c;
 }
 
 Spectrum ConductorBsdf::fresnel(float cos_i) const { return fresnel_conductor(cos_i, eta_, k_); }

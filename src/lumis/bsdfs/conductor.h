@@ -23,6 +23,7 @@
 
 #include "lumis/bsdfs/bsdf.h"
 #include "lumis/bsdfs/microfacet.h"
+#include "lumis/math/scene_spectrum.h"
 
 namespace lumis {
 
@@ -32,6 +33,10 @@ class ConductorBsdf final : public Bsdf {
     ConductorBsdf(const MicrofacetDistribution& distribution, Spectrum eta, Spectrum k);
     static ConductorBsdf from_reflectance(const MicrofacetDistribution& distribution,
                                           Spectrum reflectance);
+    // The same conductor with η and/or k given as spectra (a named metal, an inline list), which
+    // at_wavelengths samples instead of lifting the RGB this conductor was built with.
+    ConductorBsdf with_spectra(std::optional<SceneSpectrum> eta,
+                               std::optional<SceneSpectrum> k) const;
 
     Spectrum eval(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
@@ -56,6 +61,10 @@ class ConductorBsdf final : public Bsdf {
     MicrofacetDistribution distribution_;
     Spectrum eta_, k_;
     std::optional<Spectrum> reflectance_; // what from_reflectance() was given
+    struct Spectra {
+        std::optional<SceneSpectrum> eta, k;
+    };
+    std::shared_ptr<const Spectra> spectra_; // what with_spectra() was given
 };
 
 } // namespace lumis

@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 
 #include "lumis/bsdfs/fresnel.h"
+#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/error.h"
+#include "lumis/math/wavelengths.h"
 
 namespace lumis {
 
@@ -30,7 +32,26 @@ DielectricBsdf::DielectricBsdf(float eta, const MicrofacetDistribution& distribu
 
 uint8_t DielectricBsdf::flags() const {
     return kBsdfReflection | kBsdfTransmission |
-           (distribution_.effectively_smooth() ? kBsdfSpecular : kBsdfGlossy);
+           (distribution_.effectively_smooth() ? kBsdfSpecular : kBsdfGlossy) |
+           (dispersive_ ? kBsdfDispersive : 0);
+}
+
+DielectricBsdf DielectricBsdf::with_dispersion(SceneSpectrum eta) const {
+    DielectricBsdf d = *this;
+    d.eta_spectrum_ = std::make_shared<const SceneSpectrum>(std::move(eta));
+    return d;
+}
+
+const Bsdf* DielectricBsdf::at_wavelengths(const SampledWavelengths& lambda,
+                                           ScratchBuffer& scratch) const {
+    if (!eta_spectrum_) return this;
+    float eta = (*eta_spectrum_)(lambda.lambda(0));
+    // A table reading 1 (or nothing) at λ_0 has no interface there; the dielectric needs one, so
+    // it keeps the η of RGB mode.
+    if (eta == 1 || !(eta > 0)) eta = eta_;
+    auto* d = scratch.make<DielectricBsdf>(eta, distribution_);
+    d->dispersive_ = true;
+    return d;
 }
 
 BsdfEval DielectricBsdf::eval_pdf(Vec3 wo, Vec3 wi) const {

@@ -37,6 +37,7 @@
 
 #include "lumis/bsdfs/bsdf.h"
 #include "lumis/bsdfs/microfacet.h"
+#include "lumis/math/scene_spectrum.h"
 
 namespace lumis {
 
@@ -55,6 +56,13 @@ class DielectricBsdf final : public Bsdf {
     float pdf(Vec3 wo, Vec3 wi) const override;
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override;
+    // A dielectric of one η returns itself; one whose η is a spectrum (with_dispersion) becomes
+    // the dielectric of η(λ_0), flagged kBsdfDispersive, as pbrt-v4's DielectricMaterial
+    // samples its η at lambda[0] and terminates the secondary wavelengths.
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
+    // The same dielectric with η(λ) (glass-BK7, …): RGB mode keeps the one η it was built with.
+    DielectricBsdf with_dispersion(SceneSpectrum eta) const;
     // Reflected plus transmitted energy is at most 1 (before the 1/η'² of radiance).
     float albedo_estimate() const override { return 1.0f; }
     std::string describe() const override;
@@ -69,6 +77,8 @@ class DielectricBsdf final : public Bsdf {
 
     float eta_;
     MicrofacetDistribution distribution_;
+    std::shared_ptr<const SceneSpectrum> eta_spectrum_; // with_dispersion()'s η(λ)
+    bool dispersive_ = false;                           // η_ is η(λ_0) of a spectrum
 };
 
 } // namespace lumis

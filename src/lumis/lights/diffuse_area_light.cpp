@@ -10,9 +10,10 @@
 namespace lumis {
 
 DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radiance,
-                                   AreaSampling sampling, bool two_sided, float scale)
-    : shape_(std::move(shape)), radiance_(radiance), sampling_(sampling), two_sided_(two_sided),
-      scale_(scale) {
+                                   AreaSampling sampling, bool two_sided, float scale,
+                                   std::optional<SceneSpectrum> spectrum)
+    : shape_(std::move(shape)), radiance_(radiance), spectrum_(std::move(spectrum)),
+      sampling_(sampling), two_sided_(two_sided), scale_(scale) {
     if (!shape_) throw Error("an area light needs a shape");
     check_radiance(radiance, "area light radiance");
     if (!(scale >= 0) || !std::isfinite(scale))
@@ -24,6 +25,8 @@ DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radia
 
 Spectrum DiffuseAreaLight::le(Vec3, Vec3 n, Vec2, Vec3 w, const SampledWavelengths& lambda) const {
     if (!two_sided_ && dot(n, w) <= 0) return {};
+    if (spectrum_ && lambda.spectral()) [[unlikely]]
+        return spectrum_->sample(lambda) * scale_;
     return to_spectrum(radiance_, lambda, ColorRole::illuminant) * scale_;
 }
 

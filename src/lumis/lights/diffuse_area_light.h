@@ -11,18 +11,23 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "lumis/geometry/shape.h"
 #include "lumis/lights/light.h"
 #include "lumis/math/rgb.h"
+#include "lumis/math/scene_spectrum.h"
 
 namespace lumis {
 
 class DiffuseAreaLight final : public Light {
   public:
     // Throws lumis::Error for a null shape, a negative or non-finite radiance or scale.
+    // `spectrum`: the emission as a spectrum (a blackbody, a named or inline table, normalised
+    // as the scene file asks), which the spectral mode samples; `radiance` is its RGB.
     DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radiance, AreaSampling sampling,
-                     bool two_sided = false, float scale = 1.0f);
+                     bool two_sided = false, float scale = 1.0f,
+                     std::optional<SceneSpectrum> spectrum = std::nullopt);
 
     std::optional<LightSample> sample_li(const Receiver& ref, Vec2 u,
                                          const SampledWavelengths& lambda) const override;
@@ -42,6 +47,7 @@ class DiffuseAreaLight final : public Light {
   private:
     std::shared_ptr<const Shape> shape_;
     Rgb radiance_;
+    std::optional<SceneSpectrum> spectrum_;
     AreaSampling sampling_;
     bool two_sided_;
     float scale_;

@@ -86,6 +86,14 @@ size_t slot_of(Rgb c, ColorRole role) {
 Spectrum lift_interpolated(Rgb c, ColorRole role, const SampledWavelengths& lambda) {
     thread_local std::array<LiftSlot, 64> slots;
     c = non_negative(c);
+    if (c.r == c.g && c.g == c.b) {
+        if (role == ColorRole::reflectance) return Spectrum(std::min(c.r, 1.0f));
+        if (role == ColorRole::unbounded) return Spectrum(c.r);
+        const DenselySampledSpectrum& d65 = d65_unit_luminance();
+        Spectrum s;
+        for (int i = 0; i < kSpectrumSamples; ++i) s[i] = c.r * d65(lambda.lambda(i));
+        return s;
+    }
     LiftSlot& s = slots[slot_of(c, role)];
     if (!(s.c == c) || s.role != role) {
         const bool bounded = role == ColorRole::reflectance;

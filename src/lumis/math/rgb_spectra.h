@@ -64,7 +64,10 @@ class RgbIlluminantSpectrum {
 // interpolated table: to_spectrum()'s spectral mode, which runs per evaluation. The coefficients
 // of the last colours each thread lifted are kept (64 slots by a hash of the colour), so a
 // constant colour costs its table look-up once; a cache hit returns the same coefficients a miss
-// computes, so the image does not depend on the cache.
+// computes, so the image does not depend on the cache. A grey skips the table: Jakob–Hanika's
+// spectrum of a grey reflectance v is flat at v (clamped to [0, 1]), the unbounded 2m · S(c / 2m)
+// of a grey m is flat at m and its illuminant m · D65 / ∫ D65 ȳ; so grey scenes render the same
+// numbers in both modes, and the look-up is saved.
 Spectrum lift_interpolated(Rgb c, ColorRole role, const SampledWavelengths& lambda);
 
 } // namespace lumis

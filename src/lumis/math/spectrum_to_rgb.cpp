@@ -87,4 +87,8 @@ Rgb illuminant_to_rgb(const PiecewiseLinearSpectrum& s) {
             float(integral(v, w.rgb_bar[2]) / y)};
 }
 
+double photometric(const PiecewiseLinearSpectrum& s) {
+    return integral(sampled(s), weights().y_bar);
+}
+
 } // namespace lumis

@@ -39,6 +39,8 @@ namespace lumis {
 
 Rgb reflectance_to_rgb(const PiecewiseLinearSpectrum& s);
 Rgb illuminant_to_rgb(const PiecewiseLinearSpectrum& s);
+// ∫ s ȳ dλ: pbrt-v4's SpectrumToPhotometric, by which a spectral light's scale is divided.
+double photometric(const PiecewiseLinearSpectrum& s);
 
 // The reflectance reduction as weights: reflectance_to_rgb(s)_i = Σ_n s(λ_n) w_i[n] over the
 // integration grid λ_n = cie::kLambdaMin + n (trapezoid weights folded in). The RGB → spectrum fit

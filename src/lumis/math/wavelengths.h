@@ -47,18 +47,14 @@ class SampledWavelengths {
     // The density of λ_i, 0 once terminate_secondary() has dropped it.
     float pdf(int i) const { return pdf_[i]; }
 
-    // At a wavelength-dependent event (refraction with an η that varies with λ) only λ_0 can go
-    // on: the others' pdfs become 0 and λ_0's is divided by 4, as pbrt-v4's TerminateSecondary,
-    // so the film's ¼ Σ f/p still estimates the same integral from λ_0 alone (its weight ×4).
-    void terminate_secondary() {
-        if (secondary_terminated()) return;
-        for (int i = 1; i < kSpectrumSamples; ++i) pdf_[i] = 0;
-        pdf_[0] /= kSpectrumSamples;
-    }
-    bool secondary_terminated() const {
-        for (int i = 1; i < kSpectrumSamples; ++i)
-            if (pdf_[i] != 0) return false;
-        return spectral_;
+    // At a wavelength-dependent event (a refraction whose η varies with λ) only λ_0 can go on.
+    // pbrt-v4's TerminateSecondary sets the others' pdfs to 0 and divides λ_0's by 4, so the
+    // film's ¼ Σ f/p estimates the same integral from λ_0 alone. The path tracer does the same
+    // to what the path gathers from there on by multiplying its throughput by these weights (×4
+    // for λ_0, 0 for the others); what it gathered before the event keeps all four wavelengths,
+    // which is unbiased too (each part is) and keeps their information.
+    static constexpr Spectrum secondary_terminated_weights() {
+        return {float(kSpectrumSamples), 0, 0, 0};
     }
 
   private:
@@ -81,11 +77,8 @@ inline Spectrum to_spectrum(Rgb c, const SampledWavelengths& lambda,
 }
 
 // A BSDF parameter built in RGB mode (its lanes R, G, B) at these wavelengths, through its role
-// (Bsdf::at_wavelengths). A grey stays the constant it is: Jakob–Hanika's spectrum of a grey
-// reflectance v is flat at v, and the unbounded 2m · S(c / 2m) of a grey m is flat at m, so the
-// look-up is skipped and grey scenes render the same numbers in both modes.
+// (Bsdf::at_wavelengths).
 inline Spectrum lift_rgb_lanes(Spectrum rgb, const SampledWavelengths& lambda, ColorRole role) {
-    if (rgb.r == rgb.g && rgb.g == rgb.b) return Spectrum(rgb.r);
     return to_spectrum({rgb.r, rgb.g, rgb.b}, lambda, role);
 }
 

@@ -39,8 +39,9 @@ struct PathIntegrator::Path {
     int prev_light_count = 0; // n_l at the vertex the ray left
     Receiver prev;            // that vertex, where the light technique's density is taken
     float eta_scale = 1;
-    uint32_t sample = 0;    // the camera sample's index in the batch
-    uint32_t dimension = 0; // the sampler dimension the next vertex starts at
+    bool one_wavelength = false; // dispersion has left λ_0 alone (wavelengths.h)
+    uint32_t sample = 0;         // the camera sample's index in the batch
+    uint32_t dimension = 0;      // the sampler dimension the next vertex starts at
 };
 
 struct PathIntegrator::Shading {
@@ -249,6 +250,11 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     ws.scratch.reset();
     const ShadingPoint sp = scene.shade(*hit, lambda, ws.scratch, path.depth == 0);
     if (!sp.bsdf) return false; // a surface that reflects nothing
+    // Dispersion sends each wavelength its own way: from here on the path carries λ_0 alone.
+    if (lambda.spectral() && !path.one_wavelength && (sp.bsdf->flags() & kBsdfDispersive)) {
+        path.beta *= SampledWavelengths::secondary_terminated_weights();
+        path.one_wavelength = true;
+    }
     const Frame frame(sp.ns);
     const Shading sh{sp.bsdf, frame, frame.to_local(hit->si.wo)};
     sample_lights(scene, path, *hit, sh, sampler, ws);

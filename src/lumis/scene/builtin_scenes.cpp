@@ -151,6 +151,8 @@ const std::vector<BuiltinScene>& builtin_scenes() {
         {"materials",
          "one sphere per reflection model (Lambert to coated conductor) under a light and a sky",
          make_materials_scene},
+        {"prism", "a thin white light seen through a BK7 glass prism: dispersion (--spectral)",
+         make_prism_scene},
         {"overcast",
          "a diffuse sphere on a floor under a uniform sky: smooth pixels, where QMC shines",
          make_overcast_scene},

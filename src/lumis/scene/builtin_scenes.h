@@ -59,6 +59,8 @@ std::unique_ptr<Scene> make_many_lights_scene(const SceneOptions& options);
 std::unique_ptr<Scene> make_overcast_scene(const SceneOptions& options);
 // One sphere per reflection model of bsdfs/ (materials_scene.cpp).
 std::unique_ptr<Scene> make_materials_scene(const SceneOptions& options);
+// Dispersion: a thin white light seen through a BK7 prism (prism_scene.cpp).
+std::unique_ptr<Scene> make_prism_scene(const SceneOptions& options);
 
 struct BuiltinScene {
     std::string name;

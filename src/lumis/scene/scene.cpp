@@ -34,7 +34,7 @@ uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmissi
                             float share) {
     uniform_share_.push_back(share);
     lights_.push_back(std::make_shared<DiffuseAreaLight>(std::move(shape), e.radiance, e.sampling,
-                                                         e.two_sided, e.scale));
+                                                         e.two_sided, e.scale, e.spectrum));
     return uint32_t(lights_.size() - 1);
 }
 

@@ -39,6 +39,7 @@
 #include "lumis/materials/material.h"
 #include "lumis/math/bounds.h"
 #include "lumis/math/rgb.h"
+#include "lumis/math/scene_spectrum.h"
 #include "lumis/math/transform.h"
 #include "lumis/scene/alpha_test.h"
 #include "lumis/scene/camera.h"
@@ -68,6 +69,9 @@ struct AreaEmission {
     // light, sampled by the spherical-rectangle warps; false keeps its two triangles as lights,
     // sampled each by the spherical-triangle warp, as pbrt-v4 samples a triangle mesh.
     bool rectangle = true;
+    // The emission as a spectrum, when the scene file gives one (blackbody, named, inline):
+    // the spectral mode samples it; `radiance` is its RGB.
+    std::optional<SceneSpectrum> spectrum = std::nullopt;
 };
 
 class Scene {

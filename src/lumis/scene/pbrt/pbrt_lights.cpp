@@ -67,6 +67,12 @@ AreaEmission SceneBuilder::area_emission(const ParamList& params, const FileLoca
         warnings_.warn(params.find("filename")->location,
                        "image area lights are not supported yet; the light emits its \"L\"");
     e.radiance = illuminant(params, "L").value_or(Rgb(1.0f));
+    // A spectrum or blackbody stays one for --spectral, at luminance 1 as its RGB (pbrt-v4's
+    // scale /= SpectrumToPhotometric).
+    if (const auto table = spectrum_table(params, "L")) {
+        const double y = photometric(table->table());
+        if (y > 0) e.spectrum = table->scaled(float(1 / y));
+    }
     e.scale = float(params.get_float("scale", 1));
     e.two_sided = params.get_bool("twosided", false);
     e.sampling = options_.light_sampling;

@@ -124,11 +124,39 @@ std::shared_ptr<const Material> SceneBuilder::bump_mapped(std::shared_ptr<const 
                                                 std::move(normal_map));
 }
 
+std::optional<SceneSpectrum> SceneBuilder::spectrum_table(const Param& p) {
+    const auto owned = [](PiecewiseLinearSpectrum s) {
+        return SceneSpectrum(std::make_shared<const PiecewiseLinearSpectrum>(std::move(s)));
+    };
+    if (p.type == ParamType::blackbody) return owned(blackbody_spectrum(p.numbers[0]));
+    if (p.type != ParamType::spectrum) return std::nullopt;
+    if (!p.numbers.empty())
+        return owned(PiecewiseLinearSpectrum::from_pairs(p.numbers, p.location.str()));
+    if (const PiecewiseLinearSpectrum* s = named_spectrum(p.strings[0]))
+        return SceneSpectrum::named(*s);
+    std::string file = p.strings[0];
+    if (!file.empty() && file[0] != '/') file = directory_ + "/" + file;
+    return owned(read_spectrum_file(file, p.location));
+}
+
+std::optional<SceneSpectrum> SceneBuilder::spectrum_table(const ParamList& params,
+                                                          const std::string& name) {
+    const Param* p = params.find(name);
+    return p ? spectrum_table(*p) : std::nullopt;
+}
+
+std::optional<SceneSpectrum> SceneBuilder::conductor_table(const ParamList& params,
+                                                           const std::string& name,
+                                                           const char* copper, float scale) {
+    const Param* p = params.find(name);
+    const auto t = p ? spectrum_table(*p) : SceneSpectrum::named(*named_spectrum(copper));
+    return t ? std::optional(t->scaled(scale)) : std::nullopt;
+}
+
 std::optional<Rgb> SceneBuilder::spectrum_param(const ParamList& params, const std::string& name,
                                                 bool unbounded, const FileLocation& loc) {
     const Param* p = params.find(name);
     if (!p) return std::nullopt;
-    const auto reduce = [&](const PiecewiseLinearSpectrum& s) { return reflectance_to_rgb(s); };
     switch (p->type) {
     case ParamType::rgb: {
         const Rgb c(float(p->numbers[0]), float(p->numbers[1]), float(p->numbers[2]));
@@ -138,18 +166,9 @@ std::optional<Rgb> SceneBuilder::spectrum_param(const ParamList& params, const s
                          : Rgb(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f),
                                std::clamp(c.b, 0.f, 1.f));
     }
-    case ParamType::blackbody:
-        // A blackbody as a reflectance: pbrt-v4's normalisation (peak 1).
-        return reduce(blackbody_spectrum(p->numbers[0]));
+    case ParamType::blackbody: // as a reflectance: pbrt-v4's normalisation (peak 1)
     case ParamType::spectrum:
-        if (!p->numbers.empty())
-            return reduce(PiecewiseLinearSpectrum::from_pairs(p->numbers, p->location.str()));
-        if (const PiecewiseLinearSpectrum* s = named_spectrum(p->strings[0])) return reduce(*s);
-        {
-            std::string file = p->strings[0];
-            if (!file.empty() && file[0] != '/') file = directory_ + "/" + file;
-            return reduce(read_spectrum_file(file, p->location));
-        }
+        return reflectance_to_rgb(spectrum_table(*p)->table());
     case ParamType::texture: {
         return constant_value(named_spectrum_texture(*p), *p, name);
     }
@@ -179,10 +198,11 @@ std::optional<float> SceneBuilder::float_param(const ParamList& params, const st
     }
     if (p->type == ParamType::spectrum || p->type == ParamType::rgb ||
         p->type == ParamType::blackbody) {
-        // pbrt-v4 takes a spectrum for η (dispersion); an RGB renderer uses its mean.
+        // pbrt-v4 takes a spectrum for η (dispersion); RGB mode uses its mean, and --spectral
+        // the spectrum where the material keeps it (spectrum_table: smooth dielectrics).
         const Rgb c = *spectrum_param(params, name, true, p->location);
-        warnings_.warn(p->location, fmt::format("\"{} {}\": lumis renders without dispersion; "
-                                                "the spectrum's mean ({:.4g}) is used",
+        warnings_.warn(p->location, fmt::format("\"{} {}\": RGB mode renders without "
+                                                "dispersion; the spectrum's mean ({:.4g}) is used",
                                                 param_type_name(p->type), name, luminance(c)));
         return luminance(c);
     }
@@ -232,6 +252,7 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
     float eta = float_param(params, "interface.eta", loc).value_or(1.5f);
     if (eta == 0) eta = 1;
     Rgb ce, ck;
+    std::optional<SceneSpectrum> se, sk;
     if (const auto r = spectrum_param(params, "reflectance", false, loc)) {
         const auto k_of = [](float x) {
             x = std::min(x, 0.9999f);
@@ -244,10 +265,13 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
                  .value_or(reflectance_to_rgb(*named_spectrum("metal-Cu-eta")));
         ck = spectrum_param(params, "conductor.k", true, loc)
                  .value_or(reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
+        se = conductor_table(params, "conductor.eta", "metal-Cu-eta", 1 / eta);
+        sk = conductor_table(params, "conductor.k", "metal-Cu-k", 1 / eta);
     }
-    const ConductorBsdf base(constant_roughness(params, "conductor.", loc),
-                             to_spectrum(ce / eta, {}, ColorRole::unbounded),
-                             to_spectrum(ck / eta, {}, ColorRole::unbounded));
+    const ConductorBsdf base = ConductorBsdf(constant_roughness(params, "conductor.", loc),
+                                             to_spectrum(ce / eta, {}, ColorRole::unbounded),
+                                             to_spectrum(ck / eta, {}, ColorRole::unbounded))
+                                   .with_spectra(se, sk);
     return std::make_shared<BsdfMaterial>(
         std::make_shared<CoatedConductorBsdf>(make_coated_conductor(
             DielectricBsdf(eta, constant_roughness(params, "interface.", loc)), base, layer)));
@@ -340,9 +364,11 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                                     .value_or(reflectance_to_rgb(*named_spectrum("metal-Cu-eta")));
                 const Rgb k = spectrum_param(params, "k", true, loc)
                                   .value_or(reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
-                bsdf =
-                    std::make_shared<ConductorBsdf>(d, to_spectrum(eta, {}, ColorRole::unbounded),
-                                                    to_spectrum(k, {}, ColorRole::unbounded));
+                bsdf = std::make_shared<ConductorBsdf>(
+                    ConductorBsdf(d, to_spectrum(eta, {}, ColorRole::unbounded),
+                                  to_spectrum(k, {}, ColorRole::unbounded))
+                        .with_spectra(conductor_table(params, "eta", "metal-Cu-eta", 1),
+                                      conductor_table(params, "k", "metal-Cu-k", 1)));
             }
             result.material = std::make_shared<BsdfMaterial>(bsdf);
         } else if (type == "dielectric" || type == "thindielectric") {
@@ -360,8 +386,12 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                 result.material =
                     std::make_shared<BsdfMaterial>(std::make_shared<ThinDielectricBsdf>(eta));
             } else {
-                result.material = std::make_shared<BsdfMaterial>(
-                    std::make_shared<DielectricBsdf>(eta, constant_roughness(params, "", loc)));
+                DielectricBsdf glass(eta, constant_roughness(params, "", loc));
+                // η given as a spectrum (glass-BK7, …): --spectral renders the dispersion.
+                if (const auto table = spectrum_table(params, "eta"))
+                    glass = glass.with_dispersion(*table);
+                result.material =
+                    std::make_shared<BsdfMaterial>(std::make_shared<DielectricBsdf>(glass));
             }
         } else if (type == "diffusetransmission") {
             // pbrt-v4's defaults: reflectance and transmittance 0.25, scale 1.

@@ -21,6 +21,7 @@
 #include "lumis/image/texture_file.h"
 #include "lumis/materials/roughness.h"
 #include "lumis/math/rgb.h"
+#include "lumis/math/scene_spectrum.h"
 #include "lumis/math/transform.h"
 #include "lumis/scene/pbrt/parser.h"
 #include "lumis/scene/pbrt/warnings.h"
@@ -153,6 +154,14 @@ class SceneBuilder final : public ParserTarget {
                                       bool unbounded, const FileLocation& loc);
     std::optional<float> float_param(const ParamList& params, const std::string& name,
                                      const FileLocation& loc);
+    // The table of a parameter given as a spectrum (named, inline, a file) or a blackbody
+    // (pbrt-v4's, peak 1), which the spectral mode samples; none for rgb, a float or a texture.
+    std::optional<SceneSpectrum> spectrum_table(const Param& p);
+    std::optional<SceneSpectrum> spectrum_table(const ParamList& params, const std::string& name);
+    // A conductor's η or k as a table times `scale` (1 / the coat's η): the parameter's, the
+    // named copper of pbrt-v4's default when it is absent, none when it is an rgb or a float.
+    std::optional<SceneSpectrum> conductor_table(const ParamList& params, const std::string& name,
+                                                 const char* copper, float scale);
     // The constant GGX roughness of "<prefix>roughness" / "uroughness" / "vroughness" (default
     // 0), through "remaproughness" (default true), as pbrt-v4's materials read it.
     MicrofacetDistribution constant_roughness(const ParamList& params, const std::string& prefix,
