@@ -35,10 +35,14 @@ TEST(VisibleWavelengths, DensityIntegratesToOne) {
 }
 
 TEST(VisibleWavelengths, InverseMapsTheUnitIntervalOntoTheRange) {
-    EXPECT_NEAR(sample_visible_wavelengths(0), 360, 0.01);
-    EXPECT_NEAR(sample_visible_wavelengths(1 - 1e-7f), 830, 0.05);
-    for (float u : {0.1f, 0.37f, 0.5f, 0.81f})
-        EXPECT_NEAR(visible_cdf(sample_visible_wavelengths(u)), u, 1e-5);
+    EXPECT_NEAR(sample_visible_wavelength(0).lambda, 360, 0.01);
+    EXPECT_NEAR(sample_visible_wavelength(1 - 1e-7f).lambda, 830, 0.05);
+    for (float u : {0.1f, 0.37f, 0.5f, 0.81f}) {
+        const VisibleWavelength v = sample_visible_wavelength(u);
+        EXPECT_NEAR(visible_cdf(v.lambda), u, 1e-5);
+        // The density without cosh is the density.
+        EXPECT_NEAR(v.pdf, visible_wavelengths_pdf(v.lambda), 1e-6 * v.pdf);
+    }
 }
 
 TEST(VisibleWavelengths, SamplerPassesChiSquareAgainstItsPdf) {
@@ -49,7 +53,7 @@ TEST(VisibleWavelengths, SamplerPassesChiSquareAgainstItsPdf) {
     const int cells = 47, n = 100000;
     std::vector<int> count(cells);
     for (int i = 0; i < n; ++i) {
-        const float l = sample_visible_wavelengths(u01(rng));
+        const float l = sample_visible_wavelength(u01(rng)).lambda;
         ++count[std::clamp(int((l - 360) / 10), 0, cells - 1)];
     }
     double chi2 = 0;
@@ -70,7 +74,7 @@ TEST(SampledWavelengths, FourWavelengthsOneInEachQuarterOfTheCdf) {
             const double c = visible_cdf(w.lambda(i));
             EXPECT_NEAR(c, std::fmod(u + i / 4.0, 1.0), 1e-5);
             quarter[std::min(int(c * 4), 3)] = true;
-            EXPECT_FLOAT_EQ(w.pdf(i), visible_wavelengths_pdf(w.lambda(i)));
+            EXPECT_NEAR(w.pdf(i), visible_wavelengths_pdf(w.lambda(i)), 1e-6 * w.pdf(i));
         }
         for (bool q : quarter) EXPECT_TRUE(q);
     }

@@ -25,9 +25,16 @@ DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radia
 
 Spectrum DiffuseAreaLight::le(Vec3, Vec3 n, Vec2, Vec3 w, const SampledWavelengths& lambda) const {
     if (!two_sided_ && dot(n, w) <= 0) return {};
-    if (spectrum_ && lambda.spectral()) [[unlikely]]
-        return spectrum_->sample(lambda) * scale_;
+    // Spectral mode out of line, so that RGB mode's le stays small enough to inline.
+    if (lambda.spectral()) [[unlikely]]
+        return spectral_le(lambda);
     return to_spectrum(radiance_, lambda, ColorRole::illuminant) * scale_;
+}
+
+Spectrum DiffuseAreaLight::spectral_le(const SampledWavelengths& lambda) const {
+    return (spectrum_ ? spectrum_->sample(lambda)
+                      : to_spectrum(radiance_, lambda, ColorRole::illuminant)) *
+           scale_;
 }
 
 std::optional<LightSample> DiffuseAreaLight::sample_li(const Receiver& ref, Vec2 u,

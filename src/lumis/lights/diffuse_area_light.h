@@ -45,6 +45,8 @@ class DiffuseAreaLight final : public Light {
     bool two_sided() const { return two_sided_; }
 
   private:
+    Spectrum spectral_le(const SampledWavelengths& lambda) const;
+
     std::shared_ptr<const Shape> shape_;
     Rgb radiance_;
     std::optional<SceneSpectrum> spectrum_;

@@ -25,12 +25,9 @@ class SceneSpectrum {
     }
 
     float operator()(float lambda_nm) const { return scale_ * float((*table_)(lambda_nm)); }
-    // The values at the four wavelengths of a spectral sample.
-    Spectrum sample(const SampledWavelengths& lambda) const {
-        Spectrum s;
-        for (int i = 0; i < kSpectrumSamples; ++i) s[i] = (*this)(lambda.lambda(i));
-        return s;
-    }
+    // The values at the four wavelengths of a spectral sample (scene_spectrum.cpp: out of line,
+    // so the RGB paths that test for a spectrum stay small enough to inline).
+    Spectrum sample(const SampledWavelengths& lambda) const;
     SceneSpectrum scaled(float s) const { return SceneSpectrum(table_, scale_ * s); }
     const PiecewiseLinearSpectrum& table() const { return *table_; }
     float scale() const { return scale_; }

@@ -22,9 +22,17 @@ inline float visible_wavelengths_pdf(float lambda_nm) {
     return 0.0039398042f / (c * c);
 }
 
-// u ∈ [0, 1) → λ ∈ [360, 830] with density visible_wavelengths_pdf.
-inline float sample_visible_wavelengths(float u) {
-    return 538 - 138.888889f * std::atanh(0.85691062f - 1.82750197f * u);
+struct VisibleWavelength {
+    float lambda, pdf;
+};
+
+// u ∈ [0, 1) → λ ∈ [360, 830] with density visible_wavelengths_pdf, and that density. With
+// t = 0.85691062 − 1.82750197 u, λ = 538 − 138.9 atanh t and cosh²(atanh t) = 1 / (1 − t²), so
+// p(λ) = 0.0039398042 (1 − t²) needs no cosh, and atanh t = ½ ln((1 + t) / (1 − t)) one log
+// (|t| ≤ 0.971 here): a third of the spectral mode's cost per camera sample was these calls.
+inline VisibleWavelength sample_visible_wavelength(float u) {
+    const float t = 0.85691062f - 1.82750197f * u;
+    return {538 - 69.4444444f * std::log((1 + t) / (1 - t)), 0.0039398042f * (1 - t * t)};
 }
 
 } // namespace lumis

@@ -27,7 +27,7 @@ class SampledWavelengths {
 
     // Spectral mode: four wavelengths from one number u ∈ [0, 1), stratified as pbrt-v4 does
     // (SampledWavelengths::SampleVisible): u_i = u + i/4 wrapped into [0, 1), λ_i =
-    // sample_visible_wavelengths(u_i). Each λ_i alone has density p(λ); together they cover the
+    // sample_visible_wavelength(u_i). Each λ_i alone has density p(λ); together they cover the
     // four quarters of the CDF once each, so the film's estimate ¼ Σ f(λ_i) / p(λ_i) is unbiased
     // with less variance than four independent draws.
     static SampledWavelengths sample_visible(float u) {
@@ -36,8 +36,9 @@ class SampledWavelengths {
         for (int i = 0; i < kSpectrumSamples; ++i) {
             float ui = u + float(i) / kSpectrumSamples;
             if (ui >= 1) ui -= 1;
-            w.lambda_[i] = sample_visible_wavelengths(ui);
-            w.pdf_[i] = visible_wavelengths_pdf(w.lambda_[i]);
+            const VisibleWavelength v = sample_visible_wavelength(ui);
+            w.lambda_[i] = v.lambda;
+            w.pdf_[i] = v.pdf;
         }
         return w;
     }

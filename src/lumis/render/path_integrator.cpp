@@ -33,13 +33,13 @@ struct PathIntegrator::Path {
     Spectrum beta{1.0f}; // throughput of the bounces so far
     int depth = 0;       // bounces so far: 0 for the camera ray
     bool specular_bounce = false;
+    bool one_wavelength = false; // dispersion has left λ_0 alone (wavelengths.h)
     EmissionRule rule = EmissionRule::full;
     float emission_scale = 1; // 1/n_d of the first vertex, for the emission its directions find
     float q_bsdf = 0;         // n_d · p_bsdf of the direction that made `ray`
     int prev_light_count = 0; // n_l at the vertex the ray left
     Receiver prev;            // that vertex, where the light technique's density is taken
     float eta_scale = 1;
-    bool one_wavelength = false; // dispersion has left λ_0 alone (wavelengths.h)
     uint32_t sample = 0;         // the camera sample's index in the batch
     uint32_t dimension = 0;      // the sampler dimension the next vertex starts at
 };
