@@ -24,7 +24,7 @@
 #include "lumis/bsdfs/lambert.h"
 #include "lumis/bsdfs/mixture.h"
 #include "lumis/bsdfs/phong.h"
-#include "lumis/materials/scratch_buffer.h"
+#include "lumis/bsdfs/scratch_buffer.h"
 #include "lumis/math/named_spectra.h"
 #include "lumis/math/vec.h"
 #include "lumis/math/wavelengths.h"

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "lumis/materials/scratch_buffer.h"
+#include "lumis/bsdfs/scratch_buffer.h"
 #include "lumis/math/error.h"
 #include "lumis/math/frame.h"
 #include "lumis/math/wavelengths.h"

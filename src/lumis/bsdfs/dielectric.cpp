@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "lumis/bsdfs/fresnel.h"
-#include "lumis/materials/scratch_buffer.h"
+#include "lumis/bsdfs/scratch_buffer.h"
 #include "lumis/math/error.h"
 #include "lumis/math/wavelengths.h"
 

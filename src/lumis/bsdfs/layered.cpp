@@ -10,7 +10,7 @@
 #include "lumis/bsdfs/fresnel.h"
 #include "lumis/bsdfs/henyey_greenstein.h"
 #include "lumis/bsdfs/lambert.h"
-#include "lumis/materials/scratch_buffer.h"
+#include "lumis/bsdfs/scratch_buffer.h"
 #include "lumis/math/error.h"
 #include "lumis/math/wavelengths.h"
 #include "lumis/sampling/mis.h"

@@ -1,6 +1,6 @@
 #include "lumis/bsdfs/mixture.h"
 
-#include "lumis/materials/scratch_buffer.h"
+#include "lumis/bsdfs/scratch_buffer.h"
 #include "lumis/math/error.h"
 #include "lumis/math/wavelengths.h"
 

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "lumis/bsdfs/bsdf.h"
+#include "lumis/bsdfs/scratch_buffer.h"
 #include "lumis/geometry/interaction.h"
-#include "lumis/materials/scratch_buffer.h"
 #include "lumis/math/wavelengths.h"
 
 namespace lumis {

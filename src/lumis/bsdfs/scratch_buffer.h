@@ -1,9 +1,9 @@
 // ScratchBuffer: a per-thread bump allocator for what lives only while one path vertex is shaded
-// (the BSDF a material builds there). Allocation is a pointer increment, reset() frees everything
-// at once, and the heap is touched only when the buffer must grow, which stops after the first
-// few samples. So shading allocates nothing per shading point (pbrt-v4's ScratchBuffer does the
-// same). Objects placed here must be trivially destructible or have their destructors ignored:
-// reset() does not run them.
+// (the BSDF a material builds there, or a BSDF's copy at the sampled wavelengths). Allocation is a
+// pointer increment, reset() frees everything at once, and the heap is touched only when the buffer
+// must grow, which stops after the first few samples. So shading allocates nothing per shading
+// point (pbrt-v4's ScratchBuffer does the same). Objects placed here must be trivially destructible
+// or have their destructors ignored: reset() does not run them.
 #pragma once
 
 #include <cstddef>
