@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 
 #include "lumis/bsdfs/fresnel.h"
+#include "lumis/bsdfs/scratch_buffer.h"
 #include "lumis/math/error.h"
 #include "lumis/math/frame.h"
+#include "lumis/math/wavelengths.h"
 
 namespace lumis {
 
@@ -39,7 +41,31 @@ ConductorBsdf ConductorBsdf::from_reflectance(const MicrofacetDistribution& dist
         r = std::clamp(r, 0.0f, 0.9999f);
         return 2.0f * std::sqrt(r) / std::sqrt(1.0f - r);
     });
-    return ConductorBsdf(distribution, Spectrum(1.0f), k);
+    ConductorBsdf c(distribution, Spectrum(1.0f), k);
+    c.reflectance_ = reflectance;
+    return c;
+}
+
+const Bsdf* ConductorBsdf::at_wavelengths(const SampledWavelengths& lambda,
+                                          ScratchBuffer& scratch) const {
+    if (reflectance_)
+        return scratch.make<ConductorBsdf>(from_reflectance(
+            distribution_, lift_rgb_lanes(*reflectance_, lambda, ColorRole::reflectance)));
+    const auto at = [&](const std::optional<SceneSpectrum>* s, Spectrum rgb) {
+        return s && *s ? (*s)->sample(lambda) : lift_rgb_lanes(rgb, lambda, ColorRole::unbounded);
+    };
+    // η must stay positive for the Fresnel term; a table reading 0 gets a tiny η.
+    const Spectrum eta = map_lanes(at(spectra_ ? &spectra_->eta : nullptr, eta_),
+                                   [](float x) { return std::max(x, 1e-4f); });
+    return scratch.make<ConductorBsdf>(distribution_, eta,
+                                       at(spectra_ ? &spectra_->k : nullptr, k_));
+}
+
+ConductorBsdf ConductorBsdf::with_spectra(std::optional<SceneSpectrum> eta,
+                                          std::optional<SceneSpectrum> k) const {
+    ConductorBsdf c = *this;
+    c.spectra_ = std::make_shared<const Spectra>(Spectra{std::move(eta), std::move(k)});
+    return c;
 }
 
 Spectrum ConductorBsdf::fresnel(float cos_i) const { return fresnel_conductor(cos_i, eta_, k_); }

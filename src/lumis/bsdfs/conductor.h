@@ -23,6 +23,7 @@
 
 #include "lumis/bsdfs/bsdf.h"
 #include "lumis/bsdfs/microfacet.h"
+#include "lumis/math/scene_spectrum.h"
 
 namespace lumis {
 
@@ -32,12 +33,20 @@ class ConductorBsdf final : public Bsdf {
     ConductorBsdf(const MicrofacetDistribution& distribution, Spectrum eta, Spectrum k);
     static ConductorBsdf from_reflectance(const MicrofacetDistribution& distribution,
                                           Spectrum reflectance);
+    // The same conductor with η and/or k given as spectra (a named metal, an inline list), which
+    // at_wavelengths samples instead of lifting the RGB this conductor was built with.
+    ConductorBsdf with_spectra(std::optional<SceneSpectrum> eta,
+                               std::optional<SceneSpectrum> k) const;
 
     Spectrum eval(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float u_lobe, Vec2 u) const override;
     float pdf(Vec3 wo, Vec3 wi) const override;
     BsdfEval eval_pdf(Vec3 wo, Vec3 wi) const override;
     uint8_t flags() const override;
+    // η and k lifted as unbounded colours; one made from a reflectance lifts that reflectance
+    // (bounded) and converts it at each wavelength, as pbrt-v4's ConductorMaterial does.
+    const Bsdf* at_wavelengths(const SampledWavelengths& lambda,
+                               ScratchBuffer& scratch) const override;
     // F → 1 at grazing incidence for every metal, so 1 is the only bound valid at every wo.
     float albedo_estimate() const override { return 1.0f; }
     std::string describe() const override;
@@ -51,6 +60,11 @@ class ConductorBsdf final : public Bsdf {
   private:
     MicrofacetDistribution distribution_;
     Spectrum eta_, k_;
+    std::optional<Spectrum> reflectance_; // what from_reflectance() was given
+    struct Spectra {
+        std::optional<SceneSpectrum> eta, k;
+    };
+    std::shared_ptr<const Spectra> spectra_; // what with_spectra() was given
 };
 
 } // namespace lumis

@@ -27,7 +27,7 @@ class SampledWavelengths {
 
     // Spectral mode: four wavelengths from one number u ∈ [0, 1), stratified as pbrt-v4 does
     // (SampledWavelengths::SampleVisible): u_i = u + i/4 wrapped into [0, 1), λ_i =
-    // sample_visible_wavelengths(u_i). Each λ_i alone has density p(λ); together they cover the
+    // sample_visible_wavelength(u_i). Each λ_i alone has density p(λ); together they cover the
     // four quarters of the CDF once each, so the film's estimate ¼ Σ f(λ_i) / p(λ_i) is unbiased
     // with less variance than four independent draws.
     static SampledWavelengths sample_visible(float u) {
@@ -36,8 +36,9 @@ class SampledWavelengths {
         for (int i = 0; i < kSpectrumSamples; ++i) {
             float ui = u + float(i) / kSpectrumSamples;
             if (ui >= 1) ui -= 1;
-            w.lambda_[i] = sample_visible_wavelengths(ui);
-            w.pdf_[i] = visible_wavelengths_pdf(w.lambda_[i]);
+            const VisibleWavelength v = sample_visible_wavelength(ui);
+            w.lambda_[i] = v.lambda;
+            w.pdf_[i] = v.pdf;
         }
         return w;
     }
@@ -47,18 +48,14 @@ class SampledWavelengths {
     // The density of λ_i, 0 once terminate_secondary() has dropped it.
     float pdf(int i) const { return pdf_[i]; }
 
-    // At a wavelength-dependent event (refraction with an η that varies with λ) only λ_0 can go
-    // on: the others' pdfs become 0 and λ_0's is divided by 4, as pbrt-v4's TerminateSecondary,
-    // so the film's ¼ Σ f/p still estimates the same integral from λ_0 alone (its weight ×4).
-    void terminate_secondary() {
-        if (secondary_terminated()) return;
-        for (int i = 1; i < kSpectrumSamples; ++i) pdf_[i] = 0;
-        pdf_[0] /= kSpectrumSamples;
-    }
-    bool secondary_terminated() const {
-        for (int i = 1; i < kSpectrumSamples; ++i)
-            if (pdf_[i] != 0) return false;
-        return spectral_;
+    // At a wavelength-dependent event (a refraction whose η varies with λ) only λ_0 can go on.
+    // pbrt-v4's TerminateSecondary sets the others' pdfs to 0 and divides λ_0's by 4, so the
+    // film's ¼ Σ f/p estimates the same integral from λ_0 alone. The path tracer does the same
+    // to what the path gathers from there on by multiplying its throughput by these weights (×4
+    // for λ_0, 0 for the others); what it gathered before the event keeps all four wavelengths,
+    // which is unbiased too (each part is) and keeps their information.
+    static constexpr Spectrum secondary_terminated_weights() {
+        return {float(kSpectrumSamples), 0, 0, 0};
     }
 
   private:
@@ -78,6 +75,12 @@ inline Spectrum to_spectrum(Rgb c, const SampledWavelengths& lambda,
     if (lambda.spectral()) [[unlikely]]
         return spectral_lift(c, lambda, role);
     return {c.r, c.g, c.b};
+}
+
+// A BSDF parameter built in RGB mode (its lanes R, G, B) at these wavelengths, through its role
+// (Bsdf::at_wavelengths).
+inline Spectrum lift_rgb_lanes(Spectrum rgb, const SampledWavelengths& lambda, ColorRole role) {
+    return to_spectrum({rgb.r, rgb.g, rgb.b}, lambda, role);
 }
 
 // What a camera sample's radiance adds to the image (in RGB mode: the same three numbers).

@@ -33,14 +33,15 @@ struct PathIntegrator::Path {
     Spectrum beta{1.0f}; // throughput of the bounces so far
     int depth = 0;       // bounces so far: 0 for the camera ray
     bool specular_bounce = false;
+    bool one_wavelength = false; // dispersion has left λ_0 alone (wavelengths.h)
     EmissionRule rule = EmissionRule::full;
     float emission_scale = 1; // 1/n_d of the first vertex, for the emission its directions find
     float q_bsdf = 0;         // n_d · p_bsdf of the direction that made `ray`
     int prev_light_count = 0; // n_l at the vertex the ray left
     Receiver prev;            // that vertex, where the light technique's density is taken
     float eta_scale = 1;
-    uint32_t sample = 0;    // the camera sample's index in the batch
-    uint32_t dimension = 0; // the sampler dimension the next vertex starts at
+    uint32_t sample = 0;         // the camera sample's index in the batch
+    uint32_t dimension = 0;      // the sampler dimension the next vertex starts at
 };
 
 struct PathIntegrator::Shading {
@@ -253,6 +254,11 @@ bool PathIntegrator::vertex(const Scene& scene, Path& path, const std::optional<
     ws.scratch.reset();
     const ShadingPoint sp = scene.shade(*hit, lambda, ws.scratch, path.depth == 0);
     if (!sp.bsdf) return false; // a surface that reflects nothing
+    // Dispersion sends each wavelength its own way: from here on the path carries λ_0 alone.
+    if (lambda.spectral() && !path.one_wavelength && (sp.bsdf->flags() & kBsdfDispersive)) {
+        path.beta *= SampledWavelengths::secondary_terminated_weights();
+        path.one_wavelength = true;
+    }
     const Frame frame(sp.ns);
     const Shading sh{sp.bsdf, frame, frame.to_local(hit->si.wo)};
     sample_lights(scene, path, *hit, sh, sampler, ws);

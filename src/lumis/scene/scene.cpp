@@ -34,7 +34,7 @@ uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmissi
                             float share) {
     uniform_share_.push_back(share);
     lights_.push_back(std::make_shared<DiffuseAreaLight>(std::move(shape), e.radiance, e.sampling,
-                                                         e.two_sided, e.scale));
+                                                         e.two_sided, e.scale, e.spectrum));
     return uint32_t(lights_.size() - 1);
 }
 
@@ -311,12 +311,6 @@ void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<S
         embree_.intersect_batch(rays.subspan(start, n), std::span(g).first(n), coherence);
         for (size_t i = 0; i < n; ++i) surface_hit(rays[start + i], g[i], hits[start + i], detail);
     }
-}
-
-std::string Scene::rgb_only_material() const {
-    for (const Geometry& g : geometries_)
-        if (g.material && !g.material->follows_wavelengths()) return g.material->describe();
-    return {};
 }
 
 std::string Scene::describe() const {
