@@ -14,6 +14,56 @@ namespace lumis::python {
 
 using Triple = std::array<float, 3>;
 
+namespace {
+
+// sample_li's output arrays, one row per receiver: filled without the GIL, then a dict.
+struct SampleRows {
+    FloatArray wi, li, pdf, point, normal;
+    py::array_t<bool> valid;
+    float *wi_out, *li_out, *pdf_out, *point_out, *normal_out;
+    bool* valid_out;
+
+    explicit SampleRows(py::ssize_t n)
+        : wi(new_rows(n, 3)), li(new_rows(n, 3)), pdf(new_rows(n, 0)), point(new_rows(n, 3)),
+          normal(new_rows(n, 3)), valid(n), wi_out(wi.mutable_data()), li_out(li.mutable_data()),
+          pdf_out(pdf.mutable_data()), point_out(point.mutable_data()),
+          normal_out(normal.mutable_data()), valid_out(valid.mutable_data()) {}
+    // Row i: the sample (zeros where there is none) with the density `density`.
+    void set(py::ssize_t i, const std::optional<LightSample>& s, float density) {
+        valid_out[i] = s.has_value();
+        const LightSample l = s.value_or(LightSample{});
+        store(wi_out + 3 * i, l.wi);
+        store(li_out + 3 * i, Vec3{l.li.r, l.li.g, l.li.b});
+        pdf_out[i] = density;
+        store(point_out + 3 * i, l.p);
+        store(normal_out + 3 * i, l.n);
+    }
+    py::dict dict() const {
+        py::dict out;
+        out["wi"] = wi, out["li"] = li, out["pdf"] = pdf, out["point"] = point;
+        out["normal"] = normal, out["valid"] = valid;
+        return out;
+    }
+};
+
+// pdf_li over rows of receivers (p, n) and directions wi: density(receiver, wi) per row.
+template <class Density>
+FloatArray pdf_rows(py::handle p_obj, py::handle n_obj, py::handle wi_obj, Density density) {
+    const FloatArray p = float_rows(p_obj, "p", 3);
+    const py::ssize_t n = p.shape(0);
+    const FloatArray nrm = float_rows(n_obj, "n", 3, n);
+    const FloatArray wi = float_rows(wi_obj, "wi", 3, n);
+    FloatArray pdf = new_rows(n, 0);
+    const float *pp = p.data(), *nn = nrm.data(), *ww = wi.data();
+    float* out = pdf.mutable_data();
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < n; ++i)
+        out[i] = density(Receiver{load3(pp + 3 * i), load3(nn + 3 * i), {}}, load3(ww + 3 * i));
+    return pdf;
+}
+
+} // namespace
+
 PyLight::PyLight(std::shared_ptr<const Shape> shape, Triple radiance, const std::string& sampling,
                  bool two_sided, float scale)
     : light_(std::move(shape), Rgb(radiance[0], radiance[1], radiance[2]),
@@ -24,46 +74,22 @@ py::dict PyLight::sample_li(py::handle p_obj, py::handle n_obj, py::handle u_obj
     const py::ssize_t n = p.shape(0);
     const FloatArray nrm = float_rows(n_obj, "n", 3, n);
     const FloatArray u = float_rows(u_obj, "u", 2, n);
-    FloatArray wi = new_rows(n, 3), li = new_rows(n, 3), pdf = new_rows(n, 0),
-               point = new_rows(n, 3), normal = new_rows(n, 3);
-    py::array_t<bool> valid(n);
+    SampleRows rows(n);
     {
         const float *pp = p.data(), *nn = nrm.data(), *uu = u.data();
-        float *wi_out = wi.mutable_data(), *li_out = li.mutable_data();
-        float *pdf_out = pdf.mutable_data(), *point_out = point.mutable_data();
-        float* normal_out = normal.mutable_data();
-        bool* valid_out = valid.mutable_data();
         py::gil_scoped_release release;
         for (py::ssize_t i = 0; i < n; ++i) {
             const Receiver ref{load3(pp + 3 * i), load3(nn + 3 * i), {}};
             const auto s = light_.sample_li(ref, load2(uu + 2 * i), SampledWavelengths::rgb());
-            valid_out[i] = s.has_value();
-            const LightSample l = s.value_or(LightSample{});
-            store(wi_out + 3 * i, l.wi);
-            store(li_out + 3 * i, Vec3{l.li.r, l.li.g, l.li.b});
-            pdf_out[i] = l.pdf;
-            store(point_out + 3 * i, l.p);
-            store(normal_out + 3 * i, l.n);
+            rows.set(i, s, s ? s->pdf : 0.0f);
         }
     }
-    py::dict out;
-    out["wi"] = wi, out["li"] = li, out["pdf"] = pdf, out["point"] = point;
-    out["normal"] = normal, out["valid"] = valid;
-    return out;
+    return rows.dict();
 }
 
 FloatArray PyLight::pdf_li(py::handle p_obj, py::handle n_obj, py::handle wi_obj) const {
-    const FloatArray p = float_rows(p_obj, "p", 3);
-    const py::ssize_t n = p.shape(0);
-    const FloatArray nrm = float_rows(n_obj, "n", 3, n);
-    const FloatArray wi = float_rows(wi_obj, "wi", 3, n);
-    FloatArray pdf = new_rows(n, 0);
-    const float *pp = p.data(), *nn = nrm.data(), *ww = wi.data();
-    float* out = pdf.mutable_data();
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i)
-        out[i] = light_.pdf_li({load3(pp + 3 * i), load3(nn + 3 * i), {}}, load3(ww + 3 * i));
-    return pdf;
+    return pdf_rows(p_obj, n_obj, wi_obj,
+                    [&](const Receiver& ref, Vec3 wi) { return light_.pdf_li(ref, wi); });
 }
 
 namespace {
@@ -120,17 +146,13 @@ py::dict PyMeshLight::sample_li(py::handle p_obj, py::handle n_obj, py::handle u
     const py::ssize_t n = p.shape(0);
     const FloatArray nrm = float_rows(n_obj, "n", 3, n);
     const FloatArray u = float_rows(u_obj, "u", 3, n);
-    FloatArray wi = new_rows(n, 3), li = new_rows(n, 3), pdf = new_rows(n, 0),
-               point = new_rows(n, 3), normal = new_rows(n, 3), pmf = new_rows(n, 0);
+    SampleRows rows(n);
+    FloatArray pmf = new_rows(n, 0);
     py::array_t<int32_t> triangle(n);
-    py::array_t<bool> valid(n);
     {
         const float *pp = p.data(), *nn = nrm.data(), *uu = u.data();
-        float *wi_out = wi.mutable_data(), *li_out = li.mutable_data();
-        float *pdf_out = pdf.mutable_data(), *point_out = point.mutable_data();
-        float *normal_out = normal.mutable_data(), *pmf_out = pmf.mutable_data();
+        float* pmf_out = pmf.mutable_data();
         int32_t* triangle_out = triangle.mutable_data();
-        bool* valid_out = valid.mutable_data();
         py::gil_scoped_release release;
         for (py::ssize_t i = 0; i < n; ++i) {
             const Receiver ref{load3(pp + 3 * i), load3(nn + 3 * i), {}};
@@ -138,40 +160,23 @@ py::dict PyMeshLight::sample_li(py::handle p_obj, py::handle n_obj, py::handle u
             const auto s = c ? lights_[c->index].sample_li(ref, load2(uu + 3 * i + 1),
                                                            SampledWavelengths::rgb())
                              : std::nullopt;
-            valid_out[i] = s.has_value();
-            const LightSample l = s.value_or(LightSample{});
-            store(wi_out + 3 * i, l.wi);
-            store(li_out + 3 * i, Vec3{l.li.r, l.li.g, l.li.b});
-            pdf_out[i] = s ? c->pmf * l.pdf : 0.0f;
-            store(point_out + 3 * i, l.p);
-            store(normal_out + 3 * i, l.n);
+            rows.set(i, s, s ? c->pmf * s->pdf : 0.0f);
             triangle_out[i] = c ? int32_t(c->index) : -1;
             pmf_out[i] = c ? c->pmf : 0.0f;
         }
     }
-    py::dict out;
-    out["wi"] = wi, out["li"] = li, out["pdf"] = pdf, out["point"] = point;
-    out["normal"] = normal, out["triangle"] = triangle, out["pmf"] = pmf, out["valid"] = valid;
+    py::dict out = rows.dict();
+    out["triangle"] = triangle, out["pmf"] = pmf;
     return out;
 }
 
 FloatArray PyMeshLight::pdf_li(py::handle p_obj, py::handle n_obj, py::handle wi_obj) const {
-    const FloatArray p = float_rows(p_obj, "p", 3);
-    const py::ssize_t n = p.shape(0);
-    const FloatArray nrm = float_rows(n_obj, "n", 3, n);
-    const FloatArray wi = float_rows(wi_obj, "wi", 3, n);
-    FloatArray pdf = new_rows(n, 0);
-    const float *pp = p.data(), *nn = nrm.data(), *ww = wi.data();
-    float* out = pdf.mutable_data();
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i) {
-        const Receiver ref{load3(pp + 3 * i), load3(nn + 3 * i), {}};
+    return pdf_rows(p_obj, n_obj, wi_obj, [&](const Receiver& ref, Vec3 wi) {
         float sum = 0;
         for (uint32_t k = 0; k < lights_.size(); ++k)
-            sum += selection_.pmf(ref, k) * lights_[k].pdf_li(ref, load3(ww + 3 * i));
-        out[i] = sum;
-    }
-    return pdf;
+            sum += selection_.pmf(ref, k) * lights_[k].pdf_li(ref, wi);
+        return sum;
+    });
 }
 
 void bind_lights(py::module_& m) {
