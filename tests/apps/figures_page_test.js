@@ -9,24 +9,11 @@
 const path = require('path');
 
 const [dir, nodeModules] = process.argv.slice(2);
-const {chromium} = require(path.join(nodeModules, 'playwright-core'));
-const CHROMIUM = process.env.LUMIS_CHROMIUM || '/usr/bin/chromium';
+const {launch, openFile} = require('./page_browser.js');
 
 const failures = [];
 function check(ok, what) {
     if (!ok) failures.push(what);
-}
-
-// Opens file://FILE and gathers what went wrong while it loaded.
-async function open(browser, file) {
-    const page = await browser.newPage({viewport: {width: 1300, height: 900}});
-    const problems = [];
-    page.on('console', (m) => m.type() === 'error' && problems.push(`${file}: console error: ${m.text()}`));
-    page.on('pageerror', (e) => problems.push(`${file}: page error: ${e.message}`));
-    page.on('request', (r) => r.url().startsWith('file:') ||
-                              problems.push(`${file}: request other than file://: ${r.url()}`));
-    await page.goto('file://' + file, {waitUntil: 'load'});
-    return {page, problems};
 }
 
 async function checkFigures(page) {
@@ -56,19 +43,13 @@ async function checkFigures(page) {
 }
 
 (async () => {
-    let browser;
+    const browser = await launch(nodeModules);
     try {
-        browser = await chromium.launch({executablePath: CHROMIUM, args: ['--no-sandbox']});
-    } catch (error) {
-        console.log(`SKIP: Chromium (${CHROMIUM}) cannot start: ${error.message.split('\n')[0]}`);
-        process.exit(77);
-    }
-    try {
-        const {page, problems} = await open(browser, path.join(dir, 'index.html'));
+        const {page, problems} = await openFile(browser, path.join(dir, 'index.html'), 'index.html');
         failures.push(...problems);
         const figures = await checkFigures(page);
         for (const f of figures) {
-            const report = await open(browser, path.join(dir, f.report));
+            const report = await openFile(browser, path.join(dir, f.report), f.report);
             await report.page.evaluate(() => window.lumisReport.ready);
             failures.push(...report.problems);
         }

@@ -14,8 +14,7 @@ const path = require('path');
 const {execFileSync} = require('child_process');
 
 const [lumis, nodeModules, fixture, work] = process.argv.slice(2);
-const {chromium} = require(path.join(nodeModules, 'playwright-core'));
-const CHROMIUM = process.env.LUMIS_CHROMIUM || '/usr/bin/chromium';
+const {launch, openFile} = require('./page_browser.js');
 
 const failures = [];
 function check(ok, what) {
@@ -217,13 +216,7 @@ async function checkScreenshot(browser, page) {
 
 // Opens a page and gathers what went wrong while it loaded.
 async function open(browser, dir) {
-    const page = await browser.newPage({viewport: {width: 1300, height: 900}});
-    const problems = [];
-    page.on('console', (m) => m.type() === 'error' && problems.push(`console error: ${m.text()}`));
-    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-    page.on('request', (r) => r.url().startsWith('file:') ||
-                              problems.push(`request other than file://: ${r.url()}`));
-    await page.goto('file://' + path.join(dir, 'index.html'), {waitUntil: 'load'});
+    const {page, problems} = await openFile(browser, path.join(dir, 'index.html'));
     await page.evaluate(() => window.lumisReport.ready);
     // Every image the page links loaded (a wrong relative path shows as a broken image).
     const broken = await page.$$eval('img', (imgs) =>
@@ -234,13 +227,7 @@ async function open(browser, dir) {
 }
 
 (async () => {
-    let browser;
-    try {
-        browser = await chromium.launch({executablePath: CHROMIUM, args: ['--no-sandbox']});
-    } catch (error) {
-        console.log(`SKIP: Chromium (${CHROMIUM}) cannot start: ${error.message.split('\n')[0]}`);
-        process.exit(77);
-    }
+    const browser = await launch(nodeModules);
     try {
         // The fixture's slopes with an intercept (the fitted line), but for the last estimator's
         // (a study file of an older lumis: no line).
