@@ -10,7 +10,7 @@ const CHROMIUM = process.env.LUMIS_CHROMIUM || '/usr/bin/chromium';
 async function launch(nodeModules) {
     const {chromium} = require(path.join(nodeModules, 'playwright-core'));
     try {
-        return await chromium.launch({executablePath : CHROMIUM, args : [ '--no-sandbox' ]});
+        return await chromium.launch({executablePath: CHROMIUM, args: ['--no-sandbox']});
     } catch (error) {
         console.log(`SKIP: Chromium (${CHROMIUM}) cannot start: ${error.message.split('\n')[0]}`);
         process.exit(77);
@@ -19,18 +19,15 @@ async function launch(nodeModules) {
 
 // Opens file://FILE; `problems` are prefixed with `label` (empty for none).
 async function openFile(browser, file, label = '') {
-    const page = await browser.newPage({viewport : {width : 1300, height : 900}});
+    const page = await browser.newPage({viewport: {width: 1300, height: 900}});
     const problems = [];
     const note = (what) => problems.push(label ? `${label}: ${what}` : what);
     page.on('console', (m) => m.type() === 'error' && note(`console error: ${m.text()}`));
     page.on('pageerror', (e) => note(`page error: ${e.message}`));
-    page.on('request',
-            (r) => r.url().startsWith('file:') || note(`request other than file://: ${r.url()}`));
-    await page.goto('file://' + file, {waitUntil : 'load'});
+    page.on('request', (r) => r.url().startsWith('file:') ||
+                              note(`request other than file://: ${r.url()}`));
+    await page.goto('file://' + file, {waitUntil: 'load'});
     return {page, problems};
 }
 
-module.exports = {
-    launch,
-    openFile
-};
+module.exports = {launch, openFile};
