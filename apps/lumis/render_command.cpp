@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "lumis/image/image_io.h"
 #include "lumis/math/error.h"
+#include "lumis/math/wavelengths.h"
 #include "lumis/render/error_spectrum.h"
 #include "lumis/render/interrupt.h"
 #include "point_plots.h"
@@ -64,9 +65,11 @@ void write_error_spectrum(const RenderArgs& a, const Image& render, const Image&
                a.error_spectrum, p.size(), p.size(), low, p.size() / 8, high, 3 * p.size() / 8);
 }
 
-// `--pixel X,Y`: every camera sample of one pixel, drawn exactly as the renderer draws it, with
-// its filter weight and each technique's term, then their weighted mean: for debugging an
-// estimator one sample at a time.
+// `--pixel X,Y`: every camera sample of one pixel, drawn exactly as the renderer draws it (a
+// batch of one through li_batch, as the renderer traces them), with its filter weight and each
+// technique's term, then their weighted mean: for debugging an estimator one sample at a time.
+// In spectral mode each sample also shows its four wavelengths, and its terms are the RGB the
+// film makes of them (wavelengths.h, to_rgb).
 int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integrator,
               const RenderOptions& options) {
     int x = 0, y = 0;
@@ -85,18 +88,30 @@ int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integra
     fmt::print("pixel ({}, {}) of {}, {} samples, {}\n", x, y, a.setup.scene, options.spp,
                integrator.describe());
     fmt::print("sampler: {}\n", sampler->describe());
+    const uint32_t first = first_integrator_dimension(scene.camera(), options.spectral);
+    const auto workspace = integrator.make_workspace();
     for (int i = 0; i < options.spp; ++i) {
         CameraSample cs;
-        const float w =
-            make_camera_sample(scene.camera(), filter, *sampler, {x, y}, uint32_t(i), cs);
-        const SampleValue v = integrator.li(scene, cs.ray, *sampler, ctx);
+        const float w = make_camera_sample(scene.camera(), filter, *sampler, {x, y}, uint32_t(i),
+                                           cs, options.spectral);
+        SampleValue v;
+        integrator.li_batch(scene, std::span(&cs, 1), first, *sampler, *workspace, std::span(&v, 1),
+                            ctx);
+        const auto rgb = [&](Spectrum c) { return to_rgb(c, cs.lambda); };
         std::string terms;
-        for (size_t t = 0; t < names.size(); ++t)
-            terms += fmt::format("  {} {:.6g} {:.6g} {:.6g}", names[t], v.techniques[t].r,
-                                 v.techniques[t].g, v.techniques[t].b);
-        fmt::print("sample {:>4}  weight {:.4g}  L {:.6g} {:.6g} {:.6g}{}{}\n", i, w, v.value.r,
-                   v.value.g, v.value.b, terms, v.value.is_finite() ? "" : "  NOT FINITE");
-        film.add({0, 0}, v, w);
+        for (size_t t = 0; t < names.size(); ++t) {
+            const Rgb c = rgb(v.techniques[t]);
+            terms += fmt::format("  {} {:.6g} {:.6g} {:.6g}", names[t], c.r, c.g, c.b);
+        }
+        const std::string lambdas =
+            options.spectral
+                ? fmt::format("  lambda {:.1f} {:.1f} {:.1f} {:.1f}", cs.lambda.lambda(0),
+                              cs.lambda.lambda(1), cs.lambda.lambda(2), cs.lambda.lambda(3))
+                : "";
+        const Rgb l = rgb(v.value);
+        fmt::print("sample {:>4}  weight {:.4g}{}  L {:.6g} {:.6g} {:.6g}{}{}\n", i, w, lambdas,
+                   l.r, l.g, l.b, terms, v.value.is_finite() ? "" : "  NOT FINITE");
+        film.add({0, 0}, v, w, cs.lambda);
     }
     const Rgb m = film.mean().at(0, 0), var = film.variance_of_mean().at(0, 0);
     fmt::print("mean {:.6g} {:.6g} {:.6g}  variance of the mean {:.3g} {:.3g} {:.3g}  ({} rays)\n",

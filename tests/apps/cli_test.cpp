@@ -680,6 +680,38 @@ TEST_F(CliTest, CropAovsAndOnePixel) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[c], expected[c], 1e-5f * (1 + expected[c])) << c;
 }
 
+// --pixel in spectral mode: each sample shows its four wavelengths, and the mean is the pixel of
+// the spectral render (the film's RGB of the same samples).
+TEST_F(CliTest, PixelInSpectralModeIsThePixelOfTheSpectralRender) {
+    const std::vector<std::string> args = {
+        "render", "builtin:cornell-box", "--spectral", "--resolution", "32x32", "--spp", "3"};
+    auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> a = args;
+        a.insert(a.end(), extra.begin(), extra.end());
+        return lumis(a);
+    };
+    ASSERT_EQ(with({"-o", file("spectral.pfm"), "--quiet"}).exit_code, 0);
+    const ProcessResult px = with({"--pixel", "17,20"});
+    ASSERT_EQ(px.exit_code, 0) << describe(px);
+    float l[4];
+    const size_t first = px.out.find("sample    0");
+    ASSERT_NE(first, std::string::npos) << px.out;
+    ASSERT_EQ(std::sscanf(px.out.c_str() + px.out.find("lambda", first), "lambda %f %f %f %f",
+                          &l[0], &l[1], &l[2], &l[3]),
+              4)
+        << px.out;
+    for (float v : l) {
+        EXPECT_GE(v, 360.0f);
+        EXPECT_LE(v, 830.0f);
+    }
+    const size_t at = px.out.find("mean ");
+    ASSERT_NE(at, std::string::npos) << px.out;
+    float m[3];
+    ASSERT_EQ(std::sscanf(px.out.c_str() + at, "mean %f %f %f", &m[0], &m[1], &m[2]), 3);
+    const Rgb expected = read_image(file("spectral.pfm")).at(17, 20);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[c], expected[c], 1e-5f * (1 + expected[c])) << c;
+}
+
 // --error-spectrum: the spectrum of the error against --reference as a PNG (one pixel per
 // frequency of the centred 32 × 32 square, zoomed 16×), its radial average as CSV and a plot;
 // without a reference, or against one of another size (the 512 × 512 spectrum), it fails
