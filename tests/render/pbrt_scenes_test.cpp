@@ -18,6 +18,7 @@
 // Significance: each check is 4-sigma (p < 1e-4 by chance); fixed seeds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -45,6 +46,10 @@ struct SceneCase {
     // of Veach's scene, small and 10⁴ times brighter than the rest, whose antialiasing noise
     // would otherwise swamp the image's mean at any affordable spp.
     float max_reference = INFINITY;
+    bool spectral = false; // render with --spectral (four sampled wavelengths), as pbrt-v4 does
+    // The largest spread of the three channels' mean ratios (the colour's tilt against the
+    // reference); 1 for none.
+    double tilt = 1;
 };
 
 void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.name; }
@@ -65,6 +70,7 @@ TEST_P(PbrtSceneReference, MatchesTheReferenceRender) {
     RenderOptions ro;
     ro.spp = c.spp;
     ro.threads = 2;
+    ro.spectral = c.spectral;
     render(*scene, integrator, IndependentSampler(2025), film, ro);
     const Image mean = film.mean(), var = film.variance_of_mean();
 
@@ -72,6 +78,7 @@ TEST_P(PbrtSceneReference, MatchesTheReferenceRender) {
         for (int x = 0; x < ref.width(); ++x)
             ASSERT_TRUE(std::isfinite(mean.at(x, y).r + mean.at(x, y).g + mean.at(x, y).b))
                 << "pixel " << x << "," << y;
+    double ratios[3];
     for (int ch = 0; ch < 3; ++ch) {
         double sum_var = 0, sum_ref = 0, sum = 0, q_sum = 0, q_var = 0, within = 0, n = 0;
         for (int y = 0; y < ref.height(); ++y)
@@ -89,6 +96,7 @@ TEST_P(PbrtSceneReference, MatchesTheReferenceRender) {
             }
         ASSERT_GT(n, 0.9 * ref.width() * ref.height());
         const double ratio = sum / sum_ref, sigma_rel = std::sqrt(sum_var) / sum_ref;
+        ratios[ch] = ratio;
         const double expected = q_sum / n, s = std::sqrt(q_var) / n;
         EXPECT_LT(4 * sigma_rel, 0.0075) << "channel " << ch << ": too noisy to test the mean";
         EXPECT_NEAR(ratio, 1.0, c.mean_tolerance) << "channel " << ch;
@@ -98,6 +106,10 @@ TEST_P(PbrtSceneReference, MatchesTheReferenceRender) {
                     "%.4f)\n",
                     c.name, ch, ratio, sigma_rel, within / n, expected);
     }
+    EXPECT_LT(std::max({ratios[0], ratios[1], ratios[2]}) -
+                  std::min({ratios[0], ratios[1], ratios[2]}),
+              c.tilt)
+        << "the channels' mean ratios " << ratios[0] << " " << ratios[1] << " " << ratios[2];
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -120,7 +132,17 @@ INSTANTIATE_TEST_SUITE_P(
         // 1.3 % below pbrt-v4 here, the size of the spectral-vs-RGB difference the references'
         // README measures on Veach's scene (0.989): 2 % allowed.
         SceneCase{"KillerooVsPbrtV4", "killeroo-simple/killeroo-simple.pbrt",
-                  "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.02, 0.05, 10}),
+                  "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.02, 0.05, 10},
+        // The same two pbrt-v4 references rendered spectrally, as pbrt-v4 renders them.
+        // Veach's direct light: means within 1 % (measured 0.998 in each channel). The
+        // killeroos: RGB mode above tilts the colour (ratios 0.987 0.990 0.993), spectral mode
+        // does not (0.989 0.989 0.991: spread under 0.3 %); what is left is a grey 1.1 % that
+        // RGB mode has too (the coated diffuse killeroos), so the mean keeps 1.5 % and the
+        // tilt is held to 0.5 % (RGB mode's is 0.57 %).
+        SceneCase{"VeachMisDirectSpectralVsPbrtV4", "veach-mis/scene-v4.pbrt",
+                  "veach-mis-640-direct-pbrt2048.pfm", 4, 1024, 1, 0.01, 0.03, 10, true, 0.004},
+        SceneCase{"KillerooSpectralVsPbrtV4", "killeroo-simple/killeroo-simple.pbrt",
+                  "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.015, 0.05, 10, true, 0.005}),
     [](const testing::TestParamInfo<SceneCase>& info) { return std::string(info.param.name); });
 
 } // namespace
