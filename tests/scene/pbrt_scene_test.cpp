@@ -15,6 +15,7 @@
 #include "lumis/lights/diffuse_area_light.h"
 #include "lumis/lights/light.h"
 #include "lumis/materials/diffuse_material.h"
+#include "lumis/math/blackbody.h"
 #include "lumis/math/error.h"
 #include "lumis/sampling/equal_area.h"
 #include "lumis/scene/pbrt/pbrt_scene.h"
@@ -226,6 +227,33 @@ AttributeEnd
     const Rgb L = b->radiance();
     EXPECT_NEAR(0.2126f * L.r + 0.7152f * L.g + 0.0722f * L.b, 7.0f, 0.02f);
     EXPECT_GT(L.r, L.b); // 3000 K is orange
+}
+
+// Point, spot and distant lights given a blackbody keep it for --spectral: at sampled wavelengths
+// their emission goes as Planck's law (the ratio of any two lanes within 1e-4), not as the
+// smooth uplift of its RGB (off by several %); RGB mode sees the RGB.
+TEST_F(PbrtScene, DeltaLightsKeepTheirSpectra) {
+    const auto scene = load(kCamera + R"(
+LightSource "point" "blackbody I" [ 3000 ] "point3 from" [ 0 0 3 ]
+LightSource "spot" "blackbody I" [ 3000 ] "point3 from" [ 0 0 3 ] "point3 to" [ 0 0 0 ]
+LightSource "distant" "blackbody L" [ 3000 ] "point3 from" [ 0 0 3 ] "point3 to" [ 0 0 0 ]
+)");
+    ASSERT_EQ(scene->lights().size(), 3u);
+    const Receiver at{{0, 0, 0}, {0, 0, 1}};
+    const SampledWavelengths lambda = SampledWavelengths::sample_visible(0.3f);
+    for (size_t k = 0; k < 3; ++k) {
+        SCOPED_TRACE(scene->lights()[k]->describe());
+        const auto s = scene->lights()[k]->sample_li(at, {0.5f, 0.5f}, lambda);
+        ASSERT_TRUE(s);
+        for (int i = 1; i < 4; ++i)
+            EXPECT_NEAR(s->li[i] / s->li[0],
+                        planck(lambda.lambda(i), 3000) / planck(lambda.lambda(0), 3000),
+                        1e-4 * s->li[i] / s->li[0])
+                << "lane " << i << " at " << lambda.lambda(i) << " nm";
+        const auto rgb = scene->lights()[k]->sample_li(at, {0.5f, 0.5f}, SampledWavelengths::rgb());
+        ASSERT_TRUE(rgb);
+        EXPECT_GT(rgb->li.r, rgb->li.b); // 3000 K is orange
+    }
 }
 
 // As pbrt-v4 samples them: an emitting triangle-mesh quad is two triangle lights, an emitting

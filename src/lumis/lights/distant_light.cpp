@@ -8,7 +8,8 @@
 
 namespace lumis {
 
-DistantLight::DistantLight(Vec3 direction, Rgb irradiance) : irradiance_(irradiance) {
+DistantLight::DistantLight(Vec3 direction, Rgb irradiance, std::optional<SceneSpectrum> spectrum)
+    : irradiance_(irradiance), spectrum_(std::move(spectrum)) {
     check_radiance(irradiance, "distant light irradiance");
     if (!(length_squared(direction) > 0) || !std::isfinite(length_squared(direction)))
         throw Error("distant light: its direction must be a non-zero vector");
@@ -20,7 +21,7 @@ std::optional<LightSample> DistantLight::sample_li(const Receiver&, Vec2,
     if (irradiance_.is_black()) return std::nullopt;
     LightSample ls;
     ls.wi = to_light_;
-    ls.li = to_spectrum(irradiance_, lambda, ColorRole::illuminant);
+    ls.li = emitted(irradiance_, spectrum_, lambda);
     ls.pdf = 1;
     ls.infinite = true;
     ls.delta = true;

@@ -12,8 +12,9 @@ namespace lumis {
 class DistantLight final : public Light {
   public:
     // `direction`: the way the light travels (pbrt-v4's to − from), need not be unit. Throws
-    // lumis::Error for a zero direction or a negative or non-finite irradiance.
-    DistantLight(Vec3 direction, Rgb irradiance);
+    // lumis::Error for a zero direction or a negative or non-finite irradiance. `spectrum`: the
+    // irradiance as the scene file's spectrum (as PointLight's).
+    DistantLight(Vec3 direction, Rgb irradiance, std::optional<SceneSpectrum> spectrum = {});
 
     std::optional<LightSample> sample_li(const Receiver& ref, Vec2 u,
                                          const SampledWavelengths& lambda) const override;
@@ -25,6 +26,7 @@ class DistantLight final : public Light {
   private:
     Vec3 to_light_; // unit, from the scene toward the light
     Rgb irradiance_;
+    std::optional<SceneSpectrum> spectrum_;
     float scene_radius_ = 0;
 };
 

@@ -24,6 +24,12 @@ void check_radiance(Rgb radiance, const char* what) {
                                     radiance.g, radiance.b));
 }
 
+Spectrum emitted(Rgb rgb, const std::optional<SceneSpectrum>& spectrum,
+                 const SampledWavelengths& lambda) {
+    if (spectrum && lambda.spectral()) return spectrum->sample(lambda);
+    return to_spectrum(rgb, lambda, ColorRole::illuminant);
+}
+
 AreaSampling area_sampling_from_name(std::string_view name) { return kAreaSampling.parse(name); }
 
 std::string_view area_sampling_name(AreaSampling s) { return kAreaSampling.name(s); }

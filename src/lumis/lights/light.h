@@ -31,6 +31,7 @@
 #include "lumis/lights/light_bounds.h"
 #include "lumis/math/bounds.h"
 #include "lumis/math/rgb.h"
+#include "lumis/math/scene_spectrum.h"
 #include "lumis/math/spectrum.h"
 #include "lumis/math/vec.h"
 #include "lumis/math/wavelengths.h"
@@ -75,6 +76,12 @@ class Light {
 // Throws lumis::Error, naming `what` ("area light radiance", …), unless every channel of an
 // emitted radiance is finite and >= 0.
 void check_radiance(Rgb radiance, const char* what);
+
+// A delta light's emission at the path's wavelengths: its RGB through the illuminant uplift, or
+// in spectral mode the spectrum the scene file gave (a blackbody, a named or inline table,
+// normalised and scaled as the RGB is), when it gave one.
+Spectrum emitted(Rgb rgb, const std::optional<SceneSpectrum>& spectrum,
+                 const SampledWavelengths& lambda);
 
 // Names as on the command line: area, solid-angle, projected. Throws lumis::Error on a typo.
 AreaSampling area_sampling_from_name(std::string_view name);

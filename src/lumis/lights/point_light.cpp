@@ -17,14 +17,14 @@ std::optional<LightSample> point_light_sample(const Receiver& ref, Vec3 p, Spect
     return ls;
 }
 
-PointLight::PointLight(Vec3 position, Rgb intensity) : position_(position), intensity_(intensity) {
+PointLight::PointLight(Vec3 position, Rgb intensity, std::optional<SceneSpectrum> spectrum)
+    : position_(position), intensity_(intensity), spectrum_(std::move(spectrum)) {
     check_radiance(intensity, "point light intensity");
 }
 
 std::optional<LightSample> PointLight::sample_li(const Receiver& ref, Vec2,
                                                  const SampledWavelengths& lambda) const {
-    return point_light_sample(ref, position_,
-                              to_spectrum(intensity_, lambda, ColorRole::illuminant));
+    return point_light_sample(ref, position_, emitted(intensity_, spectrum_, lambda));
 }
 
 float PointLight::power() const { return 4 * kPi * intensity_.average(); }

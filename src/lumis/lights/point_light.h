@@ -10,8 +10,10 @@ namespace lumis {
 
 class PointLight final : public Light {
   public:
-    // `position` in render space. Throws lumis::Error for a negative or non-finite intensity.
-    PointLight(Vec3 position, Rgb intensity);
+    // `position` in render space; `spectrum`: the intensity as the scene file's spectrum, which
+    // spectral mode samples (`intensity` is its RGB). Throws lumis::Error for a negative or
+    // non-finite intensity.
+    PointLight(Vec3 position, Rgb intensity, std::optional<SceneSpectrum> spectrum = {});
 
     std::optional<LightSample> sample_li(const Receiver& ref, Vec2 u,
                                          const SampledWavelengths& lambda) const override;
@@ -24,6 +26,7 @@ class PointLight final : public Light {
   private:
     Vec3 position_;
     Rgb intensity_;
+    std::optional<SceneSpectrum> spectrum_;
 };
 
 // The delta light sample of a light at `p` with intensity `i` toward the receiver: wi, I / r²,

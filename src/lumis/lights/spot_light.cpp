@@ -18,8 +18,9 @@ float smoothstep(float x, float a, float b) {
 }
 } // namespace
 
-SpotLight::SpotLight(Vec3 position, Vec3 axis, Rgb intensity, float cone_angle, float cone_delta)
-    : position_(position), intensity_(intensity) {
+SpotLight::SpotLight(Vec3 position, Vec3 axis, Rgb intensity, float cone_angle, float cone_delta,
+                     std::optional<SceneSpectrum> spectrum)
+    : position_(position), intensity_(intensity), spectrum_(std::move(spectrum)) {
     check_radiance(intensity, "spot light intensity");
     if (!(length_squared(axis) > 0) || !std::isfinite(length_squared(axis)))
         throw Error("spot light: its direction must be a non-zero vector");
@@ -43,8 +44,7 @@ std::optional<LightSample> SpotLight::sample_li(const Receiver& ref, Vec2,
     if (!(length_squared(d) > 0)) return std::nullopt;
     const float f = falloff(normalize(d));
     if (f == 0) return std::nullopt;
-    return point_light_sample(ref, position_,
-                              to_spectrum(intensity_ * f, lambda, ColorRole::illuminant));
+    return point_light_sample(ref, position_, emitted(intensity_, spectrum_, lambda) * f);
 }
 
 float SpotLight::power() const {

@@ -17,7 +17,9 @@ class SpotLight final : public Light {
     // In render space: the light at `position` shining along `axis` (need not be unit). Angles
     // in degrees, 0 < cone_angle ≤ 180 and 0 ≤ cone_delta ≤ cone_angle. Throws lumis::Error on
     // bad parameters.
-    SpotLight(Vec3 position, Vec3 axis, Rgb intensity, float cone_angle_deg, float cone_delta_deg);
+    // `spectrum`: the intensity as the scene file's spectrum (as PointLight's).
+    SpotLight(Vec3 position, Vec3 axis, Rgb intensity, float cone_angle_deg, float cone_delta_deg,
+              std::optional<SceneSpectrum> spectrum = {});
 
     std::optional<LightSample> sample_li(const Receiver& ref, Vec2 u,
                                          const SampledWavelengths& lambda) const override;
@@ -35,6 +37,7 @@ class SpotLight final : public Light {
     Vec3 position_;
     Frame frame_; // n: the axis
     Rgb intensity_;
+    std::optional<SceneSpectrum> spectrum_;
     float cos_start_, cos_end_;
 };
 

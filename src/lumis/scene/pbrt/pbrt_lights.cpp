@@ -88,12 +88,20 @@ void SceneBuilder::add_light(const std::string& type, const ParamList& params,
     float sc = float(params.get_float("scale", 1));
     const float power = float(params.get_float("power", -1));
     const std::string where = fmt::format("LightSource \"{}\"", type);
+    // A spectrum or blackbody I or L stays one for --spectral, normalised and scaled as its RGB.
+    const auto spectrum = [&](const char* name) -> std::optional<SceneSpectrum> {
+        const auto table = spectrum_table(params, name);
+        const double y = table ? photometric(table->table()) : 0;
+        if (!(y > 0)) return std::nullopt;
+        return table->scaled(float(sc / y));
+    };
     try {
         if (type == "point") {
             const Rgb I = illuminant(params, "I").value_or(Rgb(1.0f));
             if (power > 0) sc *= power / (4 * kPi);
             const Vec3 p = ctm.point(point_param(params, "from", {0, 0, 0}));
-            scene_->add_light(std::make_shared<PointLight>(scene_->to_render(p), I * sc));
+            scene_->add_light(
+                std::make_shared<PointLight>(scene_->to_render(p), I * sc, spectrum("I")));
         } else if (type == "spot") {
             const Rgb I = illuminant(params, "I").value_or(Rgb(1.0f));
             const float cone = float(params.get_float("coneangle", 30));
@@ -105,15 +113,17 @@ void SceneBuilder::add_light(const std::string& type, const ParamList& params,
             }
             const Vec3 from = point_param(params, "from", {0, 0, 0});
             const Vec3 to = point_param(params, "to", {0, 0, 1});
-            scene_->add_light(std::make_shared<SpotLight>(
-                scene_->to_render(ctm.point(from)), ctm.vector(to - from), I * sc, cone, delta));
+            scene_->add_light(std::make_shared<SpotLight>(scene_->to_render(ctm.point(from)),
+                                                          ctm.vector(to - from), I * sc, cone,
+                                                          delta, spectrum("I")));
         } else if (type == "distant") {
             const Rgb L = illuminant(params, "L").value_or(Rgb(1.0f));
             const float E = float(params.get_float("illuminance", -1));
             if (E > 0) sc *= E;
             const Vec3 from = point_param(params, "from", {0, 0, 0});
             const Vec3 to = point_param(params, "to", {0, 0, 1});
-            scene_->add_light(std::make_shared<DistantLight>(ctm.vector(to - from), L * sc));
+            scene_->add_light(
+                std::make_shared<DistantLight>(ctm.vector(to - from), L * sc, spectrum("L")));
         } else if (type == "infinite") {
             add_infinite_light(params, sc, loc);
         } else {
