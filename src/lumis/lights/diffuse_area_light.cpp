@@ -32,9 +32,7 @@ Spectrum DiffuseAreaLight::le(Vec3, Vec3 n, Vec2, Vec3 w, const SampledWavelengt
 }
 
 Spectrum DiffuseAreaLight::spectral_le(const SampledWavelengths& lambda) const {
-    return (spectrum_ ? spectrum_->sample(lambda)
-                      : to_spectrum(radiance_, lambda, ColorRole::illuminant)) *
-           scale_;
+    return emitted(radiance_, spectrum_, lambda) * scale_;
 }
 
 std::optional<LightSample> DiffuseAreaLight::sample_li(const Receiver& ref, Vec2 u,

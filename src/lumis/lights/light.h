@@ -77,7 +77,7 @@ class Light {
 // emitted radiance is finite and >= 0.
 void check_radiance(Rgb radiance, const char* what);
 
-// A delta light's emission at the path's wavelengths: its RGB through the illuminant uplift, or
+// A light's emission at the path's wavelengths: its RGB through the illuminant uplift, or
 // in spectral mode the spectrum the scene file gave (a blackbody, a named or inline table,
 // normalised and scaled as the RGB is), when it gave one.
 Spectrum emitted(Rgb rgb, const std::optional<SceneSpectrum>& spectrum,

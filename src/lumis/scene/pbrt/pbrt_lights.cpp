@@ -61,18 +61,22 @@ Vec3 point_param(const ParamList& params, const std::string& name, Vec3 fallback
 
 } // namespace
 
+std::optional<SceneSpectrum> SceneBuilder::light_spectrum(const ParamList& params,
+                                                          const std::string& name) {
+    const auto table = spectrum_table(params, name);
+    const double y = table ? photometric(table->table()) : 0;
+    if (!(y > 0)) return std::nullopt;
+    return table->scaled(float(1 / y));
+}
+
 AreaEmission SceneBuilder::area_emission(const ParamList& params, const FileLocation& loc) {
     AreaEmission e;
     if (params.has("filename"))
         warnings_.warn(params.find("filename")->location,
                        "image area lights are not supported yet; the light emits its \"L\"");
     e.radiance = illuminant(params, "L").value_or(Rgb(1.0f));
-    // A spectrum or blackbody stays one for --spectral, at luminance 1 as its RGB (pbrt-v4's
-    // scale /= SpectrumToPhotometric).
-    if (const auto table = spectrum_table(params, "L")) {
-        const double y = photometric(table->table());
-        if (y > 0) e.spectrum = table->scaled(float(1 / y));
-    }
+    // A spectrum or blackbody stays one for --spectral.
+    e.spectrum = light_spectrum(params, "L");
     e.scale = float(params.get_float("scale", 1));
     e.two_sided = params.get_bool("twosided", false);
     e.sampling = options_.light_sampling;
@@ -88,12 +92,10 @@ void SceneBuilder::add_light(const std::string& type, const ParamList& params,
     float sc = float(params.get_float("scale", 1));
     const float power = float(params.get_float("power", -1));
     const std::string where = fmt::format("LightSource \"{}\"", type);
-    // A spectrum or blackbody I or L stays one for --spectral, normalised and scaled as its RGB.
+    // A spectrum or blackbody I or L stays one for --spectral, scaled as its RGB.
     const auto spectrum = [&](const char* name) -> std::optional<SceneSpectrum> {
-        const auto table = spectrum_table(params, name);
-        const double y = table ? photometric(table->table()) : 0;
-        if (!(y > 0)) return std::nullopt;
-        return table->scaled(float(sc / y));
+        const auto table = light_spectrum(params, name);
+        return table ? std::optional(table->scaled(sc)) : std::nullopt;
     };
     try {
         if (type == "point") {

@@ -158,6 +158,9 @@ class SceneBuilder final : public ParserTarget {
     // (pbrt-v4's, peak 1), which the spectral mode samples; none for rgb, a float or a texture.
     std::optional<SceneSpectrum> spectrum_table(const Param& p);
     std::optional<SceneSpectrum> spectrum_table(const ParamList& params, const std::string& name);
+    // A light's spectrum parameter (L or I) at luminance 1, as its RGB is (pbrt-v4's scale /=
+    // SpectrumToPhotometric); none where it is not a spectrum or has no luminance.
+    std::optional<SceneSpectrum> light_spectrum(const ParamList& params, const std::string& name);
     // A conductor's η or k as a table times `scale` (1 / the coat's η): the parameter's, the
     // named copper of pbrt-v4's default when it is absent, none when it is an rgb or a float.
     std::optional<SceneSpectrum> conductor_table(const ParamList& params, const std::string& name,
