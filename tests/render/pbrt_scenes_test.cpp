@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "lumis/image/image_io.h"
 #include "lumis/image/metrics.h"
@@ -42,9 +43,14 @@ struct SceneCase {
     int spp;
     int max_depth; // 0: the file's
     double mean_tolerance, disagreement;
-    // Pixels whose reference exceeds this in a channel are left out: the directly seen emitters
-    // of Veach's scene, small and 10⁴ times brighter than the rest, whose antialiasing noise
-    // would otherwise swamp the image's mean at any affordable spp.
+    // Pixels whose reference exceeds this in a channel are left out, with their neighbours: the
+    // directly seen emitters (Veach's lights, the killeroos' sphere), small and 10³–10⁴ times
+    // brighter than the rest, whose antialiasing noise would otherwise swamp the image's mean at
+    // any affordable spp. The neighbours go too because the reference was rendered with
+    // pbrt-v4's Gaussian filter (radius 1.5 px at its resolution), whose tails carry the emitter
+    // into the next rendered pixel, which this box-filtered render does not: on the killeroos,
+    // the pixel beside the sphere is 5.1 in the reference and 0.06 here, and keeping it made
+    // the image 1.1 % darker than pbrt-v4's.
     float max_reference = INFINITY;
     bool spectral = false; // render with --spectral (four sampled wavelengths), as pbrt-v4 does
     // The largest spread of the three channels' mean ratios (the colour's tilt against the
@@ -53,6 +59,21 @@ struct SceneCase {
 };
 
 void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.name; }
+
+// The pixels compared: those whose reference and whose neighbours' references (8-connected)
+// stay at or below max_reference in every channel.
+std::vector<bool> kept_pixels(const Image& ref, float max_reference) {
+    const int w = ref.width(), h = ref.height();
+    std::vector<bool> kept(size_t(w) * h, true);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (ref.at(x, y).max_component() <= max_reference) continue;
+            for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny)
+                for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx)
+                    kept[size_t(ny) * w + nx] = false;
+        }
+    return kept;
+}
 
 class PbrtSceneReference : public testing::TestWithParam<SceneCase> {};
 
@@ -73,6 +94,7 @@ TEST_P(PbrtSceneReference, MatchesTheReferenceRender) {
     ro.spectral = c.spectral;
     render(*scene, integrator, IndependentSampler(2025), film, ro);
     const Image mean = film.mean(), var = film.variance_of_mean();
+    const std::vector<bool> kept = kept_pixels(ref, c.max_reference);
 
     for (int y = 0; y < ref.height(); ++y)
         for (int x = 0; x < ref.width(); ++x)
@@ -83,7 +105,7 @@ TEST_P(PbrtSceneReference, MatchesTheReferenceRender) {
         double sum_var = 0, sum_ref = 0, sum = 0, q_sum = 0, q_var = 0, within = 0, n = 0;
         for (int y = 0; y < ref.height(); ++y)
             for (int x = 0; x < ref.width(); ++x) {
-                if (ref.at(x, y).max_component() > c.max_reference) continue;
+                if (!kept[size_t(y) * ref.width() + x]) continue;
                 const double a = mean.at(x, y)[ch], b = ref.at(x, y)[ch], s2 = var.at(x, y)[ch];
                 sum += a;
                 sum_var += s2;
@@ -128,21 +150,18 @@ INSTANTIATE_TEST_SUITE_P(
                   1024, 0, 0.01, 0.15, 10},
         // pbrt-v4 (spectral) on a grey and mildly blue scene with two Loop-subdivided killeroos
         // in coated diffuse, rendered with pbrt-v4's exit weight (the reader's default,
-        // bsdfs/layered.h; with the consistent weight the killeroos are 5–8 % darker). Red is
-        // 1.3 % below pbrt-v4 here, the size of the spectral-vs-RGB difference the references'
-        // README measures on Veach's scene (0.989): 2 % allowed.
+        // bsdfs/layered.h; with the consistent weight the killeroos are 5–8 % darker). Measured
+        // 0.998 1.002 1.000: 1 % allowed.
         SceneCase{"KillerooVsPbrtV4", "killeroo-simple/killeroo-simple.pbrt",
-                  "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.02, 0.05, 10},
-        // The same two pbrt-v4 references rendered spectrally, as pbrt-v4 renders them.
-        // Veach's direct light: means within 1 % (measured 0.998 in each channel). The
-        // killeroos: RGB mode above tilts the colour (ratios 0.987 0.990 0.993), spectral mode
-        // does not (0.989 0.989 0.991: spread under 0.3 %); what is left is a grey 1.1 % that
-        // RGB mode has too (the coated diffuse killeroos), so the mean keeps 1.5 % and the
-        // tilt is held to 0.5 % (RGB mode's is 0.57 %).
+                  "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.01, 0.05, 10},
+        // The same two pbrt-v4 references rendered spectrally, as pbrt-v4 renders them, with
+        // the colour's tilt held too. Veach's direct light: measured 1.000 in each channel
+        // (tilt 0.04 %). The killeroos: 1.000 1.000 0.999, tilt 0.15 %, held to 0.3 % (RGB
+        // mode above tilts 0.34 %).
         SceneCase{"VeachMisDirectSpectralVsPbrtV4", "veach-mis/scene-v4.pbrt",
                   "veach-mis-640-direct-pbrt2048.pfm", 4, 1024, 1, 0.01, 0.03, 10, true, 0.004},
         SceneCase{"KillerooSpectralVsPbrtV4", "killeroo-simple/killeroo-simple.pbrt",
-                  "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.015, 0.05, 10, true, 0.005}),
+                  "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.01, 0.05, 10, true, 0.003}),
     [](const testing::TestParamInfo<SceneCase>& info) { return std::string(info.param.name); });
 
 } // namespace
