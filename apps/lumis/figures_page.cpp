@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "html_escape.h"
 #include "lumis/image/atomic_write.h"
 #include "lumis/math/error.h"
 
@@ -27,23 +28,6 @@ td, th { border-bottom: 1px solid #ddd; padding: .2em .8em; text-align: right; }
 td:first-child, th:first-child { text-align: left; }
 td.best { font-weight: bold; }
 )";
-
-std::string escape(const std::string& s) {
-    std::string out;
-    for (const char c : s) {
-        if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else if (c == '&')
-            out += "&amp;";
-        else if (c == '"')
-            out += "&quot;";
-        else
-            out += c;
-    }
-    return out;
-}
 
 std::string number(const Json& v) {
     return v.is_number() ? fmt::format("{:.3g}", v.get<double>()) : "–";
@@ -67,10 +51,10 @@ std::string numbers_table(const Json& study) {
                      (slope.at("stderr").is_number() ? " ± " + number(slope.at("stderr")) : "");
         rows += fmt::format("<tr data-id=\"{}\"><td>{}</td><td>{}</td><td{}>{}</td><td>{}</td>"
                             "<td>{}</td></tr>\n",
-                            escape(e.at("id").get<std::string>()),
-                            escape(e.at("name").get<std::string>()), last.at("spp").get<int>(),
-                            is_best ? " class=\"best\"" : "", number(last.at("rel_mse")), fitted,
-                            number(last.at("time_s")));
+                            html_escaped(e.at("id").get<std::string>()),
+                            html_escaped(e.at("name").get<std::string>()),
+                            last.at("spp").get<int>(), is_best ? " class=\"best\"" : "",
+                            number(last.at("rel_mse")), fitted, number(last.at("time_s")));
     }
     return "<table class=\"numbers\"><thead><tr><th>estimator</th><th>spp</th><th>relMSE</th>"
            "<th>slope of relMSE against spp</th><th>time (s)</th></tr></thead><tbody>\n" +
@@ -81,8 +65,8 @@ std::string regions_table(const std::vector<RegionError>& regions) {
     if (regions.empty()) return "";
     std::string rows;
     for (const RegionError& r : regions)
-        rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.3g}</td></tr>\n", escape(r.region),
-                            escape(r.estimator), r.rel_mse);
+        rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.3g}</td></tr>\n",
+                            html_escaped(r.region), html_escaped(r.estimator), r.rel_mse);
     return "<table class=\"regions\"><thead><tr><th>region</th><th>estimator</th><th>relMSE "
            "(first seed, largest spp)</th></tr></thead><tbody>\n" +
            rows + "</tbody></table>\n";
@@ -105,11 +89,12 @@ std::string section(const fs::path& dir, const FigureResult& r) {
         "{9} seeds{10}. <a class=\"report\" href=\"{0}/index.html\">The full report</a> "
         "(convergence, efficiency, flip between estimators, variance maps, spectra).</p>\n"
         "{11}{12}</section>\n",
-        f.name, escape(f.title), f.caption, f.formula, escape(study.at("scene").get<std::string>()),
-        study.at("resolution")[0].get<int>(), study.at("resolution")[1].get<int>(),
-        study.at("spp").front().get<int>(), study.at("spp").back().get<int>(),
-        study.at("seeds").size(), study.at("partial").get<bool>() ? " (partial)" : "",
-        numbers_table(study), regions_table(r.regions));
+        f.name, html_escaped(f.title), f.caption, f.formula,
+        html_escaped(study.at("scene").get<std::string>()), study.at("resolution")[0].get<int>(),
+        study.at("resolution")[1].get<int>(), study.at("spp").front().get<int>(),
+        study.at("spp").back().get<int>(), study.at("seeds").size(),
+        study.at("partial").get<bool>() ? " (partial)" : "", numbers_table(study),
+        regions_table(r.regions));
 }
 
 } // namespace
@@ -126,7 +111,7 @@ void write_figures_page(const fs::path& dir, const std::vector<FigureResult>& fi
         "the renders at the study's largest count, their relative-error maps and the "
         "convergence of relMSE over the seeds; its report holds every number.</p>\n{}"
         "</body></html>\n",
-        kStyle, escape(command), body);
+        kStyle, html_escaped(command), body);
     write_file_atomically((dir / "index.html").string(), [&](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
         out << page;

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "html_escape.h"
 #include "lumis/image/atomic_write.h"
 #include "lumis/math/error.h"
 #include "report_assets.h"
@@ -82,29 +83,6 @@ std::string script_safe(std::string text) {
     for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
         text.replace(at, 2, "<\\/");
     return text;
-}
-
-std::string html_escaped(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
 }
 
 std::string page_html(const json& study) {
