@@ -69,7 +69,8 @@ void write_error_spectrum(const RenderArgs& a, const Image& render, const Image&
 // batch of one through li_batch, as the renderer traces them), with its filter weight and each
 // technique's term, then their weighted mean: for debugging an estimator one sample at a time.
 // In spectral mode each sample also shows its four wavelengths, and its terms are the RGB the
-// film makes of them (wavelengths.h, to_rgb).
+// film makes of them (wavelengths.h, to_rgb). Values are what the film records (the scene's
+// pixel sensor applied).
 int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integrator,
               const RenderOptions& options) {
     int x = 0, y = 0;
@@ -84,6 +85,7 @@ int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integra
     const Filter& filter = options.filter ? *options.filter : box;
     const std::vector<std::string> names = integrator.technique_names();
     Film film(1, 1, names);
+    film.set_sensor(scene.sensor());
     TraceContext ctx;
     fmt::print("pixel ({}, {}) of {}, {} samples, {}\n", x, y, a.setup.scene, options.spp,
                integrator.describe());
@@ -97,7 +99,7 @@ int run_pixel(const RenderArgs& a, const Scene& scene, const Integrator& integra
         SampleValue v;
         integrator.li_batch(scene, std::span(&cs, 1), first, *sampler, *workspace, std::span(&v, 1),
                             ctx);
-        const auto rgb = [&](Spectrum c) { return to_rgb(c, cs.lambda); };
+        const auto rgb = [&](Spectrum c) { return scene.sensor().respond(to_rgb(c, cs.lambda)); };
         std::string terms;
         for (size_t t = 0; t < names.size(); ++t) {
             const Rgb c = rgb(v.techniques[t]);

@@ -46,6 +46,34 @@ TEST(Film, NonFiniteSamplesAreDroppedAndCounted) {
     EXPECT_FLOAT_EQ(film.variance_of_mean().at(0, 0).r, 1.0f);
 }
 
+// The sensor (scene/pixel_sensor.h) is applied to every sample's radiance and its techniques'
+// terms: the imaging ratio scales the mean by k and its variance by k²; the white balance is the
+// matrix on each value.
+TEST(Film, TheSensorScalesEverySampleAndItsTerms) {
+    Film plain(1, 1, {"a"}), sensed(1, 1, {"a"});
+    PixelSensor s;
+    s.imaging_ratio = 4;
+    sensed.set_sensor(s);
+    for (const float x : {1.0f, 2.0f, 6.0f}) {
+        const SampleValue v{Spectrum(x, 2 * x, 3 * x), {Spectrum(x)}};
+        plain.add({0, 0}, v);
+        sensed.add({0, 0}, v);
+    }
+    EXPECT_FLOAT_EQ(sensed.mean().at(0, 0).g, 4 * plain.mean().at(0, 0).g);
+    EXPECT_FLOAT_EQ(sensed.variance_of_mean().at(0, 0).b, 16 * plain.variance_of_mean().at(0, 0).b);
+    EXPECT_FLOAT_EQ(sensed.technique_layers()[0].image.at(0, 0).r,
+                    4 * plain.technique_layers()[0].image.at(0, 0).r);
+
+    s.imaging_ratio = 1;
+    s.white_balance = srgb_white_balance(3000);
+    Film balanced(1, 1);
+    balanced.set_sensor(s);
+    balanced.add({0, 0}, SampleValue{Spectrum(1.0f, 1.0f, 1.0f), {}});
+    const Rgb expected = *s.white_balance * Rgb(1, 1, 1);
+    EXPECT_FLOAT_EQ(balanced.mean().at(0, 0).r, expected.r);
+    EXPECT_FLOAT_EQ(balanced.mean().at(0, 0).b, expected.b);
+}
+
 TEST(Film, TechniqueLayersAreMeansOfTheirContributions) {
     Film film(1, 1, {"a", "b"});
     film.add({0, 0}, SampleValue{Spectrum(3.0f), {Spectrum(1.0f), Spectrum(2.0f)}});

@@ -464,6 +464,46 @@ TEST_F(PbrtScene, ErrorsNameTheFileLineAndColumn) {
     }
 }
 
+// pbrt-v4's PixelSensor (film.cpp, PixelSensor::Create): imaging ratio = exposure time (the
+// camera's shutter interval) × ISO / 100; a white balance only when asked for.
+TEST_F(PbrtScene, FilmIsoShutterAndWhiteBalanceMakeThePixelSensor) {
+    EXPECT_TRUE(load(kCamera)->sensor().is_identity());
+    const auto scene = load(R"(LookAt 0 0 -5  0 0 0  0 1 0
+Camera "perspective" "float shutteropen" 0.25 "float shutterclose" 0.75
+Film "rgb" "float iso" 400 "float whitebalance" 3000
+WorldBegin
+)");
+    EXPECT_FLOAT_EQ(scene->sensor().imaging_ratio, 2.0f);
+    ASSERT_TRUE(scene->sensor().white_balance);
+    const Rgb w = *scene->sensor().white_balance * Rgb(1, 1, 1);
+    EXPECT_LT(w.r, 1.0f); // a warm light taken for white: red goes down, blue up
+    EXPECT_GT(w.b, 1.0f);
+    EXPECT_FALSE(
+        load("Film \"rgb\" \"float whitebalance\" 0\nWorldBegin\n")->sensor().white_balance);
+
+    EXPECT_NE(error_of("Camera \"perspective\" \"float shutteropen\" 1 \"float shutterclose\" "
+                       "1\nWorldBegin\n")
+                  .find("scene.pbrt:1:"),
+              std::string::npos);
+    EXPECT_NE(error_of("Film \"rgb\" \"float iso\" 0\nWorldBegin\n").find("scene.pbrt:1:"),
+              std::string::npos);
+    EXPECT_NE(error_of("Film \"rgb\" \"float whitebalance\" -5\nWorldBegin\n")
+                  .find("must be a temperature"),
+              std::string::npos);
+
+    // A camera's measured sensor is not available: a warning, and the CIE observer records.
+    write("scene.pbrt", R"(LookAt 0 0 -5  0 0 0  0 1 0
+Camera "perspective"
+Film "rgb" "string sensor" "canon_eos_5d_mkiv"
+WorldBegin
+Shape "sphere"
+)");
+    SceneBuilder builder(file("scene.pbrt"), {}, settings);
+    parse_file(file("scene.pbrt"), builder);
+    EXPECT_TRUE(builder.finish()->sensor().is_identity());
+    EXPECT_EQ(builder.warnings().count(), 1);
+}
+
 TEST_F(PbrtScene, UnusedAndUnsupportedParametersWarnOnceEach) {
     write("scene.pbrt", kCamera + R"(
 Shape "sphere" "float radius" 1 "float radiuss" 2

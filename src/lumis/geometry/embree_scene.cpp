@@ -168,7 +168,10 @@ EmbreeScene::EmbreeScene() {
     if (!device_) throw Error("cannot create the Embree device");
     rtcSetDeviceErrorFunction(device_, on_embree_error, nullptr);
     scene_ = rtcNewScene(device_);
-    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    // Embree's default quality. HIGH (spatial splits) built the killeroos' BVH with twice the
+    // instructions (198 M against 98 M, callgrind) for the same traversal cost (+0.01 % over the
+    // render): a tenth of the scene's time to first pixel for nothing.
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
     check(device_, "scene creation");
 }
 
@@ -188,7 +191,7 @@ RTCScene EmbreeScene::target(unsigned object) const {
 
 unsigned EmbreeScene::add_object() {
     RTCScene o = rtcNewScene(device_);
-    rtcSetSceneBuildQuality(o, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneBuildQuality(o, RTC_BUILD_QUALITY_MEDIUM); // as the top level's
     check(device_, "object creation");
     objects_.push_back(o);
     return unsigned(objects_.size() - 1);

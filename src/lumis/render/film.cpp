@@ -28,7 +28,7 @@ Film::Film(int width, int height, std::vector<std::string> technique_names, std:
 
 void Film::add(PixelCoord p, const SampleValue& s, float weight, const SampledWavelengths& lambda) {
     Pixel& px = px_[index(p)];
-    const Rgb x = to_rgb(s.value, lambda);
+    const Rgb x = sensor_.respond(to_rgb(s.value, lambda));
     if (!x.is_finite() || !std::isfinite(weight)) {
         ++px.dropped;
         return;
@@ -47,7 +47,7 @@ void Film::add(PixelCoord p, const SampleValue& s, float weight, const SampledWa
     }
     TechniqueSums* sums = technique_sums_.data() + index(p) * names_.size();
     for (size_t t = 0; t < names_.size(); ++t) {
-        const Rgb c = to_rgb(s.techniques[t], lambda);
+        const Rgb c = sensor_.respond(to_rgb(s.techniques[t], lambda));
         for (int k = 0; k < 3; ++k) sums[t][k] += w * c[k];
     }
     TechniqueSums* aov = aov_sums_.data() + index(p) * aovs_.size();

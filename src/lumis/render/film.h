@@ -25,6 +25,7 @@
 #include "lumis/math/spectrum.h"
 #include "lumis/math/wavelengths.h"
 #include "lumis/samplers/sampler.h"
+#include "lumis/scene/pixel_sensor.h"
 
 namespace lumis {
 
@@ -65,6 +66,10 @@ class Film {
     // filter's f/p for this sample (1 for the box filter).
     void add(PixelCoord p, const SampleValue& s, float weight = 1.0f,
              const SampledWavelengths& lambda = SampledWavelengths::rgb());
+    // What the film makes of the radiance of each sample added from now on (its value and its
+    // techniques' terms; the AOVs are not radiance): the scene's sensor, set by the renderer.
+    void set_sensor(const PixelSensor& sensor) { sensor_ = sensor; }
+    const PixelSensor& sensor() const { return sensor_; }
 
     int width() const { return w_; }
     int height() const { return h_; }
@@ -97,6 +102,7 @@ class Film {
     size_t index(PixelCoord p) const { return size_t(p.y) * w_ + p.x; }
 
     int w_, h_;
+    PixelSensor sensor_;
     std::vector<std::string> names_;
     std::vector<Pixel> px_;
     std::vector<TechniqueSums> technique_sums_; // names_.size() per pixel, only when asked for

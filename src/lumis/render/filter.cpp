@@ -92,34 +92,30 @@ int cells_for(float radius) {
     return std::max(8, static_cast<int>(std::ceil(kCellsPerPixel * radius)));
 }
 
-PiecewiseConstant2D tabulate(const Filter& filter) {
-    const Vec2 r = filter.radius();
-    const int nx = cells_for(r.x), ny = cells_for(r.y);
-    const double cw = 2.0 * r.x / nx, ch = 2.0 * r.y / ny;
-    std::vector<float> table(size_t(nx) * ny);
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-            double sum = 0;
-            for (int b = 0; b < kPointsPerCellAxis; ++b)
-                for (int a = 0; a < kPointsPerCellAxis; ++a) {
-                    const double x = -r.x + (i + (a + 0.5) / kPointsPerCellAxis) * cw;
-                    const double y = -r.y + (j + (b + 0.5) / kPointsPerCellAxis) * ch;
-                    sum += std::abs(filter.eval(Vec2(float(x), float(y))));
-                }
-            table[size_t(j) * nx + i] = static_cast<float>(sum);
-        }
-    return PiecewiseConstant2D(table, nx, ny, Vec2(-r.x, -r.y), r);
+PiecewiseConstant1D tabulate(const TabulatedFilterSampler::Profile& f, float r) {
+    const int n = cells_for(r);
+    const double width = 2.0 * r / n;
+    std::vector<float> table(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        double sum = 0;
+        for (int a = 0; a < kPointsPerCellAxis; ++a)
+            sum += std::abs(f(float(-r + (i + (a + 0.5) / kPointsPerCellAxis) * width)));
+        table[size_t(i)] = static_cast<float>(sum);
+    }
+    return PiecewiseConstant1D(table, -r, r);
 }
 
 } // namespace
 
-TabulatedFilterSampler::TabulatedFilterSampler(const Filter& filter)
-    : distribution_(tabulate(filter)) {}
+TabulatedFilterSampler::TabulatedFilterSampler(const Profile& f_x, float r_x, const Profile& f_y,
+                                               float r_y)
+    : x_(tabulate(f_x, r_x)), y_(tabulate(f_y, r_y)) {}
 
 // weight = f(p) / pdf(p) = sign(f) · |f| / pdf: close to ±∫|f| where the table matches |f|.
 FilterSample TabulatedFilterSampler::sample(const Filter& filter, Vec2 u) const {
-    const DistributionSample2D s = distribution_.sample(u);
-    return {s.p, filter.eval(s.p) / s.pdf};
+    const DistributionSample1D x = x_.sample(u.x), y = y_.sample(u.y);
+    const Vec2 p(x.x, y.x);
+    return {p, filter.eval(p) / (x.pdf * y.pdf)};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -149,13 +145,16 @@ GaussianFilter::GaussianFilter(Vec2 radius, float sigma)
       g_edge_x_(float(gaussian(r_.x, sigma_))), g_edge_y_(float(gaussian(r_.y, sigma_))),
       integral_(
           float(shifted_gaussian_integral(r_.x, sigma_) * shifted_gaussian_integral(r_.y, sigma_))),
-      sampler_(*this) {}
+      sampler_([this](float x) { return shifted(x, g_edge_x_); }, r_.x,
+               [this](float y) { return shifted(y, g_edge_y_); }, r_.y) {}
+
+float GaussianFilter::shifted(float x, float g_edge) const {
+    return std::max(0.0f, float(gaussian(x, sigma_)) - g_edge);
+}
 
 float GaussianFilter::eval(Vec2 p) const {
     if (std::abs(p.x) > r_.x || std::abs(p.y) > r_.y) return 0;
-    const float fx = std::max(0.0f, float(gaussian(p.x, sigma_)) - g_edge_x_);
-    const float fy = std::max(0.0f, float(gaussian(p.y, sigma_)) - g_edge_y_);
-    return fx * fy;
+    return shifted(p.x, g_edge_x_) * shifted(p.y, g_edge_y_);
 }
 
 std::string GaussianFilter::describe() const {
@@ -177,7 +176,9 @@ float checked_parameter(float v, const char* name) {
 
 MitchellFilter::MitchellFilter(Vec2 radius, float b, float c)
     : r_(checked_radius(radius, "mitchell")), b_(checked_parameter(b, "B")),
-      c_(checked_parameter(c, "C")), sampler_(*this) {}
+      c_(checked_parameter(c, "C")),
+      sampler_([this](float x) { return mitchell_1d(2 * x / r_.x); }, r_.x,
+               [this](float y) { return mitchell_1d(2 * y / r_.y); }, r_.y) {}
 
 // Mitchell & Netravali 1988, eq. 8: two cubic pieces, on |x| < 1 and 1 ≤ |x| < 2, joined with
 // continuous value and slope, zero from 2 on.

@@ -15,7 +15,7 @@
 //   E[weight] = ∫ f = integral() and E[weight · g(p)] = ∫ f g for any g.
 // - Box and triangle are normalized (∫ f = 1) and sampled exactly, so their weight is 1 for
 //   every sample. Gaussian and Mitchell follow pbrt-v4's definitions (not normalized) and are
-//   sampled by a table of |f| (PiecewiseConstant2D); Mitchell's negative lobes then give
+//   sampled by tables of |f| (PiecewiseConstant1D per axis); Mitchell's negative lobes then give
 //   negative weights, which the film must keep: dropping their sign would blur the image.
 //
 // Names (make_filter, NameTable): box, triangle, gaussian, mitchell. A radius is checked to be
@@ -23,6 +23,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -87,18 +88,23 @@ class TriangleFilter final : public Filter {
     Vec2 r_;
 };
 
-// Draws p from a table of |f| over [−r, r]², 32 cells per pixel of radius as pbrt-v4 does, and
-// returns f(p) / pdf(p). Each cell holds the mean of |f| at 4 × 4 points inside it, not f at its
-// centre: a cell whose centre falls on a zero of f (a Mitchell lobe's edge) still gets the
+// Draws p from tables of |f| over [−r, r]², 32 cells per pixel of radius as pbrt-v4 does, and
+// returns f(p) / pdf(p). Each cell holds the mean of |f| at 4 points per axis inside it, not f at
+// its centre: a cell whose centre falls on a zero of f (a Mitchell lobe's edge) still gets the
 // probability its other points need, so pdf > 0 wherever f ≠ 0 and E[weight] = ∫ f exactly.
+// Both tabulated filters are separable, f(x, y) = f_x(x) f_y(y), and then so is the 2D table
+// of |f| (each cell's mean of |f_x||f_y| is the product of the axes' means): x and y are drawn
+// from one 1D table each, the same distribution as the 2D table's with tables that stay in the
+// L1 cache (two of 96 cells for the default Gaussian, against 96 rows of them).
 class TabulatedFilterSampler {
   public:
-    explicit TabulatedFilterSampler(const Filter& filter);
+    using Profile = std::function<float(float)>;
+    TabulatedFilterSampler(const Profile& f_x, float r_x, const Profile& f_y, float r_y);
     FilterSample sample(const Filter& filter, Vec2 u) const;
-    float pdf(Vec2 p) const { return distribution_.pdf(p); }
+    float pdf(Vec2 p) const { return x_.pdf(p.x) * y_.pdf(p.y); }
 
   private:
-    PiecewiseConstant2D distribution_;
+    PiecewiseConstant1D x_, y_;
 };
 
 // pbrt-v4's Gaussian: f = (g(x) − g(r_x))⁺ (g(y) − g(r_y))⁺ with g the normal density of
@@ -115,11 +121,12 @@ class GaussianFilter final : public Filter {
     std::string describe() const override;
 
   private:
+    float shifted(float x, float g_edge) const; // (g(x) − g(r))⁺ along one axis
     Vec2 r_;
     float sigma_;
     float g_edge_x_, g_edge_y_; // g(r_x), g(r_y)
     float integral_;
-    TabulatedFilterSampler sampler_; // last: built from eval()
+    TabulatedFilterSampler sampler_; // last: built from the members above
 };
 
 // Mitchell & Netravali, "Reconstruction filters in computer graphics", SIGGRAPH 1988: the
@@ -141,7 +148,7 @@ class MitchellFilter final : public Filter {
     float mitchell_1d(float x) const;
     Vec2 r_;
     float b_, c_;
-    TabulatedFilterSampler sampler_; // last: built from eval()
+    TabulatedFilterSampler sampler_; // last: built from the members above
 };
 
 enum class FilterType { box, triangle, gaussian, mitchell };

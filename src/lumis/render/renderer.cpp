@@ -115,6 +115,7 @@ RenderStats render(const Scene& scene, const Integrator& integrator, const Sampl
     if (options.spp <= 0) throw Error("samples per pixel must be >= 1");
     if (film.width() != scene.camera().width() || film.height() != scene.camera().height())
         throw Error("film and camera resolutions differ");
+    film.set_sensor(scene.sensor());
     const PixelBounds all{0, film.width(), 0, film.height()};
     const PixelBounds crop = options.crop.empty() ? all : options.crop;
     if (crop.x0 < 0 || crop.y0 < 0 || crop.x1 > film.width() || crop.y1 > film.height())

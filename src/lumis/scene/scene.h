@@ -43,6 +43,7 @@
 #include "lumis/math/transform.h"
 #include "lumis/scene/alpha_test.h"
 #include "lumis/scene/camera.h"
+#include "lumis/scene/pixel_sensor.h"
 #include "lumis/textures/texture.h"
 
 namespace lumis {
@@ -147,6 +148,10 @@ class Scene {
     const Camera& camera() const { return camera_; }
     // Another resolution for the same camera (the field of view keeps its axis).
     void set_resolution(int width, int height) { camera_ = camera_.with_resolution(width, height); }
+    // What the camera's film records of the radiance (pixel_sensor.h; the identity unless a
+    // scene file sets ISO, exposure time or white balance).
+    const PixelSensor& sensor() const { return sensor_; }
+    void set_sensor(const PixelSensor& sensor) { sensor_ = sensor; }
     Vec3 to_render(Vec3 p_world) const { return render_from_world_.point(p_world); }
     Ray to_render(Ray r) const { return {to_render(r.o), r.d, r.t_min, r.t_max}; }
     Vec3 to_world(Vec3 p_render) const { return world_from_render_.point(p_render); }
@@ -199,6 +204,7 @@ class Scene {
 
     Transform render_from_world_, world_from_render_;
     Camera camera_;
+    PixelSensor sensor_;
     EmbreeScene embree_;
     std::vector<Geometry> geometries_; // indexed by Embree geometry id
     std::vector<Object> objects_;

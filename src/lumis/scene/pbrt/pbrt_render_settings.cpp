@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "lumis/math/error.h"
+#include "lumis/math/white_balance.h"
 #include "lumis/scene/pbrt/scene_builder.h"
 
 namespace lumis::pbrt {
@@ -63,12 +64,12 @@ void SceneBuilder::build_camera(const FileLocation& loc) {
         settings_.crop_window = {float(bounds[0]) / float(w), float(bounds[1]) / float(w),
                                  float(bounds[2]) / float(h), float(bounds[3]) / float(h)};
     }
-    for (const char* ignored : {"iso", "exposuretime", "whitebalance", "sensor", "diagonal",
-                                "savefp16", "maxcomponentvalue"})
+    for (const char* ignored : {"exposuretime", "diagonal", "savefp16", "maxcomponentvalue"})
         if (const Param* p = film_params_.find(ignored))
             warnings_.warn(p->location, fmt::format("Film \"{}\" is ignored (lumis writes "
                                                     "linear radiance)",
                                                     ignored));
+    const PixelSensor sensor = pixel_sensor(); // reads the Film's and the Camera's parameters
     warnings_.report_unused(film_params_, "Film");
 
     const bool perspective = camera_type_ == "perspective";
@@ -91,10 +92,6 @@ void SceneBuilder::build_camera(const FileLocation& loc) {
     }
     if (const Param* p = camera_params_.find("frameaspectratio"))
         warnings_.warn(p->location, "frameaspectratio is ignored: the image's aspect is used");
-    for (const char* ignored : {"shutteropen", "shutterclose"})
-        if (const Param* p = camera_params_.find(ignored))
-            warnings_.warn(p->location,
-                           fmt::format("Camera \"{}\" is ignored (no motion blur)", ignored));
     warnings_.report_unused(camera_params_, fmt::format("Camera \"{}\"", camera_type_));
     const Transform camera_to_world = camera_from_world_.inverse();
     try {
@@ -105,6 +102,46 @@ void SceneBuilder::build_camera(const FileLocation& loc) {
     } catch (const Error& e) {
         throw error_at(camera_loc_.line ? camera_loc_ : loc, e.what());
     }
+    scene_->set_sensor(sensor);
+}
+
+// pbrt-v4's PixelSensor::Create for its "cie1931" sensor: the imaging ratio is the exposure
+// time (the camera's shutter interval) × ISO / 100, and a white balance is applied only when
+// asked for. The cameras' measured sensors ("canon_eos_5d_mkiv", ...) need response curves
+// lumis does not have: they warn and record as cie1931.
+PixelSensor SceneBuilder::pixel_sensor() {
+    const double open = camera_params_.get_float("shutteropen", 0);
+    const double close = camera_params_.get_float("shutterclose", 1);
+    if (!(close - open > 0)) {
+        const Param* p = camera_params_.find("shutterclose");
+        if (!p) p = camera_params_.find("shutteropen");
+        throw error_at(p ? p->location : camera_loc_,
+                       fmt::format("the shutter never opens: shutterclose {} is not after "
+                                   "shutteropen {}",
+                                   close, open));
+    }
+    const double iso = film_params_.get_float("iso", 100);
+    if (!(iso > 0))
+        throw error_at(film_params_.find("iso")->location,
+                       fmt::format("Film \"iso\" must be positive, got {}", iso));
+    const std::string sensor = film_params_.get_string("sensor", "cie1931");
+    if (sensor != "cie1931")
+        warnings_.warn(film_params_.find("sensor")->location,
+                       fmt::format("Film sensor \"{}\" is not supported: the film records as "
+                                   "\"cie1931\" (the CIE 1931 observer)",
+                                   sensor));
+    PixelSensor s;
+    s.imaging_ratio = float((close - open) * iso / 100);
+    if (const Param* p = film_params_.find("whitebalance")) {
+        const double kelvin = film_params_.get_float("whitebalance", 0);
+        if (kelvin < 0)
+            throw error_at(p->location,
+                           fmt::format("Film \"whitebalance\" must be a temperature in kelvin "
+                                       "(0: none), got {}",
+                                       kelvin));
+        if (kelvin > 0) s.white_balance = srgb_white_balance(kelvin);
+    }
+    return s;
 }
 
 void SceneBuilder::apply_render_settings() {

@@ -219,6 +219,7 @@ class SceneBuilder final : public ParserTarget {
                   std::optional<AreaEmission> emission, float power);
     // pbrt_render_settings.cpp
     void apply_render_settings();
+    PixelSensor pixel_sensor(); // from the Film's and the Camera's parameters
 
     std::string path_, directory_;
     SceneOptions options_;
