@@ -13,7 +13,8 @@ DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radia
                                    AreaSampling sampling, bool two_sided, float scale,
                                    std::optional<SceneSpectrum> spectrum)
     : shape_(std::move(shape)), radiance_(radiance), spectrum_(std::move(spectrum)),
-      sampling_(sampling), two_sided_(two_sided), scale_(scale) {
+      sampling_(sampling), two_sided_(two_sided), scale_(scale),
+      flat_(shape_ && shape_->bounds() && shape_->bounds()->cos_theta == 1) {
     if (!shape_) throw Error("an area light needs a shape");
     check_radiance(radiance, "area light radiance");
     if (!(scale >= 0) || !std::isfinite(scale))

@@ -43,6 +43,7 @@ class DiffuseAreaLight final : public Light {
     Rgb radiance() const { return radiance_ * scale_; }
     AreaSampling sampling() const { return sampling_; }
     bool two_sided() const { return two_sided_; }
+    bool is_flat() const override { return flat_; }
 
   private:
     Spectrum spectral_le(const SampledWavelengths& lambda) const;
@@ -53,6 +54,7 @@ class DiffuseAreaLight final : public Light {
     AreaSampling sampling_;
     bool two_sided_;
     float scale_;
+    bool flat_; // the shape's normals are one direction (its bounds' cone of normals is a ray)
 };
 
 } // namespace lumis

@@ -70,6 +70,9 @@ class Light {
     // Infinite lights learn the scene's extent here, once it is complete (for power()).
     virtual void preprocess(const Bounds3& scene_bounds) { (void)scene_bounds; }
     virtual bool is_infinite() const { return false; }
+    // An emitter whose surface lies in one plane (a triangle, a rectangle, a disk): no point of
+    // it lights another, so a point on it receives nothing from it.
+    virtual bool is_flat() const { return false; }
     virtual std::string describe() const = 0;
 };
 

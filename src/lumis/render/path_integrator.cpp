@@ -170,6 +170,10 @@ void PathIntegrator::sample_lights(const Scene& scene, const Path& path, const S
         if (!can_reflect) continue; // a delta BSDF: no light sample can find its lobe
         const auto choice = scene.light_sampler().sample(ref, u_select);
         if (!choice) continue;
+        // A point on a flat emitter gets nothing from it (cos θ' = 0 at every point of it), but
+        // rounding can put the point a hair in front of its own plane, whence the emitter fills
+        // a hemisphere: the back of a one-sided light would glow.
+        if (choice->index == hit.light_index && scene.light(choice->index).is_flat()) continue;
         const auto ls = scene.light(choice->index).sample_li(ref, u, lambda);
         if (!ls || !(ls->pdf > 0) || ls->li.is_black()) continue;
         const Vec3 wi = sh.frame.to_local(ls->wi);
