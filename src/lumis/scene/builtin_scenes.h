@@ -62,6 +62,21 @@ std::unique_ptr<Scene> make_overcast_scene(const SceneOptions& options);
 std::unique_ptr<Scene> make_materials_scene(const SceneOptions& options);
 // Dispersion: a thin white light seen through a BK7 prism (prism_scene.cpp).
 std::unique_ptr<Scene> make_prism_scene(const SceneOptions& options);
+// builtin:prism's layout in world space, which its tests trace by Snell's law: the prism's
+// cross-section (apex, base corners b and c, in the xz plane, from y = −half_height to
+// half_height), the camera, and the strip (centre ± across ± up: across and up are half-extents).
+struct PrismLayout {
+    Vec3 apex, base_b, base_c;
+    float half_height;
+    Vec3 eye, target;
+    float fov_degrees;
+    int width, height;
+    Vec3 strip_centre, strip_across, strip_up;
+};
+const PrismLayout& prism_layout();
+// builtin:prism with the strip emitting `strip` (a narrow band, say, to see where one wavelength
+// goes) instead of white; RGB mode films its reduction.
+std::unique_ptr<Scene> make_prism_scene(const SceneOptions& options, const SceneSpectrum& strip);
 
 struct BuiltinScene {
     std::string name;
