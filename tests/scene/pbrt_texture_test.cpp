@@ -4,13 +4,16 @@
 // its gradient says, and alpha removes a shape where it is 0 and half of it where it is ½.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include "lumis/image/exr_io.h"
 #include "lumis/image/image8.h"
 #include "lumis/image/png_io.h"
 #include "lumis/math/error.h"
+#include "lumis/math/spectrum_to_rgb.h"
 #include "lumis/sampling/rng.h"
 #include "lumis/scene/pbrt/pbrt_scene.h"
 #include "pbrt_text_test.h"
@@ -54,6 +57,76 @@ class PbrtTextures : public PbrtTextTest {
         EXPECT_NEAR(a.b, b.b, tol) << what;
     }
 };
+
+// pbrt-v4's spectra as material parameters and spectrum textures (issue 13): the spectral mode
+// reads the table at each wavelength, RGB mode its reduction. The spike: 0.9 from 530 to 560 nm,
+// 0.05 elsewhere.
+const std::string kSpike = "[ 360 0.05  525 0.05  530 0.9  560 0.9  565 0.05  830 0.05 ]";
+float spike(float lambda) {
+    if (lambda <= 525 || lambda >= 565) return 0.05f;
+    if (lambda >= 530 && lambda <= 560) return 0.9f;
+    return lambda < 530 ? 0.05f + 0.85f * (lambda - 525) / 5 : 0.9f - 0.85f * (lambda - 560) / 5;
+}
+// Four wavelengths, one of them (≈ 542 nm) in the spike.
+const SampledWavelengths kLambda = SampledWavelengths::sample_visible(0.02f);
+
+// π f along the normal at the world point (x, y, 0), at the wavelengths.
+Spectrum spectral_reflectance_at(const Scene& scene, float x, float y,
+                                 const SampledWavelengths& lambda = kLambda) {
+    const Vec3 o(0, 0, -5);
+    const auto hit = scene.intersect(scene.to_render(Ray{o, normalize(Vec3(x, y, 0) - o)}));
+    if (!hit) return Spectrum(-1.0f);
+    ScratchBuffer scratch;
+    const ShadingPoint sp = scene.shade(*hit, lambda, scratch);
+    return sp.bsdf ? sp.bsdf->eval({0, 0, 1}, {0, 0, 1}) * kPi : Spectrum();
+}
+
+void expect_lanes(Spectrum a, const std::function<float(float)>& expected, float tol,
+                  const char* what) {
+    for (int i = 0; i < kSpectrumSamples; ++i)
+        EXPECT_NEAR(a[i], expected(kLambda.lambda(i)), tol) << what << " at " << kLambda.lambda(i);
+}
+
+TEST_F(PbrtTextures, ASpectrumReflectanceStaysASpectrum) {
+    const auto scene =
+        load(kCamera + "Material \"diffuse\" \"spectrum reflectance\" " + kSpike + "\n" + kPlane);
+    expect_lanes(spectral_reflectance_at(*scene, 0, 0), spike, 1e-5f, "spectral");
+    // RGB mode: the reduction, clamped to [0, 1].
+    const Rgb r = reflectance_to_rgb(PiecewiseLinearSpectrum::from_pairs(
+        {360, 0.05, 525, 0.05, 530, 0.9, 560, 0.9, 565, 0.05, 830, 0.05}, "spike"));
+    expect_rgb(reflectance_at(*scene, 0, 0),
+               Rgb(std::clamp(r.r, 0.f, 1.f), std::clamp(r.g, 0.f, 1.f), std::clamp(r.b, 0.f, 1.f)),
+               1e-6f, "RGB");
+}
+
+TEST_F(PbrtTextures, SpectrumTexturesCombineSpectra) {
+    const auto scene =
+        load(kCamera + "Texture \"s\" \"spectrum\" \"constant\" \"spectrum value\" " + kSpike + R"(
+Texture "half" "spectrum" "scale" "texture tex" "s" "float scale" 0.5
+Texture "mixed" "spectrum" "mix" "texture tex1" "s" "rgb tex2" [ 0.5 0.5 0.5 ] "float amount" 0.25
+Texture "checks" "spectrum" "checkerboard" "float uscale" 2 "float vscale" 2
+  "texture tex1" "half" "texture tex2" "mixed"
+Material "diffuse" "texture reflectance" "checks"
+)" + kPlane);
+    // A grey lifts to a flat spectrum, so the mix is 0.75 spike + 0.25 · 0.5 at every λ.
+    expect_lanes(
+        spectral_reflectance_at(*scene, -2, -2), [](float l) { return 0.5f * spike(l); }, 1e-5f,
+        "tex1: scaled");
+    expect_lanes(
+        spectral_reflectance_at(*scene, 2, -2), [](float l) { return 0.75f * spike(l) + 0.125f; },
+        1e-5f, "tex2: mixed");
+}
+
+TEST_F(PbrtTextures, SpectralEtaMakesAThinDielectricDispersive) {
+    const auto scene = load(kCamera + R"(Material "thindielectric" "spectrum eta" "glass-BK7"
+)" + kPlane);
+    const auto hit = hit_at(*scene, 0, 0);
+    ASSERT_TRUE(hit);
+    ScratchBuffer scratch;
+    EXPECT_TRUE(scene->shade(*hit, kLambda, scratch).bsdf->flags() & kBsdfDispersive);
+    EXPECT_FALSE(scene->shade(*hit, SampledWavelengths::rgb(), scratch).bsdf->flags() &
+                 kBsdfDispersive);
+}
 
 TEST_F(PbrtTextures, ACheckerboardGivesEachSquareItsColour) {
     const auto scene = load(kCamera + R"(

@@ -173,6 +173,32 @@ TEST_F(ImageTextureTest, ImageTextureRunsTUpAndScalesAndInverts) {
     EXPECT_EQ(ImageTexture<float>(f, p).evaluate(c), 0);
 }
 
+// Image textures stay RGB in spectral mode, lifted by the role of the parameter that reads them,
+// as pbrt-v4 lifts texels: a reflectance through the bounded (albedo) spectrum of the texel
+// clamped to [0, 1], an η or k through the unbounded one of the texel as it is.
+TEST_F(ImageTextureTest, SpectralModeLiftsTexelsByTheirRole) {
+    write_exr(file("t.exr"), float_image());
+    TextureFileOptions o;
+    o.filter = TextureFilter::point;
+    const auto f = std::make_shared<TextureFile>(file("t.exr"), o);
+    const ImageTexture<Rgb> tex(f, ImageTextureParams{});
+    TextureEvalContext c;
+    c.uv = {0.375f, 0.75f}; // texel (1, 0), the top row: (2.5, 0, 0.25) as t runs up
+    const Rgb v = tex.evaluate(c);
+    ASSERT_GT(v.max_component(), 1);
+    const SampledWavelengths lambda = SampledWavelengths::sample_visible(0.41f);
+    const Spectrum bounded = tex.at_wavelengths(c, lambda, ColorRole::reflectance);
+    const Spectrum unbounded = tex.at_wavelengths(c, lambda, ColorRole::unbounded);
+    const Rgb clamped(std::min(v.r, 1.f), std::min(v.g, 1.f), std::min(v.b, 1.f));
+    EXPECT_EQ(bounded, to_spectrum(clamped, lambda, ColorRole::reflectance));
+    EXPECT_EQ(unbounded, to_spectrum(v, lambda, ColorRole::unbounded));
+    for (int i = 0; i < kSpectrumSamples; ++i) {
+        EXPECT_LE(bounded[i], 1) << "a reflectance is bounded";
+        EXPECT_NE(bounded[i], unbounded[i]);
+    }
+    EXPECT_GT(unbounded.max_component(), 1);
+}
+
 TEST_F(ImageTextureTest, BadInputThrowsNamingTheFile) {
     try {
         TextureFile(file("missing.png"), {});

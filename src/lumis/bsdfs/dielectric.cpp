@@ -42,16 +42,21 @@ DielectricBsdf DielectricBsdf::with_dispersion(SceneSpectrum eta) const {
     return d;
 }
 
+DielectricBsdf DielectricBsdf::at_wavelength_0(const SceneSpectrum& eta, float fallback,
+                                               const MicrofacetDistribution& distribution,
+                                               const SampledWavelengths& lambda) {
+    float e = eta(lambda.lambda(0));
+    if (e == 1 || !(e > 0) || !std::isfinite(e)) e = fallback;
+    DielectricBsdf d(e, distribution);
+    d.dispersive_ = true;
+    return d;
+}
+
 const Bsdf* DielectricBsdf::at_wavelengths(const SampledWavelengths& lambda,
                                            ScratchBuffer& scratch) const {
     if (!eta_spectrum_) return this;
-    float eta = (*eta_spectrum_)(lambda.lambda(0));
-    // A table reading 1 (or nothing) at λ_0 has no interface there; the dielectric needs one, so
-    // it keeps the η of RGB mode.
-    if (eta == 1 || !(eta > 0)) eta = eta_;
-    auto* d = scratch.make<DielectricBsdf>(eta, distribution_);
-    d->dispersive_ = true;
-    return d;
+    return scratch.make<DielectricBsdf>(
+        at_wavelength_0(*eta_spectrum_, eta_, distribution_, lambda));
 }
 
 BsdfEval DielectricBsdf::eval_pdf(Vec3 wo, Vec3 wi) const {

@@ -5,13 +5,33 @@
 #include <fmt/format.h>
 
 #include "lumis/bsdfs/fresnel.h"
+#include "lumis/bsdfs/scratch_buffer.h"
 #include "lumis/math/error.h"
+#include "lumis/math/wavelengths.h"
 
 namespace lumis {
 
 ThinDielectricBsdf::ThinDielectricBsdf(float eta) : eta_(eta) {
     if (!std::isfinite(eta) || !(eta > 0))
         throw Error(fmt::format("thin dielectric needs a finite η > 0, got {}", eta));
+}
+
+ThinDielectricBsdf ThinDielectricBsdf::with_dispersion(SceneSpectrum eta) const {
+    ThinDielectricBsdf d = *this;
+    d.eta_spectrum_ = std::make_shared<const SceneSpectrum>(std::move(eta));
+    return d;
+}
+
+const Bsdf* ThinDielectricBsdf::at_wavelengths(const SampledWavelengths& lambda,
+                                               ScratchBuffer& scratch) const {
+    if (!eta_spectrum_) return this;
+    float eta = (*eta_spectrum_)(lambda.lambda(0));
+    // pbrt-v4 takes 1 where the table reads nothing; a sheet of η 1 is invisible, and the one
+    // of RGB mode is as good a stand-in.
+    if (!(eta > 0) || !std::isfinite(eta)) eta = eta_;
+    auto* d = scratch.make<ThinDielectricBsdf>(eta);
+    d->dispersive_ = true;
+    return d;
 }
 
 float ThinDielectricBsdf::reflectance(float cos_theta) const {

@@ -4,9 +4,13 @@
 
 namespace lumis {
 
-const Bsdf* DielectricMaterial::bsdf(const SurfaceInteraction& si, const SampledWavelengths&,
+const Bsdf* DielectricMaterial::bsdf(const SurfaceInteraction& si, const SampledWavelengths& lambda,
                                      ScratchBuffer& scratch) const {
-    return scratch.make<DielectricBsdf>(eta_, roughness_.at(TextureEvalContext(si)));
+    const MicrofacetDistribution d = roughness_.at(TextureEvalContext(si));
+    if (eta_spectrum_ && lambda.spectral()) [[unlikely]]
+        return scratch.make<DielectricBsdf>(
+            DielectricBsdf::at_wavelength_0(*eta_spectrum_, eta_, d, lambda));
+    return scratch.make<DielectricBsdf>(eta_, d);
 }
 
 } // namespace lumis

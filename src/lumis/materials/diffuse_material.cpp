@@ -20,7 +20,7 @@ DiffuseMaterial::DiffuseMaterial(Rgb reflectance)
 
 DiffuseMaterial::DiffuseMaterial(std::shared_ptr<const SpectrumTexture> reflectance)
     : reflectance_(std::move(reflectance)) {
-    if (reflectance_->is_constant()) {
+    if (reflectance_->is_constant() && !reflectance_->has_spectrum()) {
         const Rgb c = reflectance_->evaluate({});
         constant_ =
             Rgb(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f));
@@ -29,8 +29,13 @@ DiffuseMaterial::DiffuseMaterial(std::shared_ptr<const SpectrumTexture> reflecta
 
 ShadingPoint DiffuseMaterial::shade(const SurfaceInteraction& si, const SampledWavelengths& lambda,
                                     ScratchBuffer& scratch) const {
-    const Spectrum r = constant_ ? to_spectrum(*constant_, lambda, ColorRole::reflectance)
-                                 : reflectance_at(*reflectance_, TextureEvalContext(si), lambda);
+    Spectrum r;
+    if (constant_)
+        r = to_spectrum(*constant_, lambda, ColorRole::reflectance);
+    else if (reflectance_->is_constant()) // a scene spectrum, in RGB mode its reduction
+        r = reflectance_at(*reflectance_, {}, lambda);
+    else
+        r = reflectance_at(*reflectance_, TextureEvalContext(si), lambda);
     // A black surface reflects nothing: the path ends there without drawing a direction.
     if (r.max_component() == 0) return {nullptr, si.ns};
     return {scratch.make<Lambert>(r), si.ns};

@@ -1,6 +1,6 @@
 // The diffuse material (pbrt-v4's "diffuse"): a Lambertian BSDF of the given reflectance, an RGB
-// colour or a spectrum texture (clamped to [0, 1]) lifted to the sample's wavelengths at each
-// shading point.
+// colour or a spectrum texture (clamped to [0, 1]) at the sample's wavelengths at each shading
+// point: an RGB lifted, a scene spectrum (a "spectrum reflectance") sampled.
 #pragma once
 
 #include <memory>
@@ -24,7 +24,7 @@ class DiffuseMaterial final : public Material {
     // The scene's one call per shading point (the diffuse material does not bump).
     ShadingPoint shade(const SurfaceInteraction& si, const SampledWavelengths& lambda,
                        ScratchBuffer& scratch) const override;
-    bool needs_parametrisation() const override { return !constant_; }
+    bool needs_parametrisation() const override { return !reflectance_->is_constant(); }
     std::string describe() const override;
     // The reflectance at a point (anywhere, for a constant one).
     Rgb reflectance(const TextureEvalContext& ctx = {}) const {
@@ -33,7 +33,8 @@ class DiffuseMaterial final : public Material {
 
   private:
     std::shared_ptr<const SpectrumTexture> reflectance_;
-    // A constant reflectance, read once: shading skips the texture (as fast as a fixed colour).
+    // A constant RGB reflectance, read once: shading skips the texture (as fast as a fixed
+    // colour). Not for a scene spectrum, which spectral mode samples at each point.
     std::optional<Rgb> constant_;
 };
 

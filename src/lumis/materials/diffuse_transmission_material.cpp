@@ -9,8 +9,8 @@ const Bsdf* DiffuseTransmissionMaterial::bsdf(const SurfaceInteraction& si,
                                               const SampledWavelengths& lambda,
                                               ScratchBuffer& scratch) const {
     const TextureEvalContext ctx(si);
-    const Spectrum rs = reflectance_spectrum(r_->evaluate(ctx) * scale_, lambda);
-    const Spectrum ts = reflectance_spectrum(t_->evaluate(ctx) * scale_, lambda);
+    const Spectrum rs = reflectance_at(*r_, ctx, lambda, scale_);
+    const Spectrum ts = reflectance_at(*t_, ctx, lambda, scale_);
     if (rs.is_black() && ts.is_black()) return nullptr;
     return scratch.make<DiffuseTransmissionBsdf>(rs, ts);
 }

@@ -33,17 +33,29 @@ class CheckerboardTexture final : public Texture<T> {
         : texture_from_render_(texture_from_render), tex1_(std::move(tex1)),
           tex2_(std::move(tex2)) {}
     T evaluate(const TextureEvalContext& ctx) const override {
-        const float w = texture_from_render_
-                            ? checkerboard_weight_3d(texture_from_render_->point(ctx.p),
-                                                     texture_from_render_->vector(ctx.dpdx),
-                                                     texture_from_render_->vector(ctx.dpdy))
-                            : checkerboard_weight(mapping_.map(ctx));
+        const float w = weight(ctx);
         const T t1 = w != 1 ? tex1_->evaluate(ctx) : T(0);
         const T t2 = w != 0 ? tex2_->evaluate(ctx) : T(0);
         return t1 * (1 - w) + t2 * w;
     }
+    sampled_t<T> at_wavelengths(const TextureEvalContext& ctx, const SampledWavelengths& lambda,
+                                ColorRole role) const override {
+        using S = sampled_t<T>;
+        const float w = weight(ctx);
+        const S t1 = w != 1 ? tex1_->at_wavelengths(ctx, lambda, role) : S(0);
+        const S t2 = w != 0 ? tex2_->at_wavelengths(ctx, lambda, role) : S(0);
+        return t1 * (1 - w) + t2 * w;
+    }
+    bool has_spectrum() const override { return tex1_->has_spectrum() || tex2_->has_spectrum(); }
 
   private:
+    float weight(const TextureEvalContext& ctx) const {
+        return texture_from_render_ ? checkerboard_weight_3d(texture_from_render_->point(ctx.p),
+                                                             texture_from_render_->vector(ctx.dpdx),
+                                                             texture_from_render_->vector(ctx.dpdy))
+                                    : checkerboard_weight(mapping_.map(ctx));
+    }
+
     TextureMapping2D mapping_;
     std::optional<Transform> texture_from_render_; // set for the 3D checkerboard
     std::shared_ptr<const Texture<T>> tex1_, tex2_;

@@ -25,9 +25,18 @@ class MixTexture final : public Texture<T> {
         const T t2 = a != 0 ? tex2_->evaluate(ctx) : T(0);
         return t1 * (1 - a) + t2 * a;
     }
+    sampled_t<T> at_wavelengths(const TextureEvalContext& ctx, const SampledWavelengths& lambda,
+                                ColorRole role) const override {
+        using S = sampled_t<T>;
+        const float a = amount_->evaluate(ctx);
+        const S t1 = a != 1 ? tex1_->at_wavelengths(ctx, lambda, role) : S(0);
+        const S t2 = a != 0 ? tex2_->at_wavelengths(ctx, lambda, role) : S(0);
+        return t1 * (1 - a) + t2 * a;
+    }
     bool is_constant() const override {
         return tex1_->is_constant() && tex2_->is_constant() && amount_->is_constant();
     }
+    bool has_spectrum() const override { return tex1_->has_spectrum() || tex2_->has_spectrum(); }
 
   private:
     std::shared_ptr<const Texture<T>> tex1_, tex2_;
@@ -47,6 +56,15 @@ class DirectionMixTexture final : public Texture<T> {
         const T t2 = a != 1 ? tex2_->evaluate(ctx) : T(0);
         return t1 * a + t2 * (1 - a);
     }
+    sampled_t<T> at_wavelengths(const TextureEvalContext& ctx, const SampledWavelengths& lambda,
+                                ColorRole role) const override {
+        using S = sampled_t<T>;
+        const float a = std::abs(dot(ctx.n, dir_));
+        const S t1 = a != 0 ? tex1_->at_wavelengths(ctx, lambda, role) : S(0);
+        const S t2 = a != 1 ? tex2_->at_wavelengths(ctx, lambda, role) : S(0);
+        return t1 * a + t2 * (1 - a);
+    }
+    bool has_spectrum() const override { return tex1_->has_spectrum() || tex2_->has_spectrum(); }
 
   private:
     std::shared_ptr<const Texture<T>> tex1_, tex2_;

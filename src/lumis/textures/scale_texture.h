@@ -17,7 +17,13 @@ class ScaleTexture final : public Texture<T> {
         const float s = scale_->evaluate(ctx);
         return s == 0 ? T(0) : tex_->evaluate(ctx) * s;
     }
+    sampled_t<T> at_wavelengths(const TextureEvalContext& ctx, const SampledWavelengths& lambda,
+                                ColorRole role) const override {
+        const float s = scale_->evaluate(ctx);
+        return s == 0 ? sampled_t<T>(0) : tex_->at_wavelengths(ctx, lambda, role) * s;
+    }
     bool is_constant() const override { return tex_->is_constant() && scale_->is_constant(); }
+    bool has_spectrum() const override { return tex_->has_spectrum(); }
 
   private:
     std::shared_ptr<const Texture<T>> tex_;

@@ -27,6 +27,7 @@
 #include "lumis/math/named_spectra.h"
 #include "lumis/math/spectrum_to_rgb.h"
 #include "lumis/scene/pbrt/scene_builder.h"
+#include "lumis/textures/scene_spectrum_texture.h"
 
 namespace lumis::pbrt {
 
@@ -98,6 +99,26 @@ bool SceneBuilder::textured(const ParamList& params,
         if (s != spectrum_textures_.end() && !s->second->is_constant()) return true;
     }
     return false;
+}
+
+bool SceneBuilder::holds_spectrum(const ParamList& params, std::initializer_list<const char*> names,
+                                  bool values) const {
+    for (const char* name : names) {
+        const Param* p = params.find(name);
+        if (!p) continue;
+        if (values && (p->type == ParamType::spectrum || p->type == ParamType::blackbody))
+            return true;
+        if (p->type != ParamType::texture) continue;
+        const auto s = spectrum_textures_.find(p->strings[0]);
+        if (s != spectrum_textures_.end() && s->second->has_spectrum()) return true;
+    }
+    return false;
+}
+
+std::shared_ptr<const SpectrumTexture> SceneBuilder::copper_texture(const char* name) {
+    const PiecewiseLinearSpectrum& table = *named_spectrum(name);
+    return std::make_shared<SceneSpectrumTexture>(SceneSpectrum::named(table),
+                                                  reflectance_to_rgb(table));
 }
 
 std::shared_ptr<const Material> SceneBuilder::bump_mapped(std::shared_ptr<const Material> material,
@@ -231,7 +252,9 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
     if (textured(params, {"roughness", "uroughness", "vroughness", "thickness", "g", "albedo",
                           "reflectance", "interface.roughness", "interface.uroughness",
                           "interface.vroughness", "conductor.eta", "conductor.k",
-                          "conductor.roughness", "conductor.uroughness", "conductor.vroughness"}))
+                          "conductor.roughness", "conductor.uroughness", "conductor.vroughness"}) ||
+        holds_spectrum(params, {"albedo", "reflectance"}) ||
+        holds_spectrum(params, {"conductor.eta", "conductor.k"}, false))
         return make_textured_coated_material(type, params, loc);
     LayerParams layer;
     layer.thickness = float_param(params, "thickness", loc).value_or(0.01f);
@@ -324,8 +347,10 @@ SceneBuilder::make_textured_coated_material(const std::string& type, const Param
     base.roughness = roughness_textures(params, "conductor.", loc);
     base.reflectance = spectrum_texture_param(params, "reflectance", false, loc);
     if (!base.reflectance) {
-        base.eta = rgb("conductor.eta", true, reflectance_to_rgb(*named_spectrum("metal-Cu-eta")));
-        base.k = rgb("conductor.k", true, reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
+        base.eta = spectrum_texture_param(params, "conductor.eta", true, loc);
+        base.k = spectrum_texture_param(params, "conductor.k", true, loc);
+        if (!base.eta) base.eta = copper_texture("metal-Cu-eta");
+        if (!base.k) base.k = copper_texture("metal-Cu-k");
     }
     return std::make_shared<CoatedConductorMaterial>(coat, base);
 }
@@ -336,22 +361,24 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
     const std::string where = fmt::format("Material \"{}\"", type);
     MaterialResult result;
     try {
-        if (type == "diffuse" && textured(params, {"reflectance"})) {
+        if (type == "diffuse" &&
+            (textured(params, {"reflectance"}) || holds_spectrum(params, {"reflectance"}))) {
             result.material = std::make_shared<DiffuseMaterial>(
                 spectrum_texture_param(params, "reflectance", false, loc));
         } else if (type == "diffuse") {
             const Rgb r = spectrum_param(params, "reflectance", false, loc).value_or(Rgb(0.5f));
             result.material = std::make_shared<DiffuseMaterial>(r);
-        } else if (type == "conductor" && textured(params, {"eta", "k", "reflectance", "roughness",
-                                                            "uroughness", "vroughness"})) {
+        } else if (type == "conductor" && (textured(params, {"eta", "k", "reflectance", "roughness",
+                                                             "uroughness", "vroughness"}) ||
+                                           holds_spectrum(params, {"reflectance"}) ||
+                                           holds_spectrum(params, {"eta", "k"}, false))) {
             ConductorInputs in;
             in.roughness = roughness_textures(params, "", loc);
             in.reflectance = spectrum_texture_param(params, "reflectance", false, loc);
             in.eta = spectrum_texture_param(params, "eta", true, loc);
             in.k = spectrum_texture_param(params, "k", true, loc);
-            if (!in.eta)
-                in.eta = constant_texture(reflectance_to_rgb(*named_spectrum("metal-Cu-eta")));
-            if (!in.k) in.k = constant_texture(reflectance_to_rgb(*named_spectrum("metal-Cu-k")));
+            if (!in.eta) in.eta = copper_texture("metal-Cu-eta");
+            if (!in.k) in.k = copper_texture("metal-Cu-k");
             result.material = std::make_shared<ConductorMaterial>(in);
         } else if (type == "conductor") {
             const MicrofacetDistribution d = constant_roughness(params, "", loc);
@@ -380,11 +407,15 @@ SceneBuilder::MaterialResult SceneBuilder::make_material(const std::string& type
                 result.interface = true;
             } else if (type == "dielectric" &&
                        textured(params, {"roughness", "uroughness", "vroughness"})) {
-                result.material =
-                    std::make_shared<DielectricMaterial>(eta, roughness_textures(params, "", loc));
+                result.material = std::make_shared<DielectricMaterial>(
+                    eta, roughness_textures(params, "", loc), spectrum_table(params, "eta"));
             } else if (type == "thindielectric") {
+                ThinDielectricBsdf sheet(eta);
+                // η given as a spectrum: --spectral follows λ_0 past the sheet, as pbrt-v4 does.
+                if (const auto table = spectrum_table(params, "eta"))
+                    sheet = sheet.with_dispersion(*table);
                 result.material =
-                    std::make_shared<BsdfMaterial>(std::make_shared<ThinDielectricBsdf>(eta));
+                    std::make_shared<BsdfMaterial>(std::make_shared<ThinDielectricBsdf>(sheet));
             } else {
                 DielectricBsdf glass(eta, constant_roughness(params, "", loc));
                 // η given as a spectrum (glass-BK7, …): --spectral renders the dispersion.

@@ -18,6 +18,7 @@
 #include "lumis/textures/image_texture.h"
 #include "lumis/textures/mix_texture.h"
 #include "lumis/textures/scale_texture.h"
+#include "lumis/textures/scene_spectrum_texture.h"
 
 namespace lumis::pbrt {
 
@@ -94,7 +95,11 @@ SceneBuilder::spectrum_texture_param(const ParamList& params, const std::string&
     const Param* p = params.find(name);
     if (!p) return nullptr;
     if (p->type == ParamType::texture) return named_spectrum_texture(*p);
-    return constant_texture(*spectrum_param(params, name, unbounded, loc));
+    const Rgb rgb = *spectrum_param(params, name, unbounded, loc);
+    // A spectrum stays one for the spectral mode; RGB mode reads its reduction.
+    if (auto table = spectrum_table(*p))
+        return std::make_shared<SceneSpectrumTexture>(std::move(*table), rgb);
+    return constant_texture(rgb);
 }
 
 std::shared_ptr<const TextureFile> SceneBuilder::texture_file(const std::string& name,

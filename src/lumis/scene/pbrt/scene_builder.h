@@ -204,6 +204,13 @@ class SceneBuilder final : public ParserTarget {
                                                 const ParamList& params, const FileLocation& loc);
     // True if one of the parameters names a texture that varies over the surface.
     bool textured(const ParamList& params, std::initializer_list<const char*> names) const;
+    // True if one of the parameters is a spectrum (or blackbody; unless `values` is false), or
+    // names a texture holding one (Texture::has_spectrum): a material that keeps it for the
+    // spectral mode is then built per point.
+    bool holds_spectrum(const ParamList& params, std::initializer_list<const char*> names,
+                        bool values = true) const;
+    // pbrt-v4's default conductor, copper, as a constant texture of its η or k table.
+    static std::shared_ptr<const SpectrumTexture> copper_texture(const char* name);
     // pbrt_lights.cpp
     void add_light(const std::string& type, const ParamList& params, const FileLocation& loc);
     void add_infinite_light(const ParamList& params, float scale, const FileLocation& loc);
