@@ -42,21 +42,21 @@ DielectricBsdf DielectricBsdf::with_dispersion(SceneSpectrum eta) const {
     return d;
 }
 
-DielectricBsdf DielectricBsdf::at_wavelength_0(const SceneSpectrum& eta, float fallback,
-                                               const MicrofacetDistribution& distribution,
-                                               const SampledWavelengths& lambda) {
+const DielectricBsdf* DielectricBsdf::at_wavelength_0(const SceneSpectrum& eta, float fallback,
+                                                      const MicrofacetDistribution& distribution,
+                                                      const SampledWavelengths& lambda,
+                                                      ScratchBuffer& scratch) {
     float e = eta(lambda.lambda(0));
-    if (e == 1 || !(e > 0) || !std::isfinite(e)) e = fallback;
-    DielectricBsdf d(e, distribution);
-    d.dispersive_ = true;
+    if (e == 1 || !(e > 0)) e = fallback;
+    auto* d = scratch.make<DielectricBsdf>(e, distribution);
+    d->dispersive_ = true;
     return d;
 }
 
 const Bsdf* DielectricBsdf::at_wavelengths(const SampledWavelengths& lambda,
                                            ScratchBuffer& scratch) const {
     if (!eta_spectrum_) return this;
-    return scratch.make<DielectricBsdf>(
-        at_wavelength_0(*eta_spectrum_, eta_, distribution_, lambda));
+    return at_wavelength_0(*eta_spectrum_, eta_, distribution_, lambda, scratch);
 }
 
 BsdfEval DielectricBsdf::eval_pdf(Vec3 wo, Vec3 wi) const {

@@ -63,11 +63,13 @@ class DielectricBsdf final : public Bsdf {
                                ScratchBuffer& scratch) const override;
     // The same dielectric with η(λ) (glass-BK7, …): RGB mode keeps the one η it was built with.
     DielectricBsdf with_dispersion(SceneSpectrum eta) const;
-    // The dielectric of η(λ_0) at a spectral sample, flagged kBsdfDispersive; a table reading 1
-    // (or nothing) at λ_0 has no interface there, and takes `fallback` (RGB mode's η) instead.
-    static DielectricBsdf at_wavelength_0(const SceneSpectrum& eta, float fallback,
-                                          const MicrofacetDistribution& distribution,
-                                          const SampledWavelengths& lambda);
+    // The dielectric of η(λ_0) of the spectrum `eta` at a spectral sample, built in `scratch` and
+    // flagged kBsdfDispersive; a table reading 1 (or nothing) at λ_0 has no interface there, and
+    // takes `fallback` (RGB mode's η) instead.
+    static const DielectricBsdf* at_wavelength_0(const SceneSpectrum& eta, float fallback,
+                                                 const MicrofacetDistribution& distribution,
+                                                 const SampledWavelengths& lambda,
+                                                 ScratchBuffer& scratch);
     // Reflected plus transmitted energy is at most 1 (before the 1/η'² of radiance).
     float albedo_estimate() const override { return 1.0f; }
     std::string describe() const override;

@@ -47,8 +47,9 @@ const Bsdf* CoatedConductorMaterial::bsdf(const SurfaceInteraction& si,
         eta = map_lanes(e, [](float x) { return std::max(x, 1e-4f); });
         k = unbounded_at(*conductor_.k, ctx, lambda);
     }
-    const float inv = 1 / coat_.eta;
-    const ConductorBsdf base(conductor_.roughness.at(ctx), eta * inv, k * inv);
+    // Divided, not multiplied by 1/η, as pbrt-v4 does and as the pbrt reader's constant coated
+    // conductor does, so that one of constant (or spectral) inputs renders the same bits.
+    const ConductorBsdf base(conductor_.roughness.at(ctx), eta / coat_.eta, k / coat_.eta);
     return scratch.make<CoatedConductorBsdf>(make_coated_conductor(
         DielectricBsdf(coat_.eta, coat_.roughness.at(ctx)), base, coat_.layer_at(ctx, lambda)));
 }

@@ -8,8 +8,7 @@ const Bsdf* DielectricMaterial::bsdf(const SurfaceInteraction& si, const Sampled
                                      ScratchBuffer& scratch) const {
     const MicrofacetDistribution d = roughness_.at(TextureEvalContext(si));
     if (eta_spectrum_ && lambda.spectral()) [[unlikely]]
-        return scratch.make<DielectricBsdf>(
-            DielectricBsdf::at_wavelength_0(*eta_spectrum_, eta_, d, lambda));
+        return DielectricBsdf::at_wavelength_0(*eta_spectrum_, eta_, d, lambda, scratch);
     return scratch.make<DielectricBsdf>(eta_, d);
 }
 

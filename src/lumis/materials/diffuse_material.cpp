@@ -20,20 +20,21 @@ DiffuseMaterial::DiffuseMaterial(Rgb reflectance)
 
 DiffuseMaterial::DiffuseMaterial(std::shared_ptr<const SpectrumTexture> reflectance)
     : reflectance_(std::move(reflectance)) {
-    if (reflectance_->is_constant() && !reflectance_->has_spectrum()) {
+    if (reflectance_->is_constant()) {
         const Rgb c = reflectance_->evaluate({});
         constant_ =
             Rgb(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f));
+        constant_spectrum_ = reflectance_->has_spectrum();
     }
 }
 
 ShadingPoint DiffuseMaterial::shade(const SurfaceInteraction& si, const SampledWavelengths& lambda,
                                     ScratchBuffer& scratch) const {
     Spectrum r;
-    if (constant_)
+    if (constant_spectrum_ && lambda.spectral()) [[unlikely]]
+        r = reflectance_at(*reflectance_, {}, lambda); // a scene spectrum, at the wavelengths
+    else if (constant_)
         r = to_spectrum(*constant_, lambda, ColorRole::reflectance);
-    else if (reflectance_->is_constant()) // a scene spectrum, in RGB mode its reduction
-        r = reflectance_at(*reflectance_, {}, lambda);
     else
         r = reflectance_at(*reflectance_, TextureEvalContext(si), lambda);
     // A black surface reflects nothing: the path ends there without drawing a direction.

@@ -33,9 +33,11 @@ class DiffuseMaterial final : public Material {
 
   private:
     std::shared_ptr<const SpectrumTexture> reflectance_;
-    // A constant RGB reflectance, read once: shading skips the texture (as fast as a fixed
-    // colour). Not for a scene spectrum, which spectral mode samples at each point.
+    // A constant reflectance, read once: shading skips the texture (as fast as a fixed colour).
+    // For a scene spectrum (constant_spectrum_) this is its reduction, which only RGB mode
+    // uses; spectral mode samples the table.
     std::optional<Rgb> constant_;
+    bool constant_spectrum_ = false;
 };
 
 } // namespace lumis
