@@ -26,9 +26,9 @@ const Bsdf* ThinDielectricBsdf::at_wavelengths(const SampledWavelengths& lambda,
                                                ScratchBuffer& scratch) const {
     if (!eta_spectrum_) return this;
     float eta = (*eta_spectrum_)(lambda.lambda(0));
-    // pbrt-v4 takes 1 where the table reads nothing; a sheet of η 1 is invisible, and the one
-    // of RGB mode is as good a stand-in.
-    if (!(eta > 0) || !std::isfinite(eta)) eta = eta_;
+    // Where the table reads nothing (0) pbrt-v4 takes η = 1, an invisible sheet; lumis keeps
+    // RGB mode's η there, as the dielectric does.
+    if (!(eta > 0)) eta = eta_;
     auto* d = scratch.make<ThinDielectricBsdf>(eta);
     d->dispersive_ = true;
     return d;
