@@ -24,13 +24,19 @@ DiffuseMaterial::DiffuseMaterial(std::shared_ptr<const SpectrumTexture> reflecta
         const Rgb c = reflectance_->evaluate({});
         constant_ =
             Rgb(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f));
+        constant_spectrum_ = reflectance_->has_spectrum();
     }
 }
 
 ShadingPoint DiffuseMaterial::shade(const SurfaceInteraction& si, const SampledWavelengths& lambda,
                                     ScratchBuffer& scratch) const {
-    const Spectrum r = constant_ ? to_spectrum(*constant_, lambda, ColorRole::reflectance)
-                                 : reflectance_at(*reflectance_, TextureEvalContext(si), lambda);
+    Spectrum r;
+    if (constant_spectrum_ && lambda.spectral()) [[unlikely]]
+        r = reflectance_at(*reflectance_, {}, lambda); // a scene spectrum, at the wavelengths
+    else if (constant_)
+        r = to_spectrum(*constant_, lambda, ColorRole::reflectance);
+    else
+        r = reflectance_at(*reflectance_, TextureEvalContext(si), lambda);
     // A black surface reflects nothing: the path ends there without drawing a direction.
     if (r.max_component() == 0) return {nullptr, si.ns};
     return {scratch.make<Lambert>(r), si.ns};
