@@ -1,10 +1,9 @@
 // pbrt-v4's Texture directive: float and spectrum textures evaluated at each shading point
 // (textures/): constant, scale, mix, directionmix, checkerboard (2D and 3D), bilerp and
 // imagemap, with pbrt-v4's parameter names and defaults (https://pbrt.org/fileformat-v4,
-// "Textures"). A parameter of a
+// "Textures"), and the procedural ones (pbrt_procedural_textures.cpp). A parameter of a
 // material or shape that names a texture reads it per point; one given as a value is a constant
-// texture. The procedural textures pbrt-v4 also has (fbm, wrinkled, windy, marble, dots) and ptex
-// are not supported yet: each stands for a constant, with a warning.
+// texture. ptex is not supported yet: it stands for a constant, with a warning.
 #include <cctype>
 #include <filesystem>
 
@@ -12,6 +11,7 @@
 
 #include "lumis/image/texture_file.h"
 #include "lumis/math/error.h"
+#include "lumis/scene/pbrt/pbrt_procedural_textures.h"
 #include "lumis/scene/pbrt/scene_builder.h"
 #include "lumis/textures/bilerp_texture.h"
 #include "lumis/textures/checkerboard_texture.h"
@@ -178,7 +178,9 @@ std::shared_ptr<const Texture<T>> SceneBuilder::make_texture(const std::string& 
         p.invert = params.get_bool("invert", false);
         return std::make_shared<ImageTexture<T>>(texture_file(name, options, loc), p);
     }
-    return nullptr;
+    return procedural_texture<T>(
+        c, params, render_from_texture, loc,
+        {input, [&] { return texture_mapping(params, render_from_texture); }});
 }
 
 void SceneBuilder::texture(const std::string& name, const std::string& value_type,
