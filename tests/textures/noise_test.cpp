@@ -114,6 +114,17 @@ TEST(PerlinNoise, MeanEstimateIsZero) {
     EXPECT_GT(sd, 0.2);
 }
 
+TEST(PerlinNoise, TakesAnyCoordinate) {
+    // Beyond 2³⁰ coordinates are reduced modulo 2³⁰ (as pbrt-v4 does) so the cell index fits an
+    // int; infinity, which an octave's frequency reaches after ~128 octaves, reads 0.
+    EXPECT_EQ(perlin_noise(Vec3(3e9f, 0.25f, 0)), perlin_noise(Vec3(852516352.0f, 0.25f, 0)));
+    EXPECT_EQ(perlin_noise(Vec3(INFINITY, 0.25f, 0)), 0);
+    EXPECT_EQ(perlin_noise(Vec3(0.25f, NAN, 0)), 0);
+    const float many = fbm(Vec3(0.3f, 0.2f, 0.1f), {}, {}, 0.5f, 300);
+    EXPECT_TRUE(std::isfinite(many));
+    EXPECT_NEAR(many, fbm(Vec3(0.3f, 0.2f, 0.1f), {}, {}, 0.5f, 40), 1e-6f); // ω³⁰⁰ adds nothing
+}
+
 TEST(FBm, OneOctaveIsTheNoise) {
     Uniform u(4);
     for (int i = 0; i < 100; ++i) {

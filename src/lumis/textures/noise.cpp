@@ -62,10 +62,15 @@ float smooth_step(float x, float a, float b) {
 float perlin_noise(Vec3 p) {
     // The table repeats every 256 cells; reducing first keeps the cell index within an int
     // for coordinates too large for one (as pbrt-v4 does, modulo 2³⁰).
+    // fmod is the identity below 2³⁰ and costs a third of the noise: only call it above. A
+    // point at infinity (an octave's frequency overflowing) has no cell.
     constexpr float kWrap = float(1 << 30);
-    // A point at infinity (an octave's frequency overflowing) has no cell.
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return 0;
-    p = {std::fmod(p.x, kWrap), std::fmod(p.y, kWrap), std::fmod(p.z, kWrap)};
+    for (int axis = 0; axis < 3; ++axis) {
+        if (!(std::abs(p[axis]) < kWrap)) {
+            if (!std::isfinite(p[axis])) return 0;
+            p[axis] = std::fmod(p[axis], kWrap);
+        }
+    }
     const int ix = int(std::floor(p.x)), iy = int(std::floor(p.y)), iz = int(std::floor(p.z));
     const Vec3 d(p.x - float(ix), p.y - float(iy), p.z - float(iz));
     const int x = ix & 255, y = iy & 255, z = iz & 255;
