@@ -148,7 +148,8 @@ TEST(FBm, SumsItsOctavesAsTheFootprintAllows) {
     // The larger of the two footprints counts; a footprint of a whole cell leaves nothing.
     EXPECT_NEAR(fbm(p, {}, d, 0.6f, 4), n0 + 0.3f * n1, 1e-6f);
     EXPECT_EQ(fbm(p, Vec3(0, 1, 0), {}, 0.6f, 4), 0);
-    EXPECT_EQ(fbm_octaves({}, {}, 7), 7); // zero footprint: every octave
+    EXPECT_EQ(fbm_octaves({}, {}, 7), 7);              // zero footprint: every octave
+    EXPECT_EQ(fbm_octaves(Vec3(NAN, 0, 0), {}, 7), 7); // and a degenerate one likewise
 }
 
 TEST(Turbulence, IsNonNegativeAndMatchesItsSum) {

@@ -88,8 +88,10 @@ float perlin_noise(Vec3 p) {
 
 float fbm_octaves(Vec3 dpdx, Vec3 dpdy, int max_octaves) {
     const float len2 = std::max(length_squared(dpdx), length_squared(dpdy));
-    // log₂(0) = −∞: a zero footprint resolves every octave.
-    return std::clamp(-1 - std::log2(len2) / 2, 0.0f, float(max_octaves));
+    // log₂(0) = −∞: a zero footprint resolves every octave; so does one that is not a number
+    // (a degenerate footprint carries no information, as a zero one).
+    const float n = -1 - std::log2(len2) / 2;
+    return std::isnan(n) ? float(max_octaves) : std::clamp(n, 0.0f, float(max_octaves));
 }
 
 float fbm(Vec3 p, Vec3 dpdx, Vec3 dpdy, float omega, int max_octaves) {

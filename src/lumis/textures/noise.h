@@ -19,9 +19,11 @@ inline float perlin_noise(float x, float y, float z = 0.5f) { return perlin_nois
 
 // The number of octaves the footprint resolves, in [0, max_octaves]: octave i has frequency
 // ≈ 2ⁱ, which a pixel spanning |∂p| resolves while 2ⁱ < 1/(2|∂p|), i.e. i < −1 − log₂|∂p|.
+// max_octaves ≥ 0.
 float fbm_octaves(Vec3 dpdx, Vec3 dpdy, int max_octaves);
 
-// ω is pbrt-v4's "roughness": each octave's amplitude relative to the one before.
+// ω is pbrt-v4's "roughness": each octave's amplitude relative to the one before;
+// max_octaves ≥ 0.
 float fbm(Vec3 p, Vec3 dpdx, Vec3 dpdy, float omega, int max_octaves);
 float turbulence(Vec3 p, Vec3 dpdx, Vec3 dpdy, float omega, int max_octaves);
 
