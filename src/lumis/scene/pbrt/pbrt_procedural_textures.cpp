@@ -24,24 +24,24 @@ int octaves_param(const ParamList& params) {
 
 float roughness_param(const ParamList& params) { return float(params.get_float("roughness", 0.5)); }
 
+// Parameters are read into locals, in pbrt-v4's order, so that of two bad ones the same is
+// reported whatever order a compiler evaluates arguments in.
 std::shared_ptr<const FloatTexture> float_procedural(const std::string& c, const ParamList& params,
                                                      const TextureMapping3D& mapping) {
-    if (c == "fbm")
-        return std::make_shared<FBmTexture>(mapping, octaves_param(params),
-                                            roughness_param(params));
-    if (c == "wrinkled")
-        return std::make_shared<WrinkledTexture>(mapping, octaves_param(params),
-                                                 roughness_param(params));
-    return std::make_shared<WindyTexture>(mapping);
+    if (c == "windy") return std::make_shared<WindyTexture>(mapping);
+    const int octaves = octaves_param(params);
+    const float omega = roughness_param(params);
+    if (c == "fbm") return std::make_shared<FBmTexture>(mapping, octaves, omega);
+    return std::make_shared<WrinkledTexture>(mapping, octaves, omega);
 }
 
 std::shared_ptr<const SpectrumTexture> marble(const ParamList& params,
                                               const TextureMapping3D& mapping) {
     const int octaves = octaves_param(params);
     const float omega = roughness_param(params);
-    return std::make_shared<MarbleTexture>(mapping, octaves, omega,
-                                           float(params.get_float("scale", 1)),
-                                           float(params.get_float("variation", 0.2)));
+    const float scale = float(params.get_float("scale", 1));
+    const float variation = float(params.get_float("variation", 0.2));
+    return std::make_shared<MarbleTexture>(mapping, octaves, omega, scale, variation);
 }
 
 } // namespace
@@ -53,7 +53,7 @@ std::shared_ptr<const Texture<T>> procedural_texture(const std::string& c, const
                                                      const TextureInputs<T>& inputs) {
     constexpr bool spectrum = std::is_same_v<T, Rgb>;
     if (c == "dots") {
-        // The mapping first: pbrt-v4 reads it before the two textures.
+        // The mapping first, as pbrt-v4 reads it (the order its errors come in).
         const TextureMapping2D mapping = inputs.mapping_2d();
         return std::make_shared<DotsTexture<T>>(mapping, inputs.input("inside", 1),
                                                 inputs.input("outside", 0));
