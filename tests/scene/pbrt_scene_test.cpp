@@ -229,6 +229,23 @@ AttributeEnd
     EXPECT_GT(L.r, L.b); // 3000 K is orange
 }
 
+// A narrow band (here 500–510 nm, a green outside the sRGB gamut) reduces to an RGB with a
+// negative channel; the light loads, emitting that colour clipped to the gamut in RGB mode.
+TEST_F(PbrtScene, AnOutOfGamutSpectralLightIsClippedNotRefused) {
+    const auto scene = load(kCamera + R"(
+AreaLightSource "diffuse" "spectrum L" [ 490 0 495 1 510 1 515 0 ]
+Shape "sphere" "float radius" 0.5
+LightSource "point" "spectrum I" [ 490 0 495 1 510 1 515 0 ]
+)");
+    ASSERT_EQ(scene->lights().size(), 2u);
+    const auto* a = dynamic_cast<const DiffuseAreaLight*>(scene->lights()[0].get());
+    ASSERT_TRUE(a);
+    const Rgb L = a->radiance();
+    EXPECT_GE(std::min({L.r, L.g, L.b}), 0.0f);
+    EXPECT_EQ(L.r, 0.0f); // the channel the band's reduction makes negative
+    EXPECT_GT(L.g, 1.0f);
+}
+
 // Point, spot and distant lights given a blackbody keep it for --spectral: at sampled wavelengths
 // their emission goes as Planck's law (the ratio of any two lanes within 1e-4), not as the
 // smooth uplift of its RGB (off by several %); RGB mode sees the RGB.

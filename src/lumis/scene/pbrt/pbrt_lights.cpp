@@ -2,6 +2,7 @@
 // Colours are normalised as pbrt-v4 normalises them (lights.cpp, `scale /= SpectrumToPhotometric`):
 // an RGB colour is taken as written, a blackbody or a spectrum is scaled to luminance 1 before
 // `scale`; `power` and `illuminance` then set the scale as pbrt-v4 defines them.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -27,6 +28,12 @@ Error error_at(const FileLocation& loc, const std::string& message) {
     return Error(loc.file, loc.line, loc.column, message);
 }
 
+// A spectral colour outside the sRGB gamut (a narrow band, a very low temperature) has negative
+// channels, which no light may emit: RGB mode clips them to 0 (--spectral keeps the spectrum).
+Rgb clipped_to_gamut(Rgb c) {
+    return {std::max(0.0f, c.r), std::max(0.0f, c.g), std::max(0.0f, c.b)};
+}
+
 // An emission colour: rgb as written; blackbody and spectra at luminance 1. None when absent.
 std::optional<Rgb> illuminant(const ParamList& params, const std::string& name) {
     const Param* p = params.find(name);
@@ -39,13 +46,13 @@ std::optional<Rgb> illuminant(const ParamList& params, const std::string& name) 
         return c;
     }
     case ParamType::blackbody:
-        return blackbody_rgb(p->numbers[0]);
+        return clipped_to_gamut(blackbody_rgb(p->numbers[0]));
     case ParamType::spectrum:
         if (!p->numbers.empty())
-            return illuminant_to_rgb(
-                PiecewiseLinearSpectrum::from_pairs(p->numbers, p->location.str()));
+            return clipped_to_gamut(illuminant_to_rgb(
+                PiecewiseLinearSpectrum::from_pairs(p->numbers, p->location.str())));
         if (const PiecewiseLinearSpectrum* s = named_spectrum(p->strings[0]))
-            return illuminant_to_rgb(*s);
+            return clipped_to_gamut(illuminant_to_rgb(*s));
         throw error_at(p->location, fmt::format("unknown named spectrum '{}' (known: {})",
                                                 p->strings[0], named_spectrum_list()));
     default:
