@@ -123,6 +123,55 @@ void disk_occluded(const RTCOccludedFunctionNArguments* args) {
             RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
 }
 
+using PatchData = EmbreeScene::PatchData;
+
+void patch_bounds(const RTCBoundsFunctionArguments* args) {
+    const auto* data = static_cast<const PatchData*>(args->geometryUserPtr);
+    const Bounds3 b = data->mesh->patch_bounds(args->primID);
+    *args->bounds_o = RTCBounds{b.lo.x, b.lo.y, b.lo.z, 0, b.hi.x, b.hi.y, b.hi.z, 0};
+}
+
+// The patch's nearest crossing along r that its filter accepts.
+std::optional<BilinearPatchMesh::PatchHit> patch_hit(const PatchData& data, const Ray& r,
+                                                     unsigned geom, unsigned prim) {
+    BilinearPatchMesh::PatchHit h[2];
+    const int n = data.mesh->intersect(prim, r, h);
+    for (int k = 0; k < n; ++k)
+        if (!data.filter ||
+            data.filter->accept(r, GeometryHit{h[k].t, geom, prim, h[k].uv.x, h[k].uv.y}))
+            return h[k];
+    return std::nullopt;
+}
+
+void patch_intersect(const RTCIntersectFunctionNArguments* args) {
+    const auto* data = static_cast<const PatchData*>(args->geometryUserPtr);
+    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const auto h = patch_hit(*data, ray_from_n(rays, args->N, i), args->geomID, args->primID);
+        if (!h) continue;
+        // Embree does not read the normal of a user geometry's hit; lumis computes its own.
+        RTCRayN_tfar(rays, args->N, i) = h->t;
+        RTCHitN_Ng_x(hits, args->N, i) = 0;
+        RTCHitN_Ng_y(hits, args->N, i) = 0;
+        RTCHitN_Ng_z(hits, args->N, i) = 1;
+        RTCHitN_u(hits, args->N, i) = h->uv.x;
+        RTCHitN_v(hits, args->N, i) = h->uv.y;
+        RTCHitN_primID(hits, args->N, i) = args->primID;
+        RTCHitN_geomID(hits, args->N, i) = args->geomID;
+        RTCHitN_instID(hits, args->N, i, 0) = args->context->instID[0];
+    }
+}
+
+void patch_occluded(const RTCOccludedFunctionNArguments* args) {
+    const auto* data = static_cast<const PatchData*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i)
+        if (args->valid[i] == -1 &&
+            patch_hit(*data, ray_from_n(args->ray, args->N, i), args->geomID, args->primID))
+            RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+}
+
 // Embree's intersection and occlusion filter of a triangle mesh: a refused candidate is marked
 // invalid and traversal goes on. Embree has set the ray's tfar to the candidate's distance.
 void triangle_filter(const RTCFilterFunctionNArguments* args) {
@@ -140,11 +189,12 @@ void triangle_filter(const RTCFilterFunctionNArguments* args) {
     }
 }
 
-// A user geometry of one primitive (a sphere, a disk) whose callbacks read `data`.
+// A user geometry of `count` primitives (a sphere, a disk: one) whose callbacks read `data`.
 RTCGeometry new_user_geometry(RTCDevice device, void* data, RTCBoundsFunction bounds,
-                              RTCIntersectFunctionN intersect, RTCOccludedFunctionN occluded) {
+                              RTCIntersectFunctionN intersect, RTCOccludedFunctionN occluded,
+                              unsigned count = 1) {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(g, 1);
+    rtcSetGeometryUserPrimitiveCount(g, count);
     rtcSetGeometryUserData(g, data);
     rtcSetGeometryBoundsFunction(g, bounds, nullptr);
     rtcSetGeometryIntersectFunction(g, intersect);
@@ -249,6 +299,18 @@ unsigned EmbreeScene::add_disk(const Disk& disk, unsigned object) {
         device_, into,
         new_user_geometry(device_, disks_.back().get(), disk_bounds, disk_intersect, disk_occluded),
         "adding a disk");
+}
+
+unsigned EmbreeScene::add_patches(std::shared_ptr<const BilinearPatchMesh> mesh,
+                                  const HitFilter* filter, unsigned object) {
+    RTCScene into = target(object);
+    mesh->validate();
+    const auto count = unsigned(mesh->patch_count());
+    patches_.push_back(std::make_unique<PatchData>(PatchData{std::move(mesh), filter}));
+    return attach(device_, into,
+                  new_user_geometry(device_, patches_.back().get(), patch_bounds, patch_intersect,
+                                    patch_occluded, count),
+                  "adding a bilinear patch mesh");
 }
 
 void EmbreeScene::commit() {

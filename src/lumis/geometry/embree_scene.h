@@ -1,7 +1,8 @@
 // The Embree scene: owns the Embree device and scene and answers the two ray queries every
 // integrator needs, closest hit and any hit (occlusion). Triangle meshes are Embree triangle
 // geometry; spheres and disks are Embree user geometry that calls Sphere::intersect_t and
-// Disk::intersect_t, so hit points and normals are exact rather than those of a tessellation.
+// Disk::intersect_t, so hit points and normals are exact rather than those of a tessellation;
+// bilinear patch meshes are one user geometry of one primitive per patch.
 // Embree's own header stays inside geometry/*.cpp: nothing above this layer sees an Embree type.
 //
 // Instancing (pbrt-v4's ObjectBegin/ObjectInstance, PBRT 4th ed., sec. 7.1.4): an object is a
@@ -17,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include "lumis/geometry/bilinear_patch.h"
 #include "lumis/geometry/disk.h"
 #include "lumis/geometry/sphere.h"
 #include "lumis/geometry/triangle_mesh.h"
@@ -41,7 +43,7 @@ struct GeometryHit {
     float t = 0;
     unsigned geometry_id = 0; // within the instanced object when instance_id is set
     unsigned primitive_id = 0;
-    float u = 0, v = 0;                 // barycentrics of a triangle's vertices 1 and 2
+    float u = 0, v = 0; // barycentrics of a triangle's vertices 1 and 2; a patch's (u, v)
     unsigned instance_id = kNoInstance; // the id add_instance returned, or kNoInstance
 };
 
@@ -75,6 +77,10 @@ class EmbreeScene {
     // A disk, as user geometry that calls Disk::intersect_t (no filter: alpha on disks is
     // tessellated, scene/pbrt/pbrt_shapes.cpp).
     unsigned add_disk(const Disk& disk, unsigned object = kTopLevel);
+    // A bilinear patch mesh, as user geometry that calls BilinearPatchMesh::intersect; primitive
+    // i is patch i. The scene keeps the mesh alive with it.
+    unsigned add_patches(std::shared_ptr<const BilinearPatchMesh> mesh,
+                         const HitFilter* filter = nullptr, unsigned object = kTopLevel);
     // A new, empty object; its shapes are added with its id.
     unsigned add_object();
     // Places `object` in the top-level scene by `render_from_object` (rounded to float, as Embree
@@ -106,6 +112,12 @@ class EmbreeScene {
         const HitFilter* filter;
     };
 
+    // What the patch callbacks read: the mesh and its filter (or null).
+    struct PatchData {
+        std::shared_ptr<const BilinearPatchMesh> mesh;
+        const HitFilter* filter;
+    };
+
   private:
     RTCSceneTy* target(unsigned object) const;
 
@@ -116,6 +128,7 @@ class EmbreeScene {
     // Stable storage for what the sphere and disk callbacks read, one per geometry.
     std::vector<std::unique_ptr<SphereData>> spheres_;
     std::vector<std::unique_ptr<Disk>> disks_;
+    std::vector<std::unique_ptr<PatchData>> patches_;
 };
 
 } // namespace lumis

@@ -75,10 +75,12 @@ class Shape {
         return pdf_solid_angle(ref, wi);
     }
 
-    // Area sampling seen from a receiver: a uniform point, its density converted to solid angle
-    // at ref.p; the density of a direction is that of the nearest point the ray meets.
+    // Area sampling seen from a receiver: sample_area's point, its density converted to solid
+    // angle at ref.p; the density of a direction is that of the nearest point the ray meets.
+    // pdf_by_area takes sample_area's density to be 1/A; a shape whose sample_area is not
+    // uniform (the bilinear patch) overrides it.
     std::optional<ShapeSample> sample_by_area(const Receiver& ref, Vec2 u) const;
-    float pdf_by_area(const Receiver& ref, Vec3 wi) const;
+    virtual float pdf_by_area(const Receiver& ref, Vec3 wi) const;
 };
 
 } // namespace lumis

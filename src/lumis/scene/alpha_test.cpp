@@ -25,6 +25,9 @@ bool AlphaTest::accept(const Ray& ray, const GeometryHit& hit) const {
         if (mesh_) {
             mesh_->interaction(hit.primitive_id, hit.u, hit.v, ray, hit.t, si);
             mesh_->parametrise(si);
+        } else if (patches_) {
+            patches_->interaction(hit.primitive_id, {hit.u, hit.v}, ray, hit.t, si);
+            patches_->parametrise(si);
         } else {
             si = sphere_->interaction(ray, hit.t);
             sphere_->parametrise(si);

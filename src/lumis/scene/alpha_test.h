@@ -9,6 +9,7 @@
 
 #include <memory>
 
+#include "lumis/geometry/bilinear_patch.h"
 #include "lumis/geometry/embree_scene.h"
 #include "lumis/geometry/sphere.h"
 #include "lumis/geometry/triangle_mesh.h"
@@ -25,11 +26,16 @@ class AlphaTest final : public HitFilter {
     AlphaTest(std::shared_ptr<const TriangleMesh> mesh, std::shared_ptr<const Sphere> sphere,
               std::shared_ptr<const FloatTexture> alpha)
         : mesh_(std::move(mesh)), sphere_(std::move(sphere)), alpha_(std::move(alpha)) {}
+    // A bilinear patch mesh's (a hit's u, v are the patch's own).
+    AlphaTest(std::shared_ptr<const BilinearPatchMesh> patches,
+              std::shared_ptr<const FloatTexture> alpha)
+        : patches_(std::move(patches)), alpha_(std::move(alpha)) {}
     bool accept(const Ray& ray, const GeometryHit& hit) const override;
 
   private:
     std::shared_ptr<const TriangleMesh> mesh_;
     std::shared_ptr<const Sphere> sphere_;
+    std::shared_ptr<const BilinearPatchMesh> patches_;
     std::shared_ptr<const FloatTexture> alpha_;
 };
 

@@ -49,7 +49,7 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
     transformed->compute_face_normals();
     std::shared_ptr<const TriangleMesh> m = std::move(transformed);
     for (const Vec3& p : m->positions) bounds_.expand(p);
-    Geometry g{m, nullptr, nullptr, std::move(material), kNoLight, false};
+    Geometry g{m, nullptr, nullptr, nullptr, std::move(material), kNoLight, false};
     if (const auto rectangle = emission && emission->rectangle ? as_rectangle(*m) : std::nullopt) {
         // A rectangle is one light, sampled as a whole (geometry/rectangle.h): both triangles
         // emit through it.
@@ -81,7 +81,7 @@ void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> mat
                                             sphere.reverse_orientation);
     bounds_.expand(s->center - Vec3(s->radius, s->radius, s->radius));
     bounds_.expand(s->center + Vec3(s->radius, s->radius, s->radius));
-    Geometry g{nullptr, s, nullptr, std::move(material), kNoLight, false};
+    Geometry g{nullptr, s, nullptr, nullptr, std::move(material), kNoLight, false};
     if (emission) g.first_light = add_emitter(s, *emission);
     const HitFilter* filter = nullptr;
     if (alpha)
@@ -97,9 +97,39 @@ void Scene::add_disk(const Disk& disk, std::shared_ptr<const Material> material,
     const auto b = d->bounds()->box;
     bounds_.expand(b.lo);
     bounds_.expand(b.hi);
-    Geometry g{nullptr, nullptr, d, std::move(material), kNoLight, false};
+    Geometry g{nullptr, nullptr, d, nullptr, std::move(material), kNoLight, false};
     if (emission) g.first_light = add_emitter(d, *emission);
     attach(geometries_, embree_.add_disk(*d), std::move(g));
+}
+
+void Scene::add_patches(const BilinearPatchMesh& mesh, std::shared_ptr<const Material> material,
+                        const Transform& world_from_object,
+                        const std::optional<AreaEmission>& emission,
+                        std::shared_ptr<const FloatTexture> alpha) {
+    if (committed_) throw Error("scene: shapes must be added before commit()");
+    mesh.validate();
+    auto m = std::make_shared<const BilinearPatchMesh>(
+        mesh.transformed(render_from_world_ * world_from_object));
+    for (const Vec3& p : m->positions) bounds_.expand(p);
+    Geometry g{nullptr, nullptr, nullptr, m, std::move(material), kNoLight, false};
+    if (emission) {
+        // One light per patch, in primitive order, chosen within the mesh by area (as triangles).
+        std::vector<std::shared_ptr<const BilinearPatch>> patches;
+        double mesh_area = 0;
+        for (uint32_t i = 0; i < m->patch_count(); ++i) {
+            patches.push_back(std::make_shared<const BilinearPatch>(m, i));
+            mesh_area += patches.back()->area();
+        }
+        for (uint32_t i = 0; i < m->patch_count(); ++i) {
+            const float share = mesh_area > 0 ? float(patches[i]->area() / mesh_area)
+                                              : 1.0f / float(m->patch_count());
+            const uint32_t index = add_emitter(patches[i], *emission, share);
+            if (i == 0) g.first_light = index;
+        }
+    }
+    const HitFilter* filter = nullptr;
+    if (alpha) filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(m, alpha)).get();
+    attach(geometries_, embree_.add_patches(m, filter), std::move(g));
 }
 
 uint32_t Scene::add_object() {
@@ -129,7 +159,7 @@ void Scene::add_object_mesh(uint32_t object_id, const TriangleMesh& mesh,
     if (alpha)
         filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(m, nullptr, alpha)).get();
     const unsigned id = embree_.add_mesh(*m, filter, o.embree_id);
-    attach(o.geometries, id, {m, nullptr, nullptr, std::move(material), kNoLight, false});
+    attach(o.geometries, id, {m, nullptr, nullptr, nullptr, std::move(material), kNoLight, false});
 }
 
 void Scene::add_object_sphere(uint32_t object_id, const Sphere& sphere,
@@ -143,7 +173,7 @@ void Scene::add_object_sphere(uint32_t object_id, const Sphere& sphere,
     if (alpha)
         filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(nullptr, s, alpha)).get();
     const unsigned id = embree_.add_sphere(*s, filter, o.embree_id);
-    attach(o.geometries, id, {nullptr, s, nullptr, std::move(material), kNoLight, false});
+    attach(o.geometries, id, {nullptr, s, nullptr, nullptr, std::move(material), kNoLight, false});
 }
 
 void Scene::add_object_disk(uint32_t object_id, const Disk& disk,
@@ -154,7 +184,21 @@ void Scene::add_object_disk(uint32_t object_id, const Disk& disk,
     o.bounds.expand(b.lo);
     o.bounds.expand(b.hi);
     const unsigned id = embree_.add_disk(*d, o.embree_id);
-    attach(o.geometries, id, {nullptr, nullptr, d, std::move(material), kNoLight, false});
+    attach(o.geometries, id, {nullptr, nullptr, d, nullptr, std::move(material), kNoLight, false});
+}
+
+void Scene::add_object_patches(uint32_t object_id, const BilinearPatchMesh& mesh,
+                               std::shared_ptr<const Material> material,
+                               const Transform& object_from_mesh,
+                               std::shared_ptr<const FloatTexture> alpha) {
+    Object& o = object(object_id);
+    mesh.validate();
+    auto m = std::make_shared<const BilinearPatchMesh>(mesh.transformed(object_from_mesh));
+    for (const Vec3& p : m->positions) o.bounds.expand(p);
+    const HitFilter* filter = nullptr;
+    if (alpha) filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(m, alpha)).get();
+    const unsigned id = embree_.add_patches(m, filter, o.embree_id);
+    attach(o.geometries, id, {nullptr, nullptr, nullptr, m, std::move(material), kNoLight, false});
 }
 
 void Scene::add_instance(uint32_t object_id, const Transform& world_from_object) {
@@ -216,6 +260,8 @@ void Scene::interaction(const Geometry& geo, const Ray& ray, const GeometryHit& 
         geo.mesh->interaction(g.primitive_id, g.u, g.v, ray, g.t, si);
     else if (geo.sphere)
         si = geo.sphere->interaction(ray, g.t);
+    else if (geo.patches)
+        geo.patches->interaction(g.primitive_id, {g.u, g.v}, ray, g.t, si);
     else
         si = geo.disk->interaction(ray, g.t);
 }
@@ -242,7 +288,8 @@ void Scene::surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
     h.si.instance_id = g->instance_id;
     h.material = geo.material.get();
     if (geo.first_light != kNoLight) {
-        h.light_index = geo.first_light + (geo.mesh && !geo.one_light ? g->primitive_id : 0);
+        const bool per_primitive = (geo.mesh || geo.patches) && !geo.one_light;
+        h.light_index = geo.first_light + (per_primitive ? g->primitive_id : 0);
         h.light = lights_[h.light_index].get();
     }
 }
@@ -252,6 +299,8 @@ void Scene::parametrise(const Geometry& geo, SurfaceInteraction& si) {
         geo.mesh->parametrise(si);
     else if (geo.sphere)
         geo.sphere->parametrise(si);
+    else if (geo.patches)
+        geo.patches->parametrise(si);
     else
         geo.disk->parametrise(si);
 }
@@ -315,8 +364,9 @@ void Scene::intersect_batch(std::span<const Ray> rays, std::span<std::optional<S
 
 std::string Scene::describe() const {
     const auto count = [](const std::vector<Geometry>& gs) {
-        return std::count_if(gs.begin(), gs.end(),
-                             [](const Geometry& g) { return g.mesh || g.sphere || g.disk; });
+        return std::count_if(gs.begin(), gs.end(), [](const Geometry& g) {
+            return g.mesh || g.sphere || g.disk || g.patches;
+        });
     };
     const auto shapes = count(geometries_);
     ptrdiff_t object_shapes = 0;

@@ -11,10 +11,10 @@
 // to_render() converts world-space points and rays.
 //
 // Emitters. Any shape can emit (AreaEmission): a sphere or a disk becomes one DiffuseAreaLight, a
-// mesh one
-// per triangle, except a mesh that is a rectangle (two triangles: geometry/rectangle.h), which
-// is one light sampled as a rectangle. A hit finds its light by (geometry id, primitive id).
-// Infinite lights (the environment) are added with add_light and are seen by rays that escape.
+// mesh one per triangle, except a mesh that is a rectangle (two triangles: geometry/rectangle.h),
+// which is one light sampled as a rectangle; a bilinear patch mesh one per patch. A hit finds its
+// light by (geometry id, primitive id). Infinite lights (the environment) are added with add_light
+// and are seen by rays that escape.
 //
 // Objects (pbrt-v4's ObjectBegin/ObjectInstance): shapes stored once, in the object's own space,
 // and drawn wherever add_instance places the object (Embree instancing, geometry/instance.h). A
@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "lumis/geometry/bilinear_patch.h"
 #include "lumis/geometry/disk.h"
 #include "lumis/geometry/embree_scene.h"
 #include "lumis/geometry/instance.h"
@@ -90,6 +91,12 @@ class Scene {
     // A disk in world space (geometry/disk.h), exact; it emits as one light.
     void add_disk(const Disk& disk, std::shared_ptr<const Material> material,
                   const std::optional<AreaEmission>& emission = std::nullopt);
+    // Bilinear patches (geometry/bilinear_patch.h), exact, with the mesh's transform; each patch
+    // of an emitting mesh is one light, sampled by area with pbrt-v4's bilinear warp.
+    void add_patches(const BilinearPatchMesh& mesh, std::shared_ptr<const Material> material,
+                     const Transform& world_from_object = {},
+                     const std::optional<AreaEmission>& emission = std::nullopt,
+                     std::shared_ptr<const FloatTexture> alpha = nullptr);
     // A material that is one fixed BSDF (materials/bsdf_material.h); null reflects nothing.
     void add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Bsdf> bsdf,
                   const Transform& world_from_object = {},
@@ -109,6 +116,10 @@ class Scene {
                            std::shared_ptr<const FloatTexture> alpha = nullptr);
     void add_object_disk(uint32_t object, const Disk& disk,
                          std::shared_ptr<const Material> material);
+    void add_object_patches(uint32_t object, const BilinearPatchMesh& mesh,
+                            std::shared_ptr<const Material> material,
+                            const Transform& object_from_mesh = {},
+                            std::shared_ptr<const FloatTexture> alpha = nullptr);
     // Places the object in the world; an object without shapes places nothing.
     void add_instance(uint32_t object, const Transform& world_from_object);
     // A light without a shape: an infinite one (the environment) or a delta light (point, spot,
@@ -166,7 +177,8 @@ class Scene {
     struct Geometry {
         std::shared_ptr<const TriangleMesh> mesh; // or
         std::shared_ptr<const Sphere> sphere;     // or
-        std::shared_ptr<const Disk> disk;
+        std::shared_ptr<const Disk> disk;         // or
+        std::shared_ptr<const BilinearPatchMesh> patches;
         std::shared_ptr<const Material> material;
         uint32_t first_light = kNoLight; // primitive i emits through light first_light + i,
         bool one_light = false;          // or every primitive through first_light (a rectangle)

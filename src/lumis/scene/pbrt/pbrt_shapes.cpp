@@ -1,11 +1,13 @@
-// pbrt-v4's shapes as lumis geometry: triangle meshes (trianglemesh, plymesh, loopsubdiv,
-// bilinearmesh as two triangles per patch), spheres and disks (with their inner radius) exactly;
-// partial disks (phimax < 360), disks with an alpha cut-out and cylinders tessellated finely
-// (their area within 1e-5 of the exact one) until they have analytic shapes of their own.
+// pbrt-v4's shapes as lumis geometry: triangle meshes (trianglemesh, plymesh, loopsubdiv),
+// bilinear patches (bilinearmesh: exact patches, but parallelograms as their two triangles),
+// spheres and disks (with their inner radius) exactly; partial disks (phimax < 360), disks with
+// an alpha cut-out and cylinders tessellated finely (their area within 1e-5 of the exact one)
+// until they have analytic shapes of their own.
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "lumis/geometry/bilinear_patch.h"
 #include "lumis/geometry/disk.h"
 #include "lumis/geometry/loop_subdivision.h"
 #include "lumis/geometry/ply_reader.h"
@@ -58,6 +60,40 @@ void drop_degenerate_triangles(TriangleMesh& m) {
     m.indices = std::move(kept);
 }
 
+// A mesh's "integer indices", `per` to a face, each checked against the point count; a mesh of
+// exactly one face may leave them out.
+std::vector<uint32_t> face_indices(const ParamList& params, const FileLocation& loc,
+                                   const std::string& type, size_t per, size_t points) {
+    std::vector<int> indices = params.get_ints("indices");
+    if (indices.empty() && points == per)
+        for (size_t i = 0; i < per; ++i) indices.push_back(int(i));
+    if (indices.empty() || indices.size() % per != 0)
+        throw error_at(loc, fmt::format("{}: \"integer indices\" must have a multiple of {} "
+                                        "values, got {}",
+                                        type, per, indices.size()));
+    for (int i : indices)
+        if (i < 0 || size_t(i) >= points)
+            throw error_at(
+                params.find("indices") ? params.find("indices")->location : loc,
+                fmt::format("{}: index {} is out of range (there are {} points)", type, i, points));
+    return {indices.begin(), indices.end()};
+}
+
+// Patch `q` of `m` as its two triangles p00 p10 p11 and p00 p11 p01 (the orientation of
+// ∂p/∂u × ∂p/∂v), on four vertices of its own so that they carry the patch's uv: the vertices'
+// or, as pbrt-v4's patch has without them, (u, v) itself.
+void append_parallelogram(const BilinearPatchMesh& m, uint32_t q, TriangleMesh& out) {
+    const auto base = uint32_t(out.positions.size());
+    const Vec2 corner_uv[4] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+    for (int k = 0; k < 4; ++k) {
+        const uint32_t v = m.indices[4 * size_t(q) + k];
+        out.positions.push_back(m.positions[v]);
+        out.uvs.push_back(m.uvs.empty() ? corner_uv[k] : m.uvs[v]);
+        if (!m.normals.empty()) out.normals.push_back(m.normals[v]);
+    }
+    out.indices.insert(out.indices.end(), {base, base + 1, base + 3, base, base + 3, base + 2});
+}
+
 float radians_param(const ParamList& params, const char* name, double fallback) {
     return float(std::clamp(params.get_float(name, fallback), 0.0, 360.0) * kPi / 180);
 }
@@ -68,38 +104,14 @@ std::optional<TriangleMesh> SceneBuilder::shape_mesh(const std::string& type,
                                                      const ParamList& params,
                                                      const FileLocation& loc) {
     TriangleMesh mesh;
-    if (type == "trianglemesh" || type == "bilinearmesh") {
+    if (type == "trianglemesh") {
         mesh.positions = params.get_point3s("P");
-        const std::vector<int> idx = params.get_ints("indices");
         mesh.normals = params.get_normals("N");
         mesh.uvs = params.get_point2s("uv");
         params.find("S");
         params.find("faceIndices");
         if (mesh.positions.empty()) throw error_at(loc, fmt::format("{}: no \"point3 P\"", type));
-        const size_t per = type == "trianglemesh" ? 3 : 4;
-        std::vector<int> indices = idx;
-        if (indices.empty() && mesh.positions.size() == per)
-            for (size_t i = 0; i < per; ++i) indices.push_back(int(i));
-        if (indices.empty() || indices.size() % per != 0)
-            throw error_at(loc, fmt::format("{}: \"integer indices\" must have a multiple of {} "
-                                            "values, got {}",
-                                            type, per, indices.size()));
-        for (int i : indices)
-            if (i < 0 || size_t(i) >= mesh.positions.size())
-                throw error_at(params.find("indices") ? params.find("indices")->location : loc,
-                               fmt::format("{}: index {} is out of range (there are {} points)",
-                                           type, i, mesh.positions.size()));
-        if (per == 3) {
-            mesh.indices.assign(indices.begin(), indices.end());
-        } else {
-            // A bilinear patch's vertices are p00 p10 p01 p11; two triangles keep its
-            // orientation, ∂p/∂u × ∂p/∂v (exact for planar patches).
-            for (size_t q = 0; q < indices.size(); q += 4) {
-                const uint32_t p00 = uint32_t(indices[q]), p10 = uint32_t(indices[q + 1]),
-                               p01 = uint32_t(indices[q + 2]), p11 = uint32_t(indices[q + 3]);
-                mesh.indices.insert(mesh.indices.end(), {p00, p10, p11, p00, p11, p01});
-            }
-        }
+        mesh.indices = face_indices(params, loc, type, 3, mesh.positions.size());
     } else if (type == "plymesh") {
         std::string file = params.get_string("filename", "");
         if (file.empty()) throw error_at(loc, "plymesh: no \"string filename\"");
@@ -196,6 +208,70 @@ void SceneBuilder::add_disk(const ParamList& params, const FileLocation& loc, co
         scene_->add_disk(disk, c.material, emission);
 }
 
+void SceneBuilder::add_bilinear_mesh(const ParamList& params, const FileLocation& loc,
+                                     const ShapeContext& c, std::optional<AreaEmission> emission,
+                                     float power, std::shared_ptr<const FloatTexture> alpha) {
+    BilinearPatchMesh all;
+    all.positions = params.get_point3s("P");
+    all.normals = params.get_normals("N");
+    all.uvs = params.get_point2s("uv");
+    params.find("faceIndices");
+    if (all.positions.empty()) throw error_at(loc, "bilinearmesh: no \"point3 P\"");
+    all.indices = face_indices(params, loc, "bilinearmesh", 4, all.positions.size());
+    if (!all.normals.empty() && all.normals.size() != all.positions.size())
+        throw error_at(loc, fmt::format("bilinearmesh: {} normals for {} points",
+                                        all.normals.size(), all.positions.size()));
+    if (!all.uvs.empty() && all.uvs.size() != all.positions.size())
+        throw error_at(loc, fmt::format("bilinearmesh: {} uvs for {} points", all.uvs.size(),
+                                        all.positions.size()));
+    // As for triangle meshes: ReverseOrientation turns the vertex normals, which then decide.
+    if (c.reverse_orientation)
+        for (Vec3& n : all.normals) n = -n;
+    all.reverse_orientation = c.reverse_orientation && all.normals.empty();
+    // Parallelograms are exactly two triangles (bilinear_patch.h), which Embree intersects
+    // faster; an emitting one is a mesh of its own, so that a rectangle is one rectangle light
+    // (sampled by solid angle, as pbrt-v4 samples a rectangular patch).
+    BilinearPatchMesh curved = all;
+    curved.indices.clear();
+    std::vector<TriangleMesh> flat(emission ? 0 : 1);
+    for (uint32_t q = 0; q < all.patch_count(); ++q) {
+        if (!all.is_parallelogram(q)) {
+            curved.indices.insert(curved.indices.end(), all.indices.begin() + 4 * q,
+                                  all.indices.begin() + 4 * q + 4);
+            continue;
+        }
+        if (emission) flat.emplace_back();
+        append_parallelogram(all, q, flat.back());
+        flat.back().reverse_orientation = all.reverse_orientation;
+    }
+    std::erase_if(flat, [](const TriangleMesh& m) { return m.indices.empty(); });
+    if (emission && power > 0) {
+        double area = 0;
+        for (const TriangleMesh& m : flat) {
+            const TriangleMesh world = m.transformed(c.world_from_object);
+            for (uint32_t i = 0; i < world.triangle_count(); ++i) area += world.triangle_area(i);
+        }
+        const BilinearPatchMesh world = curved.transformed(c.world_from_object);
+        for (uint32_t q = 0; q < world.patch_count(); ++q) area += world.patch_area(q);
+        if (all.patch_count() > 1)
+            warnings_.warn(loc, "\"power\" of a mesh light: pbrt-v4 gives each patch that "
+                                "power, lumis the whole mesh");
+        emission->scale *= power / float((emission->two_sided ? 2 : 1) * area * kPi);
+    }
+    if (emission) emission->rectangle = true;
+    for (const TriangleMesh& m : flat) {
+        if (c.object)
+            scene_->add_object_mesh(*c.object, m, c.material, c.world_from_object, alpha);
+        else
+            scene_->add_mesh(m, c.material, c.world_from_object, emission, alpha);
+    }
+    if (curved.indices.empty()) return;
+    if (c.object)
+        scene_->add_object_patches(*c.object, curved, c.material, c.world_from_object, alpha);
+    else
+        scene_->add_patches(curved, c.material, c.world_from_object, emission, alpha);
+}
+
 void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                              const FileLocation& loc, const ShapeContext& c) {
     const std::string where = fmt::format("Shape \"{}\"", type);
@@ -245,6 +321,8 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                 scene_->add_sphere(sphere, c.material, emission, alpha);
         } else if (type == "disk" && !alpha && params.get_float("phimax", 360) >= 360) {
             add_disk(params, loc, c, emission, power);
+        } else if (type == "bilinearmesh") {
+            add_bilinear_mesh(params, loc, c, emission, power, alpha);
         } else {
             std::optional<TriangleMesh> mesh = shape_mesh(type, params, loc);
             if (!mesh) return;
@@ -264,9 +342,8 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                                         "that power, lumis the whole mesh");
                 emission->scale *= power / float((emission->two_sided ? 2 : 1) * area * kPi);
             }
-            // As pbrt-v4 samples them: a triangle mesh by its triangles, a bilinear patch that
-            // is a rectangle as one rectangle (pbrt-v4's BilinearPatch samples it so).
-            if (emission) emission->rectangle = type == "bilinearmesh";
+            // As pbrt-v4 samples them: a triangle mesh by its triangles.
+            if (emission) emission->rectangle = false;
             if (c.object)
                 scene_->add_object_mesh(*c.object, *mesh, c.material, c.world_from_object, alpha);
             else

@@ -217,6 +217,11 @@ class SceneBuilder final : public ParserTarget {
     // A whole disk as an exact one (geometry/disk.h); `power` as the area light gives it, or −1.
     void add_disk(const ParamList& params, const FileLocation& loc, const ShapeContext& c,
                   std::optional<AreaEmission> emission, float power);
+    // A bilinearmesh: its parallelograms as triangles, the other patches exact (both in
+    // pbrt_shapes.cpp); `power` as for add_disk.
+    void add_bilinear_mesh(const ParamList& params, const FileLocation& loc, const ShapeContext& c,
+                           std::optional<AreaEmission> emission, float power,
+                           std::shared_ptr<const FloatTexture> alpha);
     // pbrt_render_settings.cpp
     void apply_render_settings();
 
