@@ -154,6 +154,47 @@ WorldBegin
     EXPECT_NEAR(distance(l.generate_ray({25, 10}, {1, 0.5f}).o, {0.5f, 0, 0}), 0, 1e-6f);
 }
 
+// pbrt-v4's frameaspectratio: the screen window [−f, f] × [−1, 1] (f > 1) or [−1, 1] × [−1/f,
+// 1/f] of the frame's aspect f instead of the image's, so a square image of a wide frame is
+// squeezed; "screenwindow" still wins. Camera rays at the raster corners, in units of tan(fov/2).
+TEST_F(PbrtScene, FrameAspectRatioSetsTheScreenWindow) {
+    const auto corner = [&](const std::string& camera, Vec2 raster) {
+        const auto scene = load("LookAt 0 0 0  0 0 1  0 1 0\n" + camera + R"(
+Film "rgb" "integer xresolution" [ 100 ] "integer yresolution" [ 100 ]
+WorldBegin
+)");
+        const Vec3 d = scene->camera().generate_ray(raster).d;
+        return Vec2(d.x / d.z, d.y / d.z);
+    };
+    const auto expect = [](Vec2 a, Vec2 b) {
+        EXPECT_NEAR(a.x, b.x, 1e-5f);
+        EXPECT_NEAR(a.y, b.y, 1e-5f);
+    };
+    const std::string wide =
+        R"(Camera "perspective" "float fov" [ 90 ] "float frameaspectratio" 2)";
+    expect(corner(wide, {0, 0}), {-2, 1}); // top left
+    expect(corner(wide, {100, 100}), {2, -1});
+    expect(corner(wide, {50, 50}), {0, 0});
+    const std::string tall =
+        R"(Camera "perspective" "float fov" [ 90 ] "float frameaspectratio" 0.5)";
+    expect(corner(tall, {0, 0}), {-1, 2});
+    expect(corner(tall, {100, 100}), {1, -2});
+    // Without it, the square image's own aspect: [−1, 1]²; the screen window overrides it.
+    expect(corner(R"(Camera "perspective" "float fov" [ 90 ])", {0, 0}), {-1, 1});
+    expect(corner(wide + R"( "float screenwindow" [ 0 1 0 1 ])", {0, 0}), {0, 1});
+    // The orthographic camera takes it too (its window in camera-space units).
+    const auto ortho = load(R"(Camera "orthographic" "float frameaspectratio" 4
+Film "rgb" "integer xresolution" [ 10 ] "integer yresolution" [ 10 ]
+WorldBegin
+)");
+    EXPECT_NEAR(ortho->camera().generate_ray({0, 0}).o.x, -4, 1e-5f);
+    EXPECT_NE(error_of(R"(Camera "perspective" "float frameaspectratio" 0
+WorldBegin
+)")
+                  .find("scene.pbrt:1:22: frameaspectratio must be positive"),
+              std::string::npos);
+}
+
 TEST_F(PbrtScene, AScreenWindowAndALensReachTheCamera) {
     const auto scene = load(R"(Camera "perspective" "float fov" [ 90 ] "float lensradius" 0.5
   "float focaldistance" 3 "float screenwindow" [ 0 1 0 1 ]

@@ -1,5 +1,6 @@
 // The directives before WorldBegin: the camera and how to render (Film, Sampler, Integrator,
 // PixelFilter), mapped to lumis' camera and SceneFileSettings with pbrt-v4's defaults.
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -81,6 +82,16 @@ void SceneBuilder::build_camera(const FileLocation& loc) {
     CameraOptions options;
     options.lens_radius = float(camera_params_.get_float("lensradius", 0));
     options.focal_distance = float(camera_params_.get_float("focaldistance", 1e6));
+    // pbrt-v4's screen window: from "frameaspectratio" (by default the image's aspect), the
+    // field of view on the frame's shorter axis; "screenwindow" overrides it.
+    if (const Param* p = camera_params_.find("frameaspectratio")) {
+        const float frame = float(camera_params_.get_float("frameaspectratio", 1));
+        if (!(frame > 0) || !std::isfinite(frame))
+            throw error_at(p->location,
+                           fmt::format("frameaspectratio must be positive, got {}", frame));
+        options.screen_window = frame > 1 ? std::array<float, 4>{-frame, frame, -1, 1}
+                                          : std::array<float, 4>{-1, 1, -1 / frame, 1 / frame};
+    }
     const std::vector<double> window = camera_params_.get_floats("screenwindow");
     if (!window.empty()) {
         if (window.size() != 4)
@@ -89,8 +100,6 @@ void SceneBuilder::build_camera(const FileLocation& loc) {
         options.screen_window = {float(window[0]), float(window[1]), float(window[2]),
                                  float(window[3])};
     }
-    if (const Param* p = camera_params_.find("frameaspectratio"))
-        warnings_.warn(p->location, "frameaspectratio is ignored: the image's aspect is used");
     for (const char* ignored : {"shutteropen", "shutterclose"})
         if (const Param* p = camera_params_.find(ignored))
             warnings_.warn(p->location,
