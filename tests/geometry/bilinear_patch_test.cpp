@@ -1,9 +1,10 @@
 // Bilinear patches (geometry/bilinear_patch.h) against closed forms on the hyperbolic paraboloid
 // z = xy over the unit square (p00 = 0, p10 = x, p01 = y, p11 = (1, 1, 1), so p(u, v) =
 // (u, v, uv)): hit points, t, uv and normals of known rays, a ray that meets it twice, rays that
-// miss it, the parametrisation with and without vertex uvs, and its area by Monte Carlo and by
-// a fine midpoint rule against the Gauss–Legendre rule area() uses; it also runs as Embree user
-// geometry. The Monte Carlo check holds the estimate within 4 standard errors (fixed seed).
+// miss it, the parametrisation with and without vertex uvs, (u, v) found again from a point, and
+// its area by Monte Carlo and by a fine midpoint rule against the Gauss–Legendre rule area() uses;
+// it also runs as Embree user geometry. The Monte Carlo check holds the estimate within 4 standard
+// errors (fixed seed).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -160,6 +161,18 @@ TEST(BilinearPatch, AreaByGaussLegendreMatchesAMidpointRuleAndMonteCarlo) {
     EXPECT_FALSE(m.is_parallelogram(0));
     flat.uvs = {{0, 0}, {1, 0}, {0, 1}, {2, 2}}; // uvs that are not affine
     EXPECT_FALSE(flat.is_parallelogram(0));
+}
+
+TEST(BilinearPatch, UvOfAPointInvertsThePatch) {
+    const BilinearPatchMesh m = saddle();
+    Pcg32 rng(8, 1);
+    for (int i = 0; i < 1000; ++i) {
+        const Vec2 uv(rng.next_float(), rng.next_float());
+        Vec3 err;
+        const Vec2 back = m.uv_of(0, m.point(0, uv, err));
+        EXPECT_NEAR(back.x, uv.x, 1e-5f);
+        EXPECT_NEAR(back.y, uv.y, 1e-5f);
+    }
 }
 
 TEST(BilinearPatch, EmbreeFindsItAsUserGeometryWithItsUv) {

@@ -139,6 +139,25 @@ Vec3 BilinearPatchMesh::point(uint32_t patch, Vec2 uv, Vec3& p_error) const {
     return {float(p.x), float(p.y), float(p.z)};
 }
 
+Vec2 BilinearPatchMesh::uv_of(uint32_t patch, Vec3 p) const {
+    const Corners c = corners(patch);
+    Vec2 uv(0.5f, 0.5f);
+    for (int k = 0; k < 8; ++k) {
+        Vec3 err;
+        const Vec3 r = p - point(patch, uv, err);
+        const Vec3 du = (c.p10 - c.p00) * (1 - uv.y) + (c.p11 - c.p01) * uv.y;
+        const Vec3 dv = (c.p01 - c.p00) * (1 - uv.x) + (c.p11 - c.p10) * uv.x;
+        // The normal equations of [du dv] δ = r.
+        const float a = dot(du, du), b = dot(du, dv), d = dot(dv, dv);
+        const float det = a * d - b * b;
+        if (!(std::abs(det) > 0)) break;
+        const float ru = dot(du, r), rv = dot(dv, r);
+        uv = uv + Vec2((d * ru - b * rv) / det, (a * rv - b * ru) / det);
+        uv = {std::clamp(uv.x, 0.0f, 1.0f), std::clamp(uv.y, 0.0f, 1.0f)};
+    }
+    return uv;
+}
+
 Vec3 BilinearPatchMesh::area_normal(uint32_t patch, Vec2 uv) const {
     const Corners c = corners(patch);
     const Vec3 dpdu = (c.p10 - c.p00) * (1 - uv.y) + (c.p11 - c.p01) * uv.y;

@@ -60,6 +60,9 @@ struct BilinearPatchMesh {
     int intersect(uint32_t patch, const Ray& ray, PatchHit hits[2]) const;
     // The point at (u, v), with its error bound.
     Vec3 point(uint32_t patch, Vec2 uv, Vec3& p_error) const;
+    // The (u, v) of a point on the patch: Newton's method on p(u, v) = p in the least-squares
+    // sense, from the centre (quadratic convergence on the smooth map; 8 steps).
+    Vec2 uv_of(uint32_t patch, Vec3 p) const;
     // ∂p/∂u × ∂p/∂v at (u, v), not normalised and not oriented (its length is the area element).
     Vec3 area_normal(uint32_t patch, Vec2 uv) const;
     // The unit geometric normal at (u, v), oriented (above).

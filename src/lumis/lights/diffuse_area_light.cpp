@@ -41,6 +41,7 @@ std::optional<LightSample> DiffuseAreaLight::sample_li(const Receiver& ref, Vec2
                    : sampling_ == AreaSampling::solid_angle ? shape_->sample_solid_angle(ref, u)
                                                             : shape_->sample_projected(ref, u);
     if (!s || !(s->pdf > 0)) return std::nullopt;
+    if (mask_ && mask_->masked(*s)) return std::nullopt;
     const Vec3 to = s->p - ref.p;
     const float d2 = length_squared(to);
     if (!(d2 > 0)) return std::nullopt;

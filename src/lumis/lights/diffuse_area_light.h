@@ -8,6 +8,15 @@
 // cosine-weighted sampler (triangles, rectangles), or its solid-angle one where it has none
 // (spheres, disks), which the light says once (lights/sampling_fallback.h). All give the same
 // expected value.
+//
+// Alpha (pbrt-v4's DiffuseAreaLight::AlphaMasked): an emitter with an alpha cut-out gets an
+// EmissionMask, and a light sample at a masked point gives no light, as in pbrt-v4 (where alpha
+// is 0 always, where it is between 0 and 1 with probability 1 − alpha, by a hash of the point).
+// The density is that of the whole shape, so the estimate is of ∫ alpha L. A ray that hits the
+// emitter has already passed the alpha test (scene/alpha_test.h) with probability alpha, so le()
+// is not masked again: both techniques then see alpha · L. pbrt-v4 masks its L at hits as well,
+// which gives alpha² · L to the rays that find the emitter where 0 < alpha < 1 (the same where
+// alpha is 0 or 1, a cut-out's usual values).
 #pragma once
 
 #include <memory>
@@ -19,6 +28,13 @@
 #include "lumis/math/scene_spectrum.h"
 
 namespace lumis {
+
+// Whether an emitter's alpha masks its emission at a sampled point (scene/alpha_test.h).
+class EmissionMask {
+  public:
+    virtual ~EmissionMask() = default;
+    virtual bool masked(const ShapeSample& s) const = 0;
+};
 
 class DiffuseAreaLight final : public Light {
   public:
@@ -39,6 +55,9 @@ class DiffuseAreaLight final : public Light {
     std::optional<LightBounds> bounds() const override;
     std::string describe() const override;
 
+    // Light samples at points the mask masks give no light (above); null: none.
+    void set_emission_mask(std::shared_ptr<const EmissionMask> mask) { mask_ = std::move(mask); }
+
     const Shape& shape() const { return *shape_; }
     Rgb radiance() const { return radiance_ * scale_; }
     AreaSampling sampling() const { return sampling_; }
@@ -48,6 +67,7 @@ class DiffuseAreaLight final : public Light {
     Spectrum spectral_le(const SampledWavelengths& lambda) const;
 
     std::shared_ptr<const Shape> shape_;
+    std::shared_ptr<const EmissionMask> mask_;
     Rgb radiance_;
     std::optional<SceneSpectrum> spectrum_;
     AreaSampling sampling_;

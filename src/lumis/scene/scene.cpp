@@ -30,11 +30,13 @@ void Scene::attach(std::vector<Geometry>& into, unsigned geometry_id, Geometry g
     into[geometry_id] = std::move(g);
 }
 
-uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e,
-                            float share) {
+uint32_t Scene::add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e, float share,
+                            std::shared_ptr<const EmissionMask> mask) {
     uniform_share_.push_back(share);
-    lights_.push_back(std::make_shared<DiffuseAreaLight>(std::move(shape), e.radiance, e.sampling,
-                                                         e.two_sided, e.scale, e.spectrum));
+    auto light = std::make_shared<DiffuseAreaLight>(std::move(shape), e.radiance, e.sampling,
+                                                    e.two_sided, e.scale, e.spectrum);
+    light->set_emission_mask(std::move(mask));
+    lights_.push_back(std::move(light));
     return uint32_t(lights_.size() - 1);
 }
 
@@ -53,7 +55,9 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
     if (const auto rectangle = emission && emission->rectangle ? as_rectangle(*m) : std::nullopt) {
         // A rectangle is one light, sampled as a whole (geometry/rectangle.h): both triangles
         // emit through it.
-        g.first_light = add_emitter(std::make_shared<Rectangle>(*rectangle), *emission);
+        g.first_light =
+            add_emitter(std::make_shared<Rectangle>(*rectangle), *emission, 1,
+                        alpha ? std::make_shared<EmitterAlphaMask>(m, 0, 2, alpha) : nullptr);
         g.one_light = true;
     } else if (emission) {
         // One light per triangle, in primitive order: triangle i is light first_light + i;
@@ -63,7 +67,9 @@ void Scene::add_mesh(const TriangleMesh& mesh, std::shared_ptr<const Material> m
         for (uint32_t i = 0; i < m->triangle_count(); ++i) {
             const float share = mesh_area > 0 ? float(m->triangle_area(i) / mesh_area)
                                               : 1.0f / float(m->triangle_count());
-            const uint32_t index = add_emitter(std::make_shared<Triangle>(m, i), *emission, share);
+            const uint32_t index =
+                add_emitter(std::make_shared<Triangle>(m, i), *emission, share,
+                            alpha ? std::make_shared<EmitterAlphaMask>(m, i, 1, alpha) : nullptr);
             if (i == 0) g.first_light = index;
         }
     }
@@ -82,7 +88,9 @@ void Scene::add_sphere(const Sphere& sphere, std::shared_ptr<const Material> mat
     bounds_.expand(s->center - Vec3(s->radius, s->radius, s->radius));
     bounds_.expand(s->center + Vec3(s->radius, s->radius, s->radius));
     Geometry g{nullptr, s, nullptr, nullptr, std::move(material), kNoLight, false};
-    if (emission) g.first_light = add_emitter(s, *emission);
+    if (emission)
+        g.first_light = add_emitter(s, *emission, 1,
+                                    alpha ? std::make_shared<EmitterAlphaMask>(s, alpha) : nullptr);
     const HitFilter* filter = nullptr;
     if (alpha)
         filter = alpha_tests_.emplace_back(std::make_unique<AlphaTest>(nullptr, s, alpha)).get();
@@ -123,7 +131,9 @@ void Scene::add_patches(const BilinearPatchMesh& mesh, std::shared_ptr<const Mat
         for (uint32_t i = 0; i < m->patch_count(); ++i) {
             const float share = mesh_area > 0 ? float(patches[i]->area() / mesh_area)
                                               : 1.0f / float(m->patch_count());
-            const uint32_t index = add_emitter(patches[i], *emission, share);
+            const uint32_t index =
+                add_emitter(patches[i], *emission, share,
+                            alpha ? std::make_shared<EmitterAlphaMask>(m, i, alpha) : nullptr);
             if (i == 0) g.first_light = index;
         }
     }

@@ -203,8 +203,9 @@ class Scene {
     static void parametrise(const Geometry& geo, SurfaceInteraction& si);
     // `share`: the light's part of its emitter's uniform selection probability (a triangle's
     // area over its mesh's; 1 for a light that is a whole emitter).
-    uint32_t add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e,
-                         float share = 1);
+    // `mask`: the emitter's alpha (alpha_test.h), or null.
+    uint32_t add_emitter(std::shared_ptr<const Shape> shape, const AreaEmission& e, float share = 1,
+                         std::shared_ptr<const EmissionMask> mask = nullptr);
     // The surface hit of a geometry hit, written in place (a hit is a few hundred bytes).
     void surface_hit(const Ray& ray, const std::optional<GeometryHit>& g,
                      std::optional<SurfaceHit>& out, HitDetail detail = HitDetail::full) const;

@@ -288,10 +288,6 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
         if (a <= 0) return; // fully cut out
         if (a >= 1) alpha = nullptr;
     }
-    if (alpha && c.emission)
-        warnings_.warn(params.find("alpha")->location,
-                       "an emitter's alpha cuts out its surface but not its emission toward "
-                       "light samples yet (pbrt-v4 masks both)");
     const bool mirrored = determinant3(c.world_from_object) < 0;
     std::optional<AreaEmission> emission = c.emission;
     const float power = c.area_light ? float(c.area_light->get_float("power", -1)) : -1;
