@@ -18,6 +18,7 @@
 // intersects several times faster than this user geometry (docs/pbrt-v4.md measures it).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>

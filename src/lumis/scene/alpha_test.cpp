@@ -66,7 +66,11 @@ SurfaceInteraction EmitterAlphaMask::at(const ShapeSample& s) const {
         for (uint32_t t = first_; t < first_ + count_; ++t) {
             float out;
             const Vec2 b = barycentrics(*mesh_, t, s.p, out);
-            if (out < best_out) best = t, best_out = out, bc = b;
+            if (out < best_out) {
+                best = t;
+                best_out = out;
+                bc = b;
+            }
         }
         mesh_->interaction(best, bc.x, bc.y, ray, 1, si);
         mesh_->parametrise(si);
