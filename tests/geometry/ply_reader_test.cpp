@@ -206,6 +206,20 @@ TEST_F(PlyReader, FromMemoryIsTheSameReaderUnderTheGivenName) {
     }
 }
 
+TEST_F(PlyReader, SaysWhichTrianglesWereQuadsWhenAsked) {
+    const std::string ply = "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 3\n"
+                            "property list uchar int vertex_indices\nend_header\n"
+                            "0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n"
+                            "3 0 1 4\n4 0 1 2 3\n5 0 1 2 3 4\n";
+    std::vector<uint32_t> quads;
+    const TriangleMesh m = read_ply_from_memory(ply, "q.ply", &quads);
+    EXPECT_EQ(m.triangle_count(), 6u);          // 1 + 2 + 3: the fans
+    EXPECT_EQ(quads, std::vector<uint32_t>{1}); // the quad's fan starts at triangle 1
+    EXPECT_EQ(std::vector<uint32_t>(m.indices.begin() + 3, m.indices.begin() + 9),
+              (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
+}
+
 TEST_F(PlyReader, TakesEveryNamingOfTheUvPair) {
     for (const auto& [u, v] : std::vector<std::pair<std::string, std::string>>{
              {"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}}) {

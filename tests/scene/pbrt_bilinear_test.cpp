@@ -1,7 +1,8 @@
 // pbrt-v4's "bilinearmesh" read as exact patches: a curved patch is hit on z = xy itself (not
 // on two triangles), with pbrt-v4's uv; a parallelogram is two triangles, an emitting rectangle
 // one rectangle light and an emitting curved patch one patch light; the patches work inside
-// ObjectBegin/ObjectInstance and with an alpha texture there; ReverseOrientation flips them.
+// ObjectBegin/ObjectInstance and with an alpha texture there; ReverseOrientation flips them; a
+// PLY file's quads are patches too, as pbrt-v4 reads them.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -93,6 +94,47 @@ AttributeEnd
     scene->parametrise(hit->si);
     EXPECT_NEAR(hit->si.uv.x, 0.75f, 1e-5f);
     EXPECT_GT(hit->si.ng.z, 0);
+}
+
+TEST_F(PbrtBilinear, APlyFilesQuadsAreBilinearPatchesAsInPbrtV4) {
+    // A curved quad (boundary order f0 f1 f2 f3 = p00 p10 p11 p01 of z = xy), a flat one and a
+    // triangle beside them.
+    write("mesh.ply", R"(ply
+format ascii 1.0
+element vertex 11
+property float x
+property float y
+property float z
+element face 3
+property list uchar int vertex_indices
+end_header
+0 0 0
+1 0 0
+1 1 1
+0 1 0
+2 0 0
+3 0 0
+3 1 0
+2 1 0
+4 0 0
+5 0 0
+4 1 0
+4 0 1 2 3
+4 4 5 6 7
+3 8 9 10
+)");
+    const auto scene = load(kCamera + R"(Shape "plymesh" "string filename" "mesh.ply")" + "\n");
+    EXPECT_EQ(scene->embree().triangle_count(), 3u); // the flat quad's two and the triangle
+    auto hit = down(*scene, 0.3f, 0.6f);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(scene->to_world(hit->si.p).z, 0.18f, 1e-6f);
+    EXPECT_GT(hit->si.ng.z, 0);
+    scene->parametrise(hit->si);
+    EXPECT_NEAR(hit->si.uv.x, 0.3f, 1e-6f);
+    EXPECT_NEAR(hit->si.uv.y, 0.6f, 1e-6f);
+    EXPECT_TRUE(down(*scene, 2.5f, 0.5f));
+    EXPECT_TRUE(down(*scene, 4.2f, 0.2f));
+    EXPECT_FALSE(down(*scene, 4.8f, 0.8f));
 }
 
 TEST_F(PbrtBilinear, BadIndicesAreErrorsAtTheirLocation) {

@@ -514,11 +514,14 @@ uint32_t checked_index(int64_t index, uint64_t vertex_count) {
     return static_cast<uint32_t>(index);
 }
 
-// Appends the fan (0, i, i + 1) of a face of n vertices, index(j) giving its j-th index.
+// Appends the fan (0, i, i + 1) of a face of n vertices, index(j) giving its j-th index; the
+// first triangle of a quad's fan goes to `quads` when it is given.
 template <class Index>
-void add_face(int64_t n, Index&& index, std::vector<uint32_t>& indices) {
+void add_face(int64_t n, Index&& index, std::vector<uint32_t>& indices,
+              std::vector<uint32_t>* quads) {
     if (n < 3)
         throw DataError{"a face needs at least 3 vertices, this one has " + std::to_string(n)};
+    if (quads && n == 4) quads->push_back(uint32_t(indices.size() / 3));
     const uint32_t first = index();
     uint32_t previous = index();
     for (int64_t j = 2; j < n; ++j) {
@@ -530,7 +533,7 @@ void add_face(int64_t n, Index&& index, std::vector<uint32_t>& indices) {
 
 template <class In>
 void read_faces(const std::string& path, const Element& e, const MeshLayout& layout,
-                uint64_t vertex_count, In& in, TriangleMesh& mesh) {
+                uint64_t vertex_count, In& in, TriangleMesh& mesh, std::vector<uint32_t>* quads) {
     mesh.indices.reserve(3 * e.count);
     const Property& list = e.properties[layout.face_list];
     for_each_record(path, e, [&](uint64_t) {
@@ -541,14 +544,15 @@ void read_faces(const std::string& path, const Element& e, const MeshLayout& lay
             }
             add_face(
                 in.integer(list.count_type),
-                [&] { return checked_index(in.integer(list.type), vertex_count); }, mesh.indices);
+                [&] { return checked_index(in.integer(list.type), vertex_count); }, mesh.indices,
+                quads);
         }
     });
 }
 
 // The fast path of faces that are only `list uchar int|uint vertex_indices`, in machine order.
 void read_plain_faces(const std::string& path, const Element& e, uint64_t vertex_count,
-                      BinaryInput<false>& in, TriangleMesh& mesh) {
+                      BinaryInput<false>& in, TriangleMesh& mesh, std::vector<uint32_t>* quads) {
     mesh.indices.reserve(3 * e.count);
     const bool is_signed = e.properties[0].type == Type::int32;
     for_each_record(path, e, [&](uint64_t) {
@@ -560,7 +564,7 @@ void read_plain_faces(const std::string& path, const Element& e, uint64_t vertex
             p += 4;
             return checked_index(i, vertex_count);
         };
-        add_face(n, index, mesh.indices);
+        add_face(n, index, mesh.indices, quads);
     });
 }
 
@@ -572,7 +576,7 @@ bool is_plain_face(const Element& e) {
 
 template <class In>
 void read_data(const std::string& path, const Header& h, const MeshLayout& layout, In& in,
-               TriangleMesh& mesh) {
+               TriangleMesh& mesh, std::vector<uint32_t>* quads) {
     const uint64_t vertex_count = h.elements[layout.vertex].count;
     for (size_t k = 0; k < h.elements.size(); ++k) {
         const Element& e = h.elements[k];
@@ -588,11 +592,11 @@ void read_data(const std::string& path, const Header& h, const MeshLayout& layou
         } else if (k == layout.face) {
             if constexpr (std::is_same_v<In, BinaryInput<false>>) {
                 if (is_plain_face(e)) {
-                    read_plain_faces(path, e, vertex_count, in, mesh);
+                    read_plain_faces(path, e, vertex_count, in, mesh, quads);
                     continue;
                 }
             }
-            read_faces(path, e, layout, vertex_count, in, mesh);
+            read_faces(path, e, layout, vertex_count, in, mesh, quads);
         } else if (!e.properties.empty()) { // records of no properties take no bytes
             for_each_record(path, e, [&](uint64_t) {
                 for (const Property& p : e.properties) skip_property(in, p);
@@ -607,12 +611,13 @@ void read_data(const std::string& path, const Header& h, const MeshLayout& layou
 
 } // namespace
 
-TriangleMesh read_ply(const std::string& path) {
+TriangleMesh read_ply(const std::string& path, std::vector<uint32_t>* quads) {
     const std::vector<char> bytes = read_bytes(path);
-    return read_ply_from_memory({bytes.data(), bytes.size()}, path);
+    return read_ply_from_memory({bytes.data(), bytes.size()}, path, quads);
 }
 
-TriangleMesh read_ply_from_memory(std::string_view bytes, const std::string& path) {
+TriangleMesh read_ply_from_memory(std::string_view bytes, const std::string& path,
+                                  std::vector<uint32_t>* quads) {
     const Header header = HeaderParser(path).parse(bytes);
     const MeshLayout layout = mesh_layout(path, header);
     const char* begin = bytes.data() + header.data_begin;
@@ -621,13 +626,13 @@ TriangleMesh read_ply_from_memory(std::string_view bytes, const std::string& pat
     TriangleMesh mesh;
     if (header.format == Format::ascii) {
         AsciiInput in(begin, end);
-        read_data(path, header, layout, in, mesh);
+        read_data(path, header, layout, in, mesh, quads);
     } else if ((header.format == Format::binary_little_endian) == little) {
         BinaryInput<false> in(begin, end);
-        read_data(path, header, layout, in, mesh);
+        read_data(path, header, layout, in, mesh, quads);
     } else {
         BinaryInput<true> in(begin, end);
-        read_data(path, header, layout, in, mesh);
+        read_data(path, header, layout, in, mesh, quads);
     }
     return mesh;
 }

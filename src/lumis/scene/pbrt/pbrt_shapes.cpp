@@ -1,5 +1,6 @@
 // pbrt-v4's shapes as lumis geometry: triangle meshes (trianglemesh, plymesh, loopsubdiv),
-// bilinear patches (bilinearmesh: exact patches, but parallelograms as their two triangles),
+// bilinear patches (bilinearmesh, and a PLY file's quads as in pbrt-v4: exact patches, but
+// parallelograms as their two triangles),
 // spheres and disks (with their inner radius) exactly; partial disks (phimax < 360), disks with
 // an alpha cut-out and cylinders tessellated finely (their area within 1e-5 of the exact one)
 // until they have analytic shapes of their own.
@@ -94,6 +95,36 @@ void append_parallelogram(const BilinearPatchMesh& m, uint32_t q, TriangleMesh& 
     out.indices.insert(out.indices.end(), {base, base + 1, base + 3, base, base + 3, base + 2});
 }
 
+// The area of a patch mesh in the world (exact for parallelograms too: bilinear_patch.h).
+double patch_mesh_area(const BilinearPatchMesh& m, const Transform& world_from_object) {
+    const BilinearPatchMesh world = m.transformed(world_from_object);
+    double area = 0;
+    for (uint32_t q = 0; q < world.patch_count(); ++q) area += world.patch_area(q);
+    return area;
+}
+
+// pbrt-v4 reads a PLY file's quads as bilinear patches: the quads' triangle pairs (read_ply's
+// `quads`: the quad f0 f1 f2 f3 is f0 f1 f2 and f0 f2 f3) leave the mesh and come back as the
+// patches p00 p10 p01 p11 = f0 f1 f3 f2, with the mesh's vertices and orientation.
+BilinearPatchMesh take_quads(TriangleMesh& mesh, const std::vector<uint32_t>& quads) {
+    BilinearPatchMesh patches;
+    patches.positions = mesh.positions;
+    patches.normals = mesh.normals;
+    patches.uvs = mesh.uvs;
+    patches.reverse_orientation = mesh.reverse_orientation;
+    std::vector<bool> taken(mesh.triangle_count(), false);
+    for (uint32_t t : quads) {
+        const uint32_t* f = &mesh.indices[3 * size_t(t)];
+        patches.indices.insert(patches.indices.end(), {f[0], f[1], f[5], f[2]});
+        taken[t] = taken[t + 1] = true;
+    }
+    std::vector<uint32_t> kept;
+    for (size_t t = 0; t < taken.size(); ++t)
+        if (!taken[t]) kept.insert(kept.end(), &mesh.indices[3 * t], &mesh.indices[3 * t + 3]);
+    mesh.indices = std::move(kept);
+    return patches;
+}
+
 float radians_param(const ParamList& params, const char* name, double fallback) {
     return float(std::clamp(params.get_float(name, fallback), 0.0, 360.0) * kPi / 180);
 }
@@ -102,7 +133,8 @@ float radians_param(const ParamList& params, const char* name, double fallback) 
 
 std::optional<TriangleMesh> SceneBuilder::shape_mesh(const std::string& type,
                                                      const ParamList& params,
-                                                     const FileLocation& loc) {
+                                                     const FileLocation& loc,
+                                                     std::vector<uint32_t>* quads) {
     TriangleMesh mesh;
     if (type == "trianglemesh") {
         mesh.positions = params.get_point3s("P");
@@ -122,7 +154,7 @@ std::optional<TriangleMesh> SceneBuilder::shape_mesh(const std::string& type,
                                                         "the mesh is not displaced",
                                                         ignored));
         try {
-            mesh = read_ply(file);
+            mesh = read_ply(file, quads);
         } catch (const Error& e) {
             throw error_at(loc, e.what());
         }
@@ -228,6 +260,19 @@ void SceneBuilder::add_bilinear_mesh(const ParamList& params, const FileLocation
     if (c.reverse_orientation)
         for (Vec3& n : all.normals) n = -n;
     all.reverse_orientation = c.reverse_orientation && all.normals.empty();
+    if (emission && power > 0) {
+        if (all.patch_count() > 1)
+            warnings_.warn(loc, "\"power\" of a mesh light: pbrt-v4 gives each patch that "
+                                "power, lumis the whole mesh");
+        emission->scale *= power / float((emission->two_sided ? 2 : 1) *
+                                         patch_mesh_area(all, c.world_from_object) * kPi);
+    }
+    add_patch_mesh(all, c, emission, alpha);
+}
+
+void SceneBuilder::add_patch_mesh(const BilinearPatchMesh& all, const ShapeContext& c,
+                                  std::optional<AreaEmission> emission,
+                                  std::shared_ptr<const FloatTexture> alpha) {
     // Parallelograms are exactly two triangles (bilinear_patch.h), which Embree intersects
     // faster; an emitting one is a mesh of its own, so that a rectangle is one rectangle light
     // (sampled by solid angle, as pbrt-v4 samples a rectangular patch).
@@ -245,19 +290,6 @@ void SceneBuilder::add_bilinear_mesh(const ParamList& params, const FileLocation
         flat.back().reverse_orientation = all.reverse_orientation;
     }
     std::erase_if(flat, [](const TriangleMesh& m) { return m.indices.empty(); });
-    if (emission && power > 0) {
-        double area = 0;
-        for (const TriangleMesh& m : flat) {
-            const TriangleMesh world = m.transformed(c.world_from_object);
-            for (uint32_t i = 0; i < world.triangle_count(); ++i) area += world.triangle_area(i);
-        }
-        const BilinearPatchMesh world = curved.transformed(c.world_from_object);
-        for (uint32_t q = 0; q < world.patch_count(); ++q) area += world.patch_area(q);
-        if (all.patch_count() > 1)
-            warnings_.warn(loc, "\"power\" of a mesh light: pbrt-v4 gives each patch that "
-                                "power, lumis the whole mesh");
-        emission->scale *= power / float((emission->two_sided ? 2 : 1) * area * kPi);
-    }
     if (emission) emission->rectangle = true;
     for (const TriangleMesh& m : flat) {
         if (c.object)
@@ -320,7 +352,8 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
         } else if (type == "bilinearmesh") {
             add_bilinear_mesh(params, loc, c, emission, power, alpha);
         } else {
-            std::optional<TriangleMesh> mesh = shape_mesh(type, params, loc);
+            std::vector<uint32_t> quads;
+            std::optional<TriangleMesh> mesh = shape_mesh(type, params, loc, &quads);
             if (!mesh) return;
             // pbrt-v4 turns a mesh's vertex normals with ReverseOrientation (and the geometric
             // normal follows them); lumis' mesh takes reverse_orientation only without normals.
@@ -328,22 +361,27 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                 for (Vec3& n : mesh->normals) n = -n;
             mesh->reverse_orientation = c.reverse_orientation && mesh->normals.empty();
             mesh->validate();
+            const BilinearPatchMesh patches = take_quads(*mesh, quads);
             if (emission && power > 0) {
                 const TriangleMesh world = mesh->transformed(c.world_from_object);
-                double area = 0;
+                double area = patch_mesh_area(patches, c.world_from_object);
                 for (uint32_t i = 0; i < world.triangle_count(); ++i)
                     area += world.triangle_area(i);
-                if (world.triangle_count() > 1)
+                if (world.triangle_count() + patches.patch_count() > 1)
                     warnings_.warn(loc, "\"power\" of a mesh light: pbrt-v4 gives each triangle "
                                         "that power, lumis the whole mesh");
                 emission->scale *= power / float((emission->two_sided ? 2 : 1) * area * kPi);
             }
             // As pbrt-v4 samples them: a triangle mesh by its triangles.
+            if (!patches.indices.empty()) add_patch_mesh(patches, c, emission, alpha);
             if (emission) emission->rectangle = false;
-            if (c.object)
+            if (mesh->indices.empty()) {
+                // A PLY file of quads alone: its patches are all there is.
+            } else if (c.object) {
                 scene_->add_object_mesh(*c.object, *mesh, c.material, c.world_from_object, alpha);
-            else
+            } else {
                 scene_->add_mesh(*mesh, c.material, c.world_from_object, emission, alpha);
+            }
         }
     } catch (const Error& e) {
         const std::string what = e.what();

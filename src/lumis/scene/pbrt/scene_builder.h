@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "lumis/geometry/bilinear_patch.h"
 #include "lumis/geometry/triangle_mesh.h"
 #include "lumis/image/texture_file.h"
 #include "lumis/materials/roughness.h"
@@ -212,8 +213,10 @@ class SceneBuilder final : public ParserTarget {
     std::shared_ptr<const Material>
     make_coated_material(const std::string& type, const ParamList& params, const FileLocation& loc);
     // pbrt_shapes.cpp
+    // `quads` receives a PLY file's quads (read_ply), which pbrt-v4 reads as bilinear patches.
     std::optional<TriangleMesh> shape_mesh(const std::string& type, const ParamList& params,
-                                           const FileLocation& loc);
+                                           const FileLocation& loc,
+                                           std::vector<uint32_t>* quads = nullptr);
     // A whole disk as an exact one (geometry/disk.h); `power` as the area light gives it, or −1.
     void add_disk(const ParamList& params, const FileLocation& loc, const ShapeContext& c,
                   std::optional<AreaEmission> emission, float power);
@@ -222,6 +225,10 @@ class SceneBuilder final : public ParserTarget {
     void add_bilinear_mesh(const ParamList& params, const FileLocation& loc, const ShapeContext& c,
                            std::optional<AreaEmission> emission, float power,
                            std::shared_ptr<const FloatTexture> alpha);
+    // A patch mesh in object space, oriented, its emission already scaled for "power".
+    void add_patch_mesh(const BilinearPatchMesh& all, const ShapeContext& c,
+                        std::optional<AreaEmission> emission,
+                        std::shared_ptr<const FloatTexture> alpha);
     // pbrt_render_settings.cpp
     void apply_render_settings();
 
