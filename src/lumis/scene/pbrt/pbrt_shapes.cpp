@@ -1,11 +1,14 @@
-// pbrt-v4's shapes as lumis geometry: triangle meshes (trianglemesh, plymesh, loopsubdiv,
-// bilinearmesh as two triangles per patch), spheres and disks (with their inner radius) exactly;
-// partial disks (phimax < 360), disks with an alpha cut-out and cylinders tessellated finely
-// (their area within 1e-5 of the exact one) until they have analytic shapes of their own.
+// pbrt-v4's shapes as lumis geometry: triangle meshes (trianglemesh, plymesh, loopsubdiv),
+// bilinear patches (bilinearmesh, and a PLY file's quads as in pbrt-v4: exact patches, but
+// parallelograms as their two triangles),
+// spheres and disks (with their inner radius) exactly; partial disks (phimax < 360), disks with
+// an alpha cut-out and cylinders tessellated finely (their area within 1e-5 of the exact one)
+// until they have analytic shapes of their own.
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "lumis/geometry/bilinear_patch.h"
 #include "lumis/geometry/disk.h"
 #include "lumis/geometry/loop_subdivision.h"
 #include "lumis/geometry/ply_reader.h"
@@ -58,6 +61,70 @@ void drop_degenerate_triangles(TriangleMesh& m) {
     m.indices = std::move(kept);
 }
 
+// A mesh's "integer indices", `per` to a face, each checked against the point count; a mesh of
+// exactly one face may leave them out.
+std::vector<uint32_t> face_indices(const ParamList& params, const FileLocation& loc,
+                                   const std::string& type, size_t per, size_t points) {
+    std::vector<int> indices = params.get_ints("indices");
+    if (indices.empty() && points == per)
+        for (size_t i = 0; i < per; ++i) indices.push_back(int(i));
+    if (indices.empty() || indices.size() % per != 0)
+        throw error_at(loc, fmt::format("{}: \"integer indices\" must have a multiple of {} "
+                                        "values, got {}",
+                                        type, per, indices.size()));
+    for (int i : indices)
+        if (i < 0 || size_t(i) >= points)
+            throw error_at(
+                params.find("indices") ? params.find("indices")->location : loc,
+                fmt::format("{}: index {} is out of range (there are {} points)", type, i, points));
+    return {indices.begin(), indices.end()};
+}
+
+// Patch `q` of `m` as its two triangles p00 p10 p11 and p00 p11 p01 (the orientation of
+// ∂p/∂u × ∂p/∂v), on four vertices of its own so that they carry the patch's uv: the vertices'
+// or, as pbrt-v4's patch has without them, (u, v) itself.
+void append_parallelogram(const BilinearPatchMesh& m, uint32_t q, TriangleMesh& out) {
+    const auto base = uint32_t(out.positions.size());
+    const Vec2 corner_uv[4] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+    for (int k = 0; k < 4; ++k) {
+        const uint32_t v = m.indices[4 * size_t(q) + k];
+        out.positions.push_back(m.positions[v]);
+        out.uvs.push_back(m.uvs.empty() ? corner_uv[k] : m.uvs[v]);
+        if (!m.normals.empty()) out.normals.push_back(m.normals[v]);
+    }
+    out.indices.insert(out.indices.end(), {base, base + 1, base + 3, base, base + 3, base + 2});
+}
+
+// The area of a patch mesh in the world (exact for parallelograms too: bilinear_patch.h).
+double patch_mesh_area(const BilinearPatchMesh& m, const Transform& world_from_object) {
+    const BilinearPatchMesh world = m.transformed(world_from_object);
+    double area = 0;
+    for (uint32_t q = 0; q < world.patch_count(); ++q) area += world.patch_area(q);
+    return area;
+}
+
+// pbrt-v4 reads a PLY file's quads as bilinear patches: the quads' triangle pairs (read_ply's
+// `quads`: the quad f0 f1 f2 f3 is f0 f1 f2 and f0 f2 f3) leave the mesh and come back as the
+// patches p00 p10 p01 p11 = f0 f1 f3 f2, with the mesh's vertices and orientation.
+BilinearPatchMesh take_quads(TriangleMesh& mesh, const std::vector<uint32_t>& quads) {
+    BilinearPatchMesh patches;
+    patches.positions = mesh.positions;
+    patches.normals = mesh.normals;
+    patches.uvs = mesh.uvs;
+    patches.reverse_orientation = mesh.reverse_orientation;
+    std::vector<bool> taken(mesh.triangle_count(), false);
+    for (uint32_t t : quads) {
+        const uint32_t* f = &mesh.indices[3 * size_t(t)];
+        patches.indices.insert(patches.indices.end(), {f[0], f[1], f[5], f[2]});
+        taken[t] = taken[t + 1] = true;
+    }
+    std::vector<uint32_t> kept;
+    for (size_t t = 0; t < taken.size(); ++t)
+        if (!taken[t]) kept.insert(kept.end(), &mesh.indices[3 * t], &mesh.indices[3 * t + 3]);
+    mesh.indices = std::move(kept);
+    return patches;
+}
+
 float radians_param(const ParamList& params, const char* name, double fallback) {
     return float(std::clamp(params.get_float(name, fallback), 0.0, 360.0) * kPi / 180);
 }
@@ -66,40 +133,17 @@ float radians_param(const ParamList& params, const char* name, double fallback) 
 
 std::optional<TriangleMesh> SceneBuilder::shape_mesh(const std::string& type,
                                                      const ParamList& params,
-                                                     const FileLocation& loc) {
+                                                     const FileLocation& loc,
+                                                     std::vector<uint32_t>* quads) {
     TriangleMesh mesh;
-    if (type == "trianglemesh" || type == "bilinearmesh") {
+    if (type == "trianglemesh") {
         mesh.positions = params.get_point3s("P");
-        const std::vector<int> idx = params.get_ints("indices");
         mesh.normals = params.get_normals("N");
         mesh.uvs = params.get_point2s("uv");
         params.find("S");
         params.find("faceIndices");
         if (mesh.positions.empty()) throw error_at(loc, fmt::format("{}: no \"point3 P\"", type));
-        const size_t per = type == "trianglemesh" ? 3 : 4;
-        std::vector<int> indices = idx;
-        if (indices.empty() && mesh.positions.size() == per)
-            for (size_t i = 0; i < per; ++i) indices.push_back(int(i));
-        if (indices.empty() || indices.size() % per != 0)
-            throw error_at(loc, fmt::format("{}: \"integer indices\" must have a multiple of {} "
-                                            "values, got {}",
-                                            type, per, indices.size()));
-        for (int i : indices)
-            if (i < 0 || size_t(i) >= mesh.positions.size())
-                throw error_at(params.find("indices") ? params.find("indices")->location : loc,
-                               fmt::format("{}: index {} is out of range (there are {} points)",
-                                           type, i, mesh.positions.size()));
-        if (per == 3) {
-            mesh.indices.assign(indices.begin(), indices.end());
-        } else {
-            // A bilinear patch's vertices are p00 p10 p01 p11; two triangles keep its
-            // orientation, ∂p/∂u × ∂p/∂v (exact for planar patches).
-            for (size_t q = 0; q < indices.size(); q += 4) {
-                const uint32_t p00 = uint32_t(indices[q]), p10 = uint32_t(indices[q + 1]),
-                               p01 = uint32_t(indices[q + 2]), p11 = uint32_t(indices[q + 3]);
-                mesh.indices.insert(mesh.indices.end(), {p00, p10, p11, p00, p11, p01});
-            }
-        }
+        mesh.indices = face_indices(params, loc, type, 3, mesh.positions.size());
     } else if (type == "plymesh") {
         std::string file = params.get_string("filename", "");
         if (file.empty()) throw error_at(loc, "plymesh: no \"string filename\"");
@@ -110,7 +154,7 @@ std::optional<TriangleMesh> SceneBuilder::shape_mesh(const std::string& type,
                                                         "the mesh is not displaced",
                                                         ignored));
         try {
-            mesh = read_ply(file);
+            mesh = read_ply(file, quads);
         } catch (const Error& e) {
             throw error_at(loc, e.what());
         }
@@ -196,6 +240,70 @@ void SceneBuilder::add_disk(const ParamList& params, const FileLocation& loc, co
         scene_->add_disk(disk, c.material, emission);
 }
 
+void SceneBuilder::add_bilinear_mesh(const ParamList& params, const FileLocation& loc,
+                                     const ShapeContext& c, std::optional<AreaEmission> emission,
+                                     float power, std::shared_ptr<const FloatTexture> alpha) {
+    BilinearPatchMesh all;
+    all.positions = params.get_point3s("P");
+    all.normals = params.get_normals("N");
+    all.uvs = params.get_point2s("uv");
+    params.find("faceIndices");
+    if (all.positions.empty()) throw error_at(loc, "bilinearmesh: no \"point3 P\"");
+    all.indices = face_indices(params, loc, "bilinearmesh", 4, all.positions.size());
+    if (!all.normals.empty() && all.normals.size() != all.positions.size())
+        throw error_at(loc, fmt::format("bilinearmesh: {} normals for {} points",
+                                        all.normals.size(), all.positions.size()));
+    if (!all.uvs.empty() && all.uvs.size() != all.positions.size())
+        throw error_at(loc, fmt::format("bilinearmesh: {} uvs for {} points", all.uvs.size(),
+                                        all.positions.size()));
+    // As for triangle meshes: ReverseOrientation turns the vertex normals, which then decide.
+    if (c.reverse_orientation)
+        for (Vec3& n : all.normals) n = -n;
+    all.reverse_orientation = c.reverse_orientation && all.normals.empty();
+    if (emission && power > 0) {
+        if (all.patch_count() > 1)
+            warnings_.warn(loc, "\"power\" of a mesh light: pbrt-v4 gives each patch that "
+                                "power, lumis the whole mesh");
+        emission->scale *= power / float((emission->two_sided ? 2 : 1) *
+                                         patch_mesh_area(all, c.world_from_object) * kPi);
+    }
+    add_patch_mesh(all, c, emission, alpha);
+}
+
+void SceneBuilder::add_patch_mesh(const BilinearPatchMesh& all, const ShapeContext& c,
+                                  std::optional<AreaEmission> emission,
+                                  std::shared_ptr<const FloatTexture> alpha) {
+    // Parallelograms are exactly two triangles (bilinear_patch.h), which Embree intersects
+    // faster; an emitting one is a mesh of its own, so that a rectangle is one rectangle light
+    // (sampled by solid angle, as pbrt-v4 samples a rectangular patch).
+    BilinearPatchMesh curved = all;
+    curved.indices.clear();
+    std::vector<TriangleMesh> flat(emission ? 0 : 1);
+    for (uint32_t q = 0; q < all.patch_count(); ++q) {
+        if (!all.is_parallelogram(q)) {
+            curved.indices.insert(curved.indices.end(), all.indices.begin() + 4 * q,
+                                  all.indices.begin() + 4 * q + 4);
+            continue;
+        }
+        if (emission) flat.emplace_back();
+        append_parallelogram(all, q, flat.back());
+        flat.back().reverse_orientation = all.reverse_orientation;
+    }
+    std::erase_if(flat, [](const TriangleMesh& m) { return m.indices.empty(); });
+    if (emission) emission->rectangle = true;
+    for (const TriangleMesh& m : flat) {
+        if (c.object)
+            scene_->add_object_mesh(*c.object, m, c.material, c.world_from_object, alpha);
+        else
+            scene_->add_mesh(m, c.material, c.world_from_object, emission, alpha);
+    }
+    if (curved.indices.empty()) return;
+    if (c.object)
+        scene_->add_object_patches(*c.object, curved, c.material, c.world_from_object, alpha);
+    else
+        scene_->add_patches(curved, c.material, c.world_from_object, emission, alpha);
+}
+
 void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                              const FileLocation& loc, const ShapeContext& c) {
     const std::string where = fmt::format("Shape \"{}\"", type);
@@ -212,10 +320,6 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
         if (a <= 0) return; // fully cut out
         if (a >= 1) alpha = nullptr;
     }
-    if (alpha && c.emission)
-        warnings_.warn(params.find("alpha")->location,
-                       "an emitter's alpha cuts out its surface but not its emission toward "
-                       "light samples yet (pbrt-v4 masks both)");
     const bool mirrored = determinant3(c.world_from_object) < 0;
     std::optional<AreaEmission> emission = c.emission;
     const float power = c.area_light ? float(c.area_light->get_float("power", -1)) : -1;
@@ -245,8 +349,11 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                 scene_->add_sphere(sphere, c.material, emission, alpha);
         } else if (type == "disk" && !alpha && params.get_float("phimax", 360) >= 360) {
             add_disk(params, loc, c, emission, power);
+        } else if (type == "bilinearmesh") {
+            add_bilinear_mesh(params, loc, c, emission, power, alpha);
         } else {
-            std::optional<TriangleMesh> mesh = shape_mesh(type, params, loc);
+            std::vector<uint32_t> quads;
+            std::optional<TriangleMesh> mesh = shape_mesh(type, params, loc, &quads);
             if (!mesh) return;
             // pbrt-v4 turns a mesh's vertex normals with ReverseOrientation (and the geometric
             // normal follows them); lumis' mesh takes reverse_orientation only without normals.
@@ -254,23 +361,27 @@ void SceneBuilder::add_shape(const std::string& type, const ParamList& params,
                 for (Vec3& n : mesh->normals) n = -n;
             mesh->reverse_orientation = c.reverse_orientation && mesh->normals.empty();
             mesh->validate();
+            const BilinearPatchMesh patches = take_quads(*mesh, quads);
             if (emission && power > 0) {
                 const TriangleMesh world = mesh->transformed(c.world_from_object);
-                double area = 0;
+                double area = patch_mesh_area(patches, c.world_from_object);
                 for (uint32_t i = 0; i < world.triangle_count(); ++i)
                     area += world.triangle_area(i);
-                if (world.triangle_count() > 1)
+                if (world.triangle_count() + patches.patch_count() > 1)
                     warnings_.warn(loc, "\"power\" of a mesh light: pbrt-v4 gives each triangle "
                                         "that power, lumis the whole mesh");
                 emission->scale *= power / float((emission->two_sided ? 2 : 1) * area * kPi);
             }
-            // As pbrt-v4 samples them: a triangle mesh by its triangles, a bilinear patch that
-            // is a rectangle as one rectangle (pbrt-v4's BilinearPatch samples it so).
-            if (emission) emission->rectangle = type == "bilinearmesh";
-            if (c.object)
+            // As pbrt-v4 samples them: a triangle mesh by its triangles.
+            if (!patches.indices.empty()) add_patch_mesh(patches, c, emission, alpha);
+            if (emission) emission->rectangle = false;
+            if (mesh->indices.empty()) {
+                // A PLY file of quads alone: its patches are all there is.
+            } else if (c.object) {
                 scene_->add_object_mesh(*c.object, *mesh, c.material, c.world_from_object, alpha);
-            else
+            } else {
                 scene_->add_mesh(*mesh, c.material, c.world_from_object, emission, alpha);
+            }
         }
     } catch (const Error& e) {
         const std::string what = e.what();
