@@ -1,6 +1,6 @@
 // Helpers the render-layer tests share: the two-sided z bound of a Šidák-corrected family of
 // checks, per-channel estimates of li() at a fixed ray, and z checks of an image against an
-// expected value or another image using the film's variance layer.
+// expected value or another image using the film's variance layer, and an image's mean.
 #pragma once
 
 #include <array>
@@ -77,6 +77,25 @@ inline void expect_channels(const ChannelStats& s, Spectrum expected, double z,
         EXPECT_LT(z * s.c[k].standard_error(), power * expected[k])
             << what << ", channel " << k << ": too few samples to see a bias of " << power;
     }
+}
+
+// An image's channel means and their standard errors (from the film's variance of each pixel's
+// mean: the pixels are independent, so the variances add).
+struct ImageMean {
+    double value[3], standard_error[3];
+};
+inline ImageMean image_mean(const Image& mean, const Image& variance_of_mean) {
+    const int n = mean.width() * mean.height();
+    ImageMean out{};
+    for (int c = 0; c < 3; ++c) {
+        double sum = 0, var = 0;
+        for (int y = 0; y < mean.height(); ++y)
+            for (int x = 0; x < mean.width(); ++x)
+                sum += mean.at(x, y)[c], var += variance_of_mean.at(x, y)[c];
+        out.value[c] = sum / n;
+        out.standard_error[c] = std::sqrt(var) / n;
+    }
+    return out;
 }
 
 // Pixel (x, y) of `mean` against `expected`, |m − e| ≤ z √var for every channel; returns the

@@ -49,9 +49,7 @@ std::unique_ptr<Scene> spike_furnace() {
     return scene;
 }
 
-struct Mean {
-    double value[3], standard_error[3];
-};
+using Mean = test::ImageMean;
 
 Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed) {
     const PathIntegrator integrator(
@@ -62,17 +60,7 @@ Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed) {
     ro.threads = 2;
     ro.spectral = spectral;
     render(scene, integrator, IndependentSampler(seed), film, ro);
-    const Image m = film.mean(), v = film.variance_of_mean();
-    const int n = m.width() * m.height();
-    Mean out{};
-    for (int c = 0; c < 3; ++c) {
-        double sum = 0, var = 0;
-        for (int y = 0; y < m.height(); ++y)
-            for (int x = 0; x < m.width(); ++x) sum += m.at(x, y)[c], var += v.at(x, y)[c];
-        out.value[c] = sum / n;
-        out.standard_error[c] = std::sqrt(var) / n;
-    }
-    return out;
+    return test::image_mean(film.mean(), film.variance_of_mean());
 }
 
 double bounces(double rho) {

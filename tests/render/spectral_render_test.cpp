@@ -69,9 +69,7 @@ std::unique_ptr<Scene> grey_furnace() {
     return scene;
 }
 
-struct Mean {
-    double value[3], standard_error[3];
-};
+using Mean = test::ImageMean;
 
 // The image's channel means and their standard errors (from the film's variance of each mean).
 Film render_film(const Scene& scene, bool spectral, int spp, uint64_t seed, int depth) {
@@ -88,17 +86,7 @@ Film render_film(const Scene& scene, bool spectral, int spp, uint64_t seed, int 
 
 Mean render_mean(const Scene& scene, bool spectral, int spp, uint64_t seed, int depth = kDepth) {
     const Film film = render_film(scene, spectral, spp, seed, depth);
-    const Image m = film.mean(), v = film.variance_of_mean();
-    const int n = m.width() * m.height();
-    Mean out{};
-    for (int c = 0; c < 3; ++c) {
-        double sum = 0, var = 0;
-        for (int y = 0; y < m.height(); ++y)
-            for (int x = 0; x < m.width(); ++x) sum += m.at(x, y)[c], var += v.at(x, y)[c];
-        out.value[c] = sum / n;
-        out.standard_error[c] = std::sqrt(var) / n;
-    }
-    return out;
+    return test::image_mean(film.mean(), film.variance_of_mean());
 }
 
 TEST(SpectralRender, GreyFurnaceMatchesTheClosedForm) {
