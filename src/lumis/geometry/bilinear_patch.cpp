@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "lumis/geometry/mesh_arrays.h"
 #include "lumis/math/error.h"
 #include "lumis/math/float_error.h"
 #include "lumis/math/frame.h"
@@ -63,31 +64,15 @@ BilinearPatchMesh::Corners BilinearPatchMesh::corners(uint32_t patch) const {
 }
 
 void BilinearPatchMesh::validate() const {
-    if (indices.size() % 4 != 0)
-        throw Error(
-            fmt::format("bilinear patch mesh: {} indices is not a multiple of 4", indices.size()));
-    for (uint32_t i : indices)
-        if (i >= positions.size())
-            throw Error(fmt::format("bilinear patch mesh: index {} out of range (it has {} "
-                                    "vertices)",
-                                    i, positions.size()));
-    if (!normals.empty() && normals.size() != positions.size())
-        throw Error(fmt::format("bilinear patch mesh: {} normals for {} vertices", normals.size(),
-                                positions.size()));
-    if (!uvs.empty() && uvs.size() != positions.size())
-        throw Error(fmt::format("bilinear patch mesh: {} uvs for {} vertices", uvs.size(),
-                                positions.size()));
+    check_mesh_arrays("bilinear patch mesh", indices, 4, positions.size(), normals.size(),
+                      uvs.size());
 }
 
 BilinearPatchMesh BilinearPatchMesh::transformed(const Transform& t) const {
     BilinearPatchMesh m = *this;
     for (Vec3& p : m.positions) p = t.point(p);
     for (Vec3& n : m.normals) n = normalize(t.normal(n));
-    const auto& a = t.matrix().m;
-    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                       a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    if (det < 0) m.reverse_orientation = !m.reverse_orientation;
+    if (t.mirrors()) m.reverse_orientation = !m.reverse_orientation;
     return m;
 }
 

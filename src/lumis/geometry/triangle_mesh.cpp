@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "lumis/geometry/mesh_arrays.h"
 #include "lumis/math/error.h"
 #include "lumis/math/float_error.h"
 #include "lumis/math/frame.h"
@@ -15,19 +16,7 @@ Vec3 abs(Vec3 v) { return {std::abs(v.x), std::abs(v.y), std::abs(v.z)}; }
 } // namespace
 
 void TriangleMesh::validate() const {
-    if (indices.size() % 3 != 0)
-        throw Error(
-            fmt::format("triangle mesh: {} indices is not a multiple of 3", indices.size()));
-    for (uint32_t i : indices)
-        if (i >= positions.size())
-            throw Error(fmt::format("triangle mesh: index {} out of range (it has {} vertices)", i,
-                                    positions.size()));
-    if (!normals.empty() && normals.size() != positions.size())
-        throw Error(fmt::format("triangle mesh: {} normals for {} vertices", normals.size(),
-                                positions.size()));
-    if (!uvs.empty() && uvs.size() != positions.size())
-        throw Error(
-            fmt::format("triangle mesh: {} uvs for {} vertices", uvs.size(), positions.size()));
+    check_mesh_arrays("triangle mesh", indices, 3, positions.size(), normals.size(), uvs.size());
 }
 
 TriangleMesh TriangleMesh::transformed(const Transform& t) const {
@@ -35,12 +24,7 @@ TriangleMesh TriangleMesh::transformed(const Transform& t) const {
     for (Vec3& p : m.positions) p = t.point(p);
     for (Vec3& n : m.normals) n = normalize(t.normal(n));
     m.face_normals.clear();
-    // The determinant of the linear part is negative when the transform mirrors.
-    const auto& a = t.matrix().m;
-    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                       a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    if (det < 0) m.reverse_orientation = !m.reverse_orientation;
+    if (t.mirrors()) m.reverse_orientation = !m.reverse_orientation;
     return m;
 }
 

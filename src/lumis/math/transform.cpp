@@ -58,6 +58,14 @@ Mat4 Mat4::inverse() const {
 
 Transform::Transform(const Mat4& m) : m_(m), inv_(m.inverse()) {}
 
+bool Transform::mirrors() const {
+    const auto& a = m_.m;
+    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                       a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    return det < 0;
+}
+
 Transform Transform::translate(Vec3 d) {
     Mat4 m = Mat4::identity(), inv = Mat4::identity();
     for (int i = 0; i < 3; ++i) {

@@ -40,6 +40,9 @@ class Transform {
     Transform inverse() const { return {inv_, m_}; }
     Transform operator*(const Transform& b) const { return {m_ * b.m_, b.inv_ * inv_}; }
     const Mat4& matrix() const { return m_; }
+    // Whether the linear part's determinant is negative: the transform turns a right-handed
+    // frame left-handed, so it flips the orientation of the surfaces it moves.
+    bool mirrors() const;
 
   private:
     Mat4 m_, inv_;
