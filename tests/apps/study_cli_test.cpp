@@ -153,7 +153,9 @@ TEST_F(StudyCliTest, IndependentSamplingConvergesAtOneOverN) {
     const double c = slope.at("intercept");
     for (const json& row : s.at("estimators").at(0).at("summary")) {
         const double spp = row.at("spp"), fitted = c * std::pow(spp, value);
-        if (spp == 1 || spp == 16) EXPECT_NEAR(fitted / row.at("rel_mse").get<double>(), 1, 0.2);
+        if (spp == 1 || spp == 16) {
+            EXPECT_NEAR(fitted / row.at("rel_mse").get<double>(), 1, 0.2);
+        }
     }
 }
 

@@ -160,6 +160,11 @@ INSTANTIATE_TEST_SUITE_P(
         // mode above tilts 0.34 %).
         SceneCase{"VeachMisDirectSpectralVsPbrtV4", "veach-mis/scene-v4.pbrt",
                   "veach-mis-640-direct-pbrt2048.pfm", 4, 1024, 1, 0.01, 0.03, 10, true, 0.004},
+        // Veach's scene at the file's depth 3 against pbrt-v4's 4096 spp, loosely in the share of
+        // pixels for the heavy-tailed caustic paths as against pbrt-v3 above. Measured 1.000
+        // 1.000 1.000 (tilt 0.07 %), where RGB mode is 0.989 in red (the refs' README).
+        SceneCase{"VeachMisSpectralVsPbrtV4", "veach-mis/scene-v4.pbrt",
+                  "veach-mis-640-pbrt4096.pfm", 4, 1024, 0, 0.01, 0.15, 10, true, 0.004},
         SceneCase{"KillerooSpectralVsPbrtV4", "killeroo-simple/killeroo-simple.pbrt",
                   "killeroo-350-pbrt2048.pfm", 5, 512, 0, 0.01, 0.05, 10, true, 0.003}),
     [](const testing::TestParamInfo<SceneCase>& info) { return std::string(info.param.name); });

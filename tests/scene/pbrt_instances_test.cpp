@@ -171,8 +171,9 @@ TEST_F(PbrtInstances, AnswerEveryRayAsTheCopiesWrittenOutDo) {
             EXPECT_NEAR(s.uv.y, c.uv.y, 1e-4f) << x << ", " << y;
             EXPECT_LT(length(s.dpdu - c.dpdu), 1e-3f * (1 + length(c.dpdu))) << x << ", " << y;
             EXPECT_LT(length(s.dpdv - c.dpdv), 1e-3f * (1 + length(c.dpdv))) << x << ", " << y;
-            if (!stretched)
+            if (!stretched) {
                 EXPECT_LT(length(s.dndu - c.dndu), 1e-3f * (1 + length(c.dndu))) << x << ", " << y;
+            }
             // A hit on the cut-out quad lies where its checkerboard is 1: squares (⌊4u⌋, ⌊2v⌋)
             // of even sum.
             if (reflectance_r(a->material) == 0.55f) {
