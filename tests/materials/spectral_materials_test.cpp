@@ -182,5 +182,29 @@ TEST(SpectralMaterials, ThinDielectricOfSpectralEtaTakesEtaAtLambdaZero) {
     EXPECT_EQ(plain.at_wavelengths(kLambda, scratch), &plain);
 }
 
+// A coat whose η is a spectrum: at sampled wavelengths the coated diffuse's coat is the dielectric
+// of η(λ_0), and the whole layer is flagged dispersive (the path goes on with λ_0, as pbrt-v4's
+// coated materials do for a non-constant η); RGB mode keeps the one η; a coat of one η stays.
+TEST(SpectralMaterials, CoatedDiffuseOfSpectralEtaDisperses) {
+    const PiecewiseLinearSpectrum& bk7 = *named_spectrum("glass-BK7");
+    const DielectricBsdf coat =
+        DielectricBsdf(1.5168f, MicrofacetDistribution(MicrofacetType::ggx, 0.1f, 0.1f))
+            .with_dispersion(SceneSpectrum::named(bk7));
+    const CoatedDiffuseBsdf layered = make_coated_diffuse(coat, Spectrum(0.5f));
+    EXPECT_FALSE(layered.flags() & kBsdfDispersive);
+    ScratchBuffer scratch;
+    const auto* at =
+        static_cast<const CoatedDiffuseBsdf*>(layered.at_wavelengths(kLambda, scratch));
+    EXPECT_TRUE(at->flags() & kBsdfDispersive);
+    EXPECT_FLOAT_EQ(at->top().eta(), float(bk7(kLambda.lambda(0))));
+    const CoatedDiffuseBsdf plain = make_coated_diffuse(
+        DielectricBsdf(1.5f, MicrofacetDistribution(MicrofacetType::ggx, 0.1f, 0.1f)),
+        Spectrum(0.5f));
+    const auto* same =
+        static_cast<const CoatedDiffuseBsdf*>(plain.at_wavelengths(kLambda, scratch));
+    EXPECT_FALSE(same->flags() & kBsdfDispersive);
+    EXPECT_EQ(same->top().eta(), 1.5f);
+}
+
 } // namespace
 } // namespace lumis

@@ -132,7 +132,7 @@ uint8_t LayeredBsdf<Bottom>::flags() const {
     uint8_t f = kBsdfReflection | (top_specular() ? kBsdfSpecular : kBsdfGlossy);
     if ((b & kBsdfDiffuse) || !params_.albedo.is_black()) f |= kBsdfDiffuse;
     if (b & kBsdfGlossy) f |= kBsdfGlossy;
-    return f;
+    return f | (top_.flags() & kBsdfDispersive); // a coat of η(λ_0) (at_wavelengths)
 }
 
 template <typename Bottom>
@@ -360,11 +360,14 @@ std::string LayeredBsdf<Bottom>::describe() const {
 template <typename Bottom>
 const Bsdf* LayeredBsdf<Bottom>::at_wavelengths(const SampledWavelengths& lambda,
                                                 ScratchBuffer& scratch) const {
-    // The coat is a dielectric of one η; the base and the slab's albedo carry colours.
+    // The base and the slab's albedo carry colours; a coat whose η is a spectrum becomes the
+    // coat of η(λ_0), flagged dispersive, so the path goes on with λ_0 alone (pbrt-v4's coated
+    // materials terminate the secondary wavelengths for a non-constant η).
     LayerParams p = params_;
     p.albedo = lift_rgb_lanes(p.albedo, lambda, ColorRole::reflectance);
     const auto* bottom = static_cast<const Bottom*>(bottom_.at_wavelengths(lambda, scratch));
-    return scratch.make<LayeredBsdf>(top_, *bottom, p);
+    const auto* top = static_cast<const DielectricBsdf*>(top_.at_wavelengths(lambda, scratch));
+    return scratch.make<LayeredBsdf>(*top, *bottom, p);
 }
 
 template class LayeredBsdf<Lambert>;

@@ -268,9 +268,11 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
         float eta = float_param(params, "eta", loc).value_or(1.5f);
         if (eta == 0) eta = 1;
         const Rgb r = spectrum_param(params, "reflectance", false, loc).value_or(Rgb(0.5f));
+        DielectricBsdf coat(eta, constant_roughness(params, "", loc));
+        // η given as a spectrum: --spectral follows λ_0 through the coat, as pbrt-v4 does.
+        if (const auto table = spectrum_table(params, "eta")) coat = coat.with_dispersion(*table);
         return std::make_shared<BsdfMaterial>(std::make_shared<CoatedDiffuseBsdf>(
-            make_coated_diffuse(DielectricBsdf(eta, constant_roughness(params, "", loc)),
-                                to_spectrum(r, {}, ColorRole::reflectance), layer)));
+            make_coated_diffuse(coat, to_spectrum(r, {}, ColorRole::reflectance), layer)));
     }
     float eta = float_param(params, "interface.eta", loc).value_or(1.5f);
     if (eta == 0) eta = 1;
