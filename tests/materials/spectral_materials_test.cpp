@@ -78,8 +78,11 @@ TEST(SpectralMaterials, DiffuseSpectrumReflectanceIsTheTableAtEachWavelength) {
     // The lift of the RGB reduction is a smooth spectrum, far below the spike's 0.9 in it.
     const Rgb reduced = reflectance_to_rgb(spike_table());
     const Spectrum lifted = to_spectrum(reduced, kLambda, ColorRole::reflectance);
-    for (int i = 0; i < kSpectrumSamples; ++i)
-        if (spike_at(kLambda)[i] > 0.5f) EXPECT_LT(lifted[i], 0.6f) << "lane " << i;
+    for (int i = 0; i < kSpectrumSamples; ++i) {
+        if (spike_at(kLambda)[i] > 0.5f) {
+            EXPECT_LT(lifted[i], 0.6f) << "lane " << i;
+        }
+    }
     // RGB mode renders the reduction, clamped to [0, 1] (this one's red is below 0).
     const Spectrum f_rgb = m.bsdf(point(), SampledWavelengths::rgb(), scratch)->eval(kWo, kWi);
     const auto clamp01 = [](float x) { return std::clamp(x, 0.f, 1.f); };
