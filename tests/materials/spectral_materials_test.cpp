@@ -11,6 +11,7 @@
 #include <cmath>
 #include <memory>
 
+#include "lumis/bsdfs/coated_conductor.h"
 #include "lumis/bsdfs/coated_diffuse.h"
 #include "lumis/bsdfs/conductor.h"
 #include "lumis/bsdfs/dielectric.h"
@@ -207,6 +208,24 @@ TEST(SpectralMaterials, CoatedDiffuseOfSpectralEtaDisperses) {
         static_cast<const CoatedDiffuseBsdf*>(plain.at_wavelengths(kLambda, scratch));
     EXPECT_FALSE(same->flags() & kBsdfDispersive);
     EXPECT_EQ(same->top().eta(), 1.5f);
+}
+
+// The coated conductor's base is relative to its coat: with a coat of η(λ_0), the base's η and k
+// are the conductor's over η(λ_0) (they were built over the coat's RGB-mode η, 1.5 here).
+TEST(SpectralMaterials, CoatedConductorOfSpectralEtaRescalesItsBase) {
+    const PiecewiseLinearSpectrum& bk7 = *named_spectrum("glass-BK7");
+    const MicrofacetDistribution smooth(MicrofacetType::ggx, 0.1f, 0.1f);
+    const DielectricBsdf coat =
+        DielectricBsdf(1.5f, smooth).with_dispersion(SceneSpectrum::named(bk7));
+    const ConductorBsdf base(smooth, Spectrum(2.0f / 1.5f), Spectrum(3.0f / 1.5f));
+    ScratchBuffer scratch;
+    const auto* at = static_cast<const CoatedConductorBsdf*>(
+        make_coated_conductor(coat, base).at_wavelengths(kLambda, scratch));
+    const float eta0 = float(bk7(kLambda.lambda(0)));
+    EXPECT_TRUE(at->flags() & kBsdfDispersive);
+    EXPECT_FLOAT_EQ(at->top().eta(), eta0);
+    EXPECT_NEAR(at->bottom().eta()[0], 2.0f / eta0, 1e-5f);
+    EXPECT_NEAR(at->bottom().k()[2], 3.0f / eta0, 1e-5f);
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -367,6 +368,15 @@ const Bsdf* LayeredBsdf<Bottom>::at_wavelengths(const SampledWavelengths& lambda
     p.albedo = lift_rgb_lanes(p.albedo, lambda, ColorRole::reflectance);
     const auto* bottom = static_cast<const Bottom*>(bottom_.at_wavelengths(lambda, scratch));
     const auto* top = static_cast<const DielectricBsdf*>(top_.at_wavelengths(lambda, scratch));
+    if constexpr (std::is_same_v<Bottom, ConductorBsdf>) {
+        // A conductor base's η and k are relative to the coat, divided by the η the coat was
+        // built with: relative to the coat of η(λ_0) they are that much larger.
+        if (top != &top_) {
+            const float s = top_.eta() / top->eta();
+            bottom = scratch.make<ConductorBsdf>(bottom->distribution(), bottom->eta() * s,
+                                                 bottom->k() * s);
+        }
+    }
     return scratch.make<LayeredBsdf>(*top, *bottom, p);
 }
 

@@ -297,9 +297,11 @@ std::shared_ptr<const Material> SceneBuilder::make_coated_material(const std::st
                                              to_spectrum(ce / eta, {}, ColorRole::unbounded),
                                              to_spectrum(ck / eta, {}, ColorRole::unbounded))
                                    .with_spectra(se, sk);
+    DielectricBsdf coat(eta, constant_roughness(params, "interface.", loc));
+    if (const auto table = spectrum_table(params, "interface.eta"))
+        coat = coat.with_dispersion(*table);
     return std::make_shared<BsdfMaterial>(
-        std::make_shared<CoatedConductorBsdf>(make_coated_conductor(
-            DielectricBsdf(eta, constant_roughness(params, "interface.", loc)), base, layer)));
+        std::make_shared<CoatedConductorBsdf>(make_coated_conductor(coat, base, layer)));
 }
 
 RoughnessTextures SceneBuilder::roughness_textures(const ParamList& params,
