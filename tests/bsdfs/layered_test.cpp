@@ -440,6 +440,33 @@ TEST(LayeredClosedForm, SmoothCoatOverLambertMatchesTheGeometricSeries) {
         }
 }
 
+// An index-matched coat (η = 1.0001: Fresnel 3e-9) over a Lambertian base, in a slab of optical
+// thickness τ that only absorbs: light crosses the slab down along wo and up along a
+// cosine-distributed direction, so the albedo is Beer–Lambert's closed form
+//   A(μo) = ρ e^(−τ/μo) ∫ 2μ e^(−τ/μ) dμ = ρ e^(−τ/μo) · 2 E₃(τ),
+//   E₃(τ) = ½ (e^(−τ) (1 − τ) + τ² E₁(τ)),  E₁(τ) = −Ei(−τ).
+// At pbrt-v4's default thickness (0.01) the slab's attenuation is a fraction of a percent, so only
+// a thick slab shows whether the transmittance has σt = 1. 4.5σ, fixed seeds.
+TEST(LayeredClosedForm, AnIndexMatchedCoatAttenuatesAsBeerLambert) {
+    const DielectricBsdf matched(1.0001f, MicrofacetDistribution(MicrofacetType::ggx, 0, 0));
+    for (const float tau : {0.25f, 1.0f}) {
+        LayerParams slab;
+        slab.thickness = tau;
+        const double e1 = -std::expint(-double(tau));
+        const double e3 = 0.5 * (std::exp(-double(tau)) * (1 - tau) + double(tau) * tau * e1);
+        for (const double theta : {0.0, 60.0}) {
+            const auto b = make_coated_diffuse(matched, Spectrum(0.8f), slab);
+            const Vec3 wo = direction_deg(theta, 20, 1);
+            const double expected = 0.8 * std::exp(-tau / double(wo.z)) * 2 * e3;
+            const Tally t = sample_tally(b, wo, 100000, uint64_t(7 + theta + 10 * tau), true);
+            EXPECT_TRUE(stats::within_z(t.s[0][kRings].mean(), t.s[0][kRings].standard_error(),
+                                        expected, kZ, 1e-5))
+                << "τ " << tau << " θo " << theta << ": " << t.s[0][kRings].mean() << " vs "
+                << expected;
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // (b)
 
