@@ -9,12 +9,23 @@
 
 namespace lumis {
 
+namespace {
+
+// Every normal of the shape one direction: its bounds' cone of normals is a single ray.
+bool is_flat_shape(const Shape* shape) {
+    if (!shape) return false;
+    const auto b = shape->bounds();
+    return b && b->cos_theta == 1;
+}
+
+} // namespace
+
 DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const Shape> shape, Rgb radiance,
                                    AreaSampling sampling, bool two_sided, float scale,
                                    std::optional<SceneSpectrum> spectrum)
     : shape_(std::move(shape)), radiance_(radiance), spectrum_(std::move(spectrum)),
       sampling_(sampling), two_sided_(two_sided), scale_(scale),
-      flat_(shape_ && shape_->bounds() && shape_->bounds()->cos_theta == 1) {
+      flat_(is_flat_shape(shape_.get())) {
     if (!shape_) throw Error("an area light needs a shape");
     check_radiance(radiance, "area light radiance");
     if (!(scale >= 0) || !std::isfinite(scale))

@@ -69,7 +69,6 @@ class Film {
     // What the film makes of the radiance of each sample added from now on (its value and its
     // techniques' terms; the AOVs are not radiance): the scene's sensor, set by the renderer.
     void set_sensor(const PixelSensor& sensor) { sensor_ = sensor; }
-    const PixelSensor& sensor() const { return sensor_; }
 
     int width() const { return w_; }
     int height() const { return h_; }
